@@ -1,0 +1,195 @@
+#include "commands.hpp"
+
+#include <fstream>
+#include <ostream>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include "rtplan/environments/scenario_io.hpp"
+#include "rtplan/framework/errors.hpp"
+#include "rtplan/framework/record_json.hpp"
+#include "rtplan/framework/stats.hpp"
+#include "rtplan/framework/trial.hpp"
+#include "rtplan/metrics/trial_svg.hpp"
+
+namespace rtplan::cli {
+namespace {
+
+std::string_view typeName(ParamType type) {
+  switch (type) {
+    case ParamType::kBool:
+      return "bool";
+    case ParamType::kInt:
+      return "int";
+    case ParamType::kReal:
+      return "real";
+    case ParamType::kChoice:
+      return "choice";
+  }
+  return "?";
+}
+
+void printSchema(const ParamSchema& schema, std::ostream& out) {
+  if (schema.specs().empty()) {
+    out << "  (no parameters)\n";
+    return;
+  }
+  for (const ParamSpec& spec : schema.specs()) {
+    std::string range;
+    if (spec.type == ParamType::kChoice) {
+      range = fmt::format("{{{}}}", fmt::join(spec.choices, ", "));
+    } else if (spec.type != ParamType::kBool) {
+      range = fmt::format("[{}, {}]", spec.min, spec.max);
+    }
+    fmt::print(out, "  {:<24} {:<6} default {:<12} {:<22} {}\n", spec.key, typeName(spec.type),
+               spec.defaultValue, range, spec.doc);
+  }
+}
+
+ParamOverrides parseSets(const std::vector<std::string>& sets) {
+  ParamOverrides overrides;
+  for (const std::string& text : sets) {
+    auto [key, value] = parseAssignment(text);
+    if (!overrides.emplace(key, value).second) {
+      throw ConfigError(fmt::format("parameter '{}' is set twice", key));
+    }
+  }
+  return overrides;
+}
+
+std::string formatOptional(const std::optional<double>& value, std::string_view unit) {
+  return value ? fmt::format("{:.3f}{}", *value, unit) : std::string("-");
+}
+
+}  // namespace
+
+void listPlugins(const Registries& registries, std::ostream& out) {
+  out << "planners:\n";
+  for (const std::string& name : registries.planners.names()) {
+    const PlannerEntry& entry = registries.planners.get(name);
+    fmt::print(out, "  {:<16} {:<9} {}\n", name, entry.realTime ? "real-time" : "batch",
+               entry.summary);
+  }
+  out << "scenarios:\n";
+  for (const std::string& name : registries.environments.names()) {
+    fmt::print(out, "  {:<16} {}\n", name, registries.environments.get(name).summary);
+  }
+}
+
+void describe(const Registries& registries, const std::string& name, std::ostream& out) {
+  if (registries.planners.contains(name)) {
+    const PlannerEntry& entry = registries.planners.get(name);
+    fmt::print(out, "planner {} ({})\n  {}\nparameters (--set key=value):\n", name,
+               entry.realTime ? "real-time" : "batch", entry.summary);
+    printSchema(entry.schema, out);
+  } else if (registries.environments.contains(name)) {
+    const EnvironmentEntry& entry = registries.environments.get(name);
+    fmt::print(out, "scenario {}\n  {}\nparameters (--scenario-set key=value):\n", name,
+               entry.summary);
+    printSchema(entry.schema, out);
+  } else {
+    throw ConfigError(fmt::format("unknown planner or scenario '{}'; planners: {}; scenarios: {}",
+                                  name, fmt::join(registries.planners.names(), ", "),
+                                  fmt::join(registries.environments.names(), ", ")));
+  }
+}
+
+void run(const Registries& registries, const RunOptions& options, std::ostream& out) {
+  const PlannerEntry& planner = registries.planners.get(options.planner);
+  const Scenario scenario = environments::resolveScenario(
+      registries.environments, options.scenario, parseSets(options.scenarioSets));
+  TrialConfig config;
+  config.experiment = parseExperiment(options.experiment);
+  config.samples = options.samples;
+  config.seed = options.seed;
+  config.dt = options.dt;
+  config.iterationsPerTick = options.iterationsPerTick;
+  config.timeLimitS = options.timeLimitS;
+  if (options.tickBudgetUs > 0.0) {
+    config.budgetMode = BudgetMode::kWallClock;
+    config.tickBudgetUs = options.tickBudgetUs;
+  }
+  config.plannerParams = parseSets(options.plannerSets);
+
+  const TrialResult result = runTrial(scenario, planner, config);
+  if (!options.svgPath.empty()) {
+    std::ofstream svg(options.svgPath);
+    if (!svg) {
+      throw ConfigError(fmt::format("--svg: cannot write '{}'", options.svgPath));
+    }
+    svg << metrics::renderTrialSvg(scenario, result);
+  }
+  const TrialRecord& r = result.record;
+  if (options.json) {
+    out << toJson(r).dump() << '\n';
+    return;
+  }
+  fmt::print(out,
+             "{} on {} (experiment {}, {} samples, seed {}): {}\n"
+             "  planned cost   {}\n  executed cost  {:.3f} m\n  planning time  {} (cpu {})\n"
+             "  arrival time   {}\n  tree nodes     {}\n  ticks          {}\n"
+             "  tick cpu       p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us\n",
+             r.planner, r.scenario, r.experiment, r.samples, r.seed, toString(r.status),
+             formatOptional(r.plannedCost, " m"), r.executedCost,
+             formatOptional(r.planningTimeS, " s"), formatOptional(r.planningCpuS, " s"),
+             formatOptional(r.arrivalTimeS, " s"), r.treeNodes, r.ticks, r.tickCpuP50Us,
+             r.tickCpuP99Us, r.tickCpuMaxUs);
+  if (!r.failureReason.empty()) {
+    fmt::print(out, "  failure        {}\n", r.failureReason);
+  }
+}
+
+void compare(const Registries& registries, const CompareOptions& options, std::ostream& out) {
+  fmt::print(out,
+             "experiment {}, {} samples, seeds 1..{} (costs in m, times in s; means over the "
+             "trials that reached the goal)\n\n",
+             options.experiment, options.samples, options.seeds);
+  fmt::print(out, "| {:<8} | {:<10} | {:>7} | {:>12} | {:>13} | {:>13} | {:>12} | {:>14} |\n",
+             "scenario", "planner", "reached", "planned cost", "executed cost",
+             "planning time", "planning cpu", "tick cpu p99 us");
+  fmt::print(out, "|{:-<10}|{:-<12}|{:->9}|{:->14}|{:->15}|{:->15}|{:->14}|{:->16}|\n", "", "",
+             "", "", "", "", "", "");
+  for (const std::string& scenarioName : options.scenarios) {
+    const Scenario scenario =
+        environments::resolveScenario(registries.environments, scenarioName);
+    for (const std::string& plannerName : options.planners) {
+      const PlannerEntry& planner = registries.planners.get(plannerName);
+      std::vector<double> planned, executed, planningTime, planningCpu, tickP99;
+      std::uint64_t reached = 0;
+      for (std::uint64_t seed = 1; seed <= options.seeds; ++seed) {
+        TrialConfig config;
+        config.experiment = parseExperiment(options.experiment);
+        config.samples = options.samples;
+        config.seed = seed;
+        const TrialRecord r = runTrial(scenario, planner, config).record;
+        tickP99.push_back(r.tickCpuP99Us);
+        if (r.status != TrialStatus::kReachedGoal) {
+          continue;
+        }
+        ++reached;
+        planned.push_back(r.plannedCost.value_or(0.0));
+        executed.push_back(r.executedCost);
+        planningTime.push_back(r.planningTimeS.value_or(0.0));
+        planningCpu.push_back(r.planningCpuS.value_or(0.0));
+      }
+      const auto mean = [](const std::vector<double>& v) {
+        if (v.empty()) {
+          return std::string("-");
+        }
+        double sum = 0.0;
+        for (double x : v) {
+          sum += x;
+        }
+        return fmt::format("{:.3f}", sum / static_cast<double>(v.size()));
+      };
+      fmt::print(out, "| {:<8} | {:<10} | {:>7} | {:>12} | {:>13} | {:>13} | {:>12} | {:>15.1f} |\n",
+                 scenarioName, plannerName, fmt::format("{}/{}", reached, options.seeds),
+                 mean(planned), mean(executed), mean(planningTime), mean(planningCpu),
+                 quantile(tickP99, 0.5));
+    }
+  }
+  out << "\ntick cpu p99: the median over trials of each trial's 99th-percentile tick CPU time.\n";
+}
+
+}  // namespace rtplan::cli

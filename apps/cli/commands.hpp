@@ -1,0 +1,41 @@
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "rtplan/framework/registry.hpp"
+
+namespace rtplan::cli {
+
+struct RunOptions {
+  std::string scenario;
+  std::string planner;
+  std::size_t samples = 1000;
+  std::uint64_t seed = 1;
+  int experiment = 1;
+  std::vector<std::string> plannerSets;   ///< --set key=value
+  std::vector<std::string> scenarioSets;  ///< --scenario-set key=value (generators)
+  std::int64_t iterationsPerTick = 32;
+  double dt = 0.02;
+  double timeLimitS = 300.0;
+  double tickBudgetUs = 0.0;  ///< > 0 selects real-time (wall-clock) mode
+  bool json = false;
+  std::string svgPath;
+};
+
+struct CompareOptions {
+  std::vector<std::string> scenarios{"maze", "mine", "wall"};
+  std::vector<std::string> planners{"fmt_star", "rrt_star"};
+  std::size_t samples = 1500;
+  int experiment = 1;
+  std::uint64_t seeds = 3;
+};
+
+void listPlugins(const Registries& registries, std::ostream& out);
+void describe(const Registries& registries, const std::string& name, std::ostream& out);
+void run(const Registries& registries, const RunOptions& options, std::ostream& out);
+void compare(const Registries& registries, const CompareOptions& options, std::ostream& out);
+
+}  // namespace rtplan::cli

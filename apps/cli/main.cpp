@@ -1,0 +1,90 @@
+// rtplan: list plugins, describe them, run one trial, compare planners.
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "rtplan/builtin.hpp"
+
+namespace {
+
+int fail(const std::string& message) {
+  std::cerr << "rtplan: error: " << message << '\n';
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using rtplan::cli::CompareOptions;
+  using rtplan::cli::RunOptions;
+
+  CLI::App app{"rtplan: benchmark real-time sampling-based motion planners in 2-D worlds"};
+  app.require_subcommand(1);
+
+  app.add_subcommand("list", "list the registered planners and scenarios");
+
+  std::string describeName;
+  auto* describeCmd = app.add_subcommand("describe", "print a planner's or scenario's parameters");
+  describeCmd->add_option("name", describeName, "planner or scenario name")->required();
+
+  RunOptions run;
+  auto* runCmd = app.add_subcommand("run", "run one trial and print its record");
+  runCmd->add_option("--scenario", run.scenario, "built-in scenario name or scenario file")
+      ->required();
+  runCmd->add_option("--planner", run.planner, "planner name (see 'rtplan list')")->required();
+  runCmd->add_option("--samples", run.samples, "sample budget")->check(CLI::Range(1, 10000000));
+  runCmd->add_option("--seed", run.seed, "trial seed");
+  runCmd->add_option("--experiment", run.experiment, "1, 2 or 3")->check(CLI::Range(1, 3));
+  runCmd->add_option("--set", run.plannerSets, "planner parameter key=value (repeatable)");
+  runCmd->add_option("--scenario-set", run.scenarioSets,
+                     "generator parameter key=value (repeatable)");
+  runCmd->add_option("--n-e", run.iterationsPerTick, "planner iterations per tick (N_e)")
+      ->check(CLI::Range(1, 1000000));
+  runCmd->add_option("--dt", run.dt, "tick length [s]")->check(CLI::Range(1e-4, 1.0));
+  runCmd->add_option("--time-limit", run.timeLimitS, "simulated time limit [s]")
+      ->check(CLI::Range(1e-3, 1e6));
+  runCmd->add_option("--tick-budget-us", run.tickBudgetUs,
+                     "real-time mode: wall-clock planning budget per tick [us]")
+      ->check(CLI::Range(1.0, 1e7));
+  runCmd->add_flag("--json", run.json, "print the trial record as one JSON object");
+  runCmd->add_option("--svg", run.svgPath, "draw the trial to this SVG file");
+
+  CompareOptions compare;
+  auto* compareCmd =
+      app.add_subcommand("compare", "run planners on scenarios and print a comparison table");
+  compareCmd->add_option("--scenarios", compare.scenarios, "scenario names")->delimiter(',');
+  compareCmd->add_option("--planners", compare.planners, "planner names")->delimiter(',');
+  compareCmd->add_option("--samples", compare.samples, "sample budget")
+      ->check(CLI::Range(1, 10000000));
+  compareCmd->add_option("--experiment", compare.experiment, "1, 2 or 3")->check(CLI::Range(1, 3));
+  compareCmd->add_option("--seeds", compare.seeds, "trials per cell (seeds 1..N)")
+      ->check(CLI::Range(1, 100000));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(e.what());
+  }
+
+  try {
+    const rtplan::Registries registries = rtplan::makeBuiltinRegistries();
+    if (app.got_subcommand("list")) {
+      rtplan::cli::listPlugins(registries, std::cout);
+    } else if (describeCmd->parsed()) {
+      rtplan::cli::describe(registries, describeName, std::cout);
+    } else if (runCmd->parsed()) {
+      rtplan::cli::run(registries, run, std::cout);
+    } else if (compareCmd->parsed()) {
+      rtplan::cli::compare(registries, compare, std::cout);
+    }
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  return 0;
+}

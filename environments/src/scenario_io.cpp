@@ -1,0 +1,465 @@
+#include "rtplan/environments/scenario_io.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "json_document.hpp"
+#include "json_fields.hpp"
+#include "rtplan/framework/errors.hpp"
+
+namespace rtplan::environments {
+namespace {
+
+using detail::childPath;
+using detail::FieldReader;
+using detail::Json;
+
+constexpr std::string_view kFormat = "rtplan-scenario/1";
+
+/// The static obstacles of a document, each with a label for collision messages (StaticWorld
+/// keeps only the geometry).
+struct StaticObstacles {
+  std::vector<Box> boxes;
+  std::vector<std::string> boxLabels;
+  std::vector<Circle> circles;
+  std::vector<std::string> circleLabels;
+};
+
+/// "maze" for "scenarios/maze.json" and for "builtin:maze".
+std::string defaultName(std::string_view source) {
+  const auto cut = source.find_last_of("/:\\");
+  std::string_view stem = cut == std::string_view::npos ? source : source.substr(cut + 1);
+  if (const auto dot = stem.rfind('.'); dot != std::string_view::npos && dot > 0) {
+    stem = stem.substr(0, dot);
+  }
+  return std::string(stem);
+}
+
+std::string label(std::string_view kind, const std::string& name, const std::string& path) {
+  return name.empty() ? fmt::format("{} {}", kind, path)
+                      : fmt::format("{} '{}' ({})", kind, name, path);
+}
+
+std::string optionalName(const FieldReader& in, const Json& object, const std::string& path) {
+  const Json* name = FieldReader::optional(object, "name");
+  return name ? in.string(*name, childPath(path, "name")) : std::string();
+}
+
+Box parseBounds(const FieldReader& in, const Json& value, const std::string& path) {
+  in.object(value, path, {"x", "y"});
+  const auto [xMin, xMax] = in.interval(in.required(value, path, "x"), childPath(path, "x"));
+  const auto [yMin, yMax] = in.interval(in.required(value, path, "y"), childPath(path, "y"));
+  return Box{Vec2(xMin, yMin), Vec2(xMax, yMax)};
+}
+
+/// {"min": [x, y], "max": [x, y]} or {"center": [x, y], "size": [w, h]}.
+Box parseBox(const FieldReader& in, const Json& value, const std::string& path) {
+  in.object(value, path, {"name", "min", "max", "center", "size"});
+  const bool corners = value.contains("min") || value.contains("max");
+  const bool centered = value.contains("center") || value.contains("size");
+  if (corners == centered) {
+    in.fail(path, "give either \"min\" and \"max\" or \"center\" and \"size\"");
+  }
+  if (centered) {
+    const Vec2 center = in.point(in.required(value, path, "center"), childPath(path, "center"));
+    const Vec2 size = in.size(in.required(value, path, "size"), childPath(path, "size"));
+    return Box::fromCenter(center, size);
+  }
+  const Vec2 lo = in.point(in.required(value, path, "min"), childPath(path, "min"));
+  const Vec2 hi = in.point(in.required(value, path, "max"), childPath(path, "max"));
+  if (!(lo.x() < hi.x() && lo.y() < hi.y())) {
+    in.fail(childPath(path, "max"),
+            fmt::format("must exceed min in both coordinates, found min [{}, {}], max [{}, {}]",
+                        lo.x(), lo.y(), hi.x(), hi.y()));
+  }
+  return Box{lo, hi};
+}
+
+std::vector<double> parseCoordinates(const FieldReader& in, const Json& value,
+                                     const std::string& path) {
+  in.array(value, path);
+  if (value.empty()) {
+    in.fail(path, "must not be empty");
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    out.push_back(in.number(value[i], childPath(path, i)));
+  }
+  return out;
+}
+
+StaticObstacles parseObstacles(const FieldReader& in, const Json& value,
+                               const std::string& path) {
+  in.object(value, path, {"boxes", "circles", "box_grids"});
+  StaticObstacles out;
+  if (const Json* boxes = FieldReader::optional(value, "boxes")) {
+    const std::string listPath = childPath(path, "boxes");
+    in.array(*boxes, listPath);
+    for (std::size_t i = 0; i < boxes->size(); ++i) {
+      const std::string itemPath = childPath(listPath, i);
+      out.boxes.push_back(parseBox(in, (*boxes)[i], itemPath));
+      out.boxLabels.push_back(label("box", optionalName(in, (*boxes)[i], itemPath), itemPath));
+    }
+  }
+  if (const Json* circles = FieldReader::optional(value, "circles")) {
+    const std::string listPath = childPath(path, "circles");
+    in.array(*circles, listPath);
+    for (std::size_t i = 0; i < circles->size(); ++i) {
+      const std::string itemPath = childPath(listPath, i);
+      const Json& item = in.object((*circles)[i], itemPath, {"name", "center", "radius"});
+      Circle circle{in.point(in.required(item, itemPath, "center"), childPath(itemPath, "center")),
+                    in.positive(in.required(item, itemPath, "radius"),
+                                childPath(itemPath, "radius"))};
+      out.circles.push_back(circle);
+      out.circleLabels.push_back(label("circle", optionalName(in, item, itemPath), itemPath));
+    }
+  }
+  if (const Json* grids = FieldReader::optional(value, "box_grids")) {
+    const std::string listPath = childPath(path, "box_grids");
+    in.array(*grids, listPath);
+    for (std::size_t g = 0; g < grids->size(); ++g) {
+      const std::string itemPath = childPath(listPath, g);
+      const Json& item =
+          in.object((*grids)[g], itemPath, {"name", "centers_x", "centers_y", "size"});
+      const auto xs = parseCoordinates(in, in.required(item, itemPath, "centers_x"),
+                                       childPath(itemPath, "centers_x"));
+      const auto ys = parseCoordinates(in, in.required(item, itemPath, "centers_y"),
+                                       childPath(itemPath, "centers_y"));
+      const Vec2 size = in.size(in.required(item, itemPath, "size"), childPath(itemPath, "size"));
+      const std::string gridLabel = label("box_grid", optionalName(in, item, itemPath), itemPath);
+      for (std::size_t j = 0; j < ys.size(); ++j) {
+        for (std::size_t i = 0; i < xs.size(); ++i) {
+          out.boxes.push_back(Box::fromCenter(Vec2(xs[i], ys[j]), size));
+          out.boxLabels.push_back(fmt::format("{} cell ({}, {})", gridLabel, xs[i], ys[j]));
+        }
+      }
+    }
+  }
+  return out;
+}
+
+ObstacleShape parseShape(const FieldReader& in, const Json& value, const std::string& path) {
+  if (!value.is_object()) {
+    in.wrongType(path, "an object", value);
+  }
+  const std::string typePath = childPath(path, "type");
+  const std::string type = in.string(in.required(value, path, "type"), typePath);
+  if (type == "disc") {
+    in.object(value, path, {"type", "radius"});
+    return DiscShape{in.positive(in.required(value, path, "radius"), childPath(path, "radius"))};
+  }
+  if (type == "box") {
+    in.object(value, path, {"type", "size"});
+    return BoxShape{in.size(in.required(value, path, "size"), childPath(path, "size"))};
+  }
+  in.fail(typePath, fmt::format("unknown shape type '{}'; known: disc, box", type));
+}
+
+/// A non-zero direction vector.
+Vec2 parseDirection(const FieldReader& in, const Json& value, const std::string& path) {
+  const Vec2 direction = in.point(value, path);
+  if (!(direction.norm() > 0.0)) {
+    in.fail(path, "must be non-zero");
+  }
+  return direction;
+}
+
+MotionModel parseMotion(const FieldReader& in, const Json& value, const std::string& path) {
+  if (!value.is_object()) {
+    in.wrongType(path, "an object", value);
+  }
+  const std::string modelPath = childPath(path, "model");
+  const std::string model = in.string(in.required(value, path, "model"), modelPath);
+  auto field = [&](std::string_view key) { return FieldReader::optional(value, key); };
+  auto at = [&](std::string_view key) { return childPath(path, key); };
+  if (model == "random_walk") {
+    in.object(value, path, {"model", "speed", "smoothing"});
+    RandomWalkMotion m;
+    if (const Json* v = field("speed")) m.speed = in.nonNegative(*v, at("speed"));
+    if (const Json* v = field("smoothing")) {
+      m.smoothing = in.nonNegative(*v, at("smoothing"));
+      if (!(m.smoothing < 1.0)) {
+        in.fail(at("smoothing"), fmt::format("must be in [0, 1), found {}", m.smoothing));
+      }
+    }
+    return m;
+  }
+  if (model == "straight_line") {
+    in.object(value, path, {"model", "speed", "direction", "cross_center"});
+    StraightLineMotion m;
+    if (const Json* v = field("speed")) m.speed = in.nonNegative(*v, at("speed"));
+    if (const Json* v = field("direction")) m.direction = parseDirection(in, *v, at("direction"));
+    if (const Json* v = field("cross_center")) m.crossCenter = in.boolean(*v, at("cross_center"));
+    return m;
+  }
+  if (model == "back_and_forth") {
+    in.object(value, path, {"model", "speed", "direction", "toward_center"});
+    BackAndForthMotion m;
+    if (const Json* v = field("speed")) m.speed = in.nonNegative(*v, at("speed"));
+    if (const Json* v = field("direction")) m.direction = parseDirection(in, *v, at("direction"));
+    if (const Json* v = field("toward_center")) {
+      m.towardCenter = in.boolean(*v, at("toward_center"));
+    }
+    return m;
+  }
+  if (model == "waypoints") {
+    in.object(value, path, {"model", "speed", "points", "loop"});
+    WaypointMotion m;
+    if (const Json* v = field("speed")) m.speed = in.nonNegative(*v, at("speed"));
+    const Json& points = in.array(in.required(value, path, "points"), at("points"));
+    if (points.empty()) {
+      in.fail(at("points"), "must not be empty");
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      m.points.push_back(in.point(points[i], childPath(at("points"), i)));
+    }
+    if (const Json* v = field("loop")) m.loop = in.boolean(*v, at("loop"));
+    return m;
+  }
+  in.fail(modelPath,
+          fmt::format("unknown motion model '{}'; known: random_walk, straight_line, "
+                      "back_and_forth, waypoints",
+                      model));
+}
+
+DynamicObstacleSpec parseDynamicObstacle(const FieldReader& in, const Json& value,
+                                         const std::string& path, std::size_t index) {
+  in.object(value, path,
+            {"name", "shape", "start", "start_choices", "motion", "seed", "collides_with_static"});
+  DynamicObstacleSpec spec;
+  spec.name = optionalName(in, value, path);
+  if (spec.name.empty()) {
+    spec.name = fmt::format("obstacle {}", index);
+  }
+  spec.shape = parseShape(in, in.required(value, path, "shape"), childPath(path, "shape"));
+  spec.start = in.point(in.required(value, path, "start"), childPath(path, "start"));
+  if (const Json* choices = FieldReader::optional(value, "start_choices")) {
+    const std::string choicesPath = childPath(path, "start_choices");
+    in.array(*choices, choicesPath);
+    for (std::size_t i = 0; i < choices->size(); ++i) {
+      spec.startChoices.push_back(in.point((*choices)[i], childPath(choicesPath, i)));
+    }
+  }
+  spec.motion = parseMotion(in, in.required(value, path, "motion"), childPath(path, "motion"));
+  if (const Json* seed = FieldReader::optional(value, "seed")) {
+    spec.seed = in.unsignedInteger(*seed, childPath(path, "seed"));
+  }
+  if (const Json* collides = FieldReader::optional(value, "collides_with_static")) {
+    spec.collidesWithStatic = in.boolean(*collides, childPath(path, "collides_with_static"));
+  }
+  return spec;
+}
+
+/// The robot must fit at the start and at the goal; the message says why it does not.
+void requireFree(const FieldReader& in, const std::string& path, std::string_view what,
+                 const Vec2& p, double radius, const StaticWorld& world,
+                 const StaticObstacles& obstacles) {
+  if (world.isDiscFree(p, radius)) {
+    return;
+  }
+  const Box& b = world.bounds();
+  if (!b.contains(p)) {
+    in.fail(path, fmt::format("{} ({}, {}) is outside the bounds x in [{}, {}], y in [{}, {}]",
+                              what, p.x(), p.y(), b.min.x(), b.max.x(), b.min.y(), b.max.y()));
+  }
+  std::string culprit = "a static obstacle";
+  for (std::size_t i = 0; i < obstacles.boxes.size(); ++i) {
+    if (distance(p, obstacles.boxes[i]) <= radius) {
+      culprit = obstacles.boxLabels[i];
+      break;
+    }
+  }
+  for (std::size_t i = 0; i < obstacles.circles.size() && culprit == "a static obstacle"; ++i) {
+    const Circle& c = obstacles.circles[i];
+    if ((p - c.center).norm() - c.radius <= radius) {
+      culprit = obstacles.circleLabels[i];
+      break;
+    }
+  }
+  in.fail(path, fmt::format("{} ({}, {}) is in collision with {} for a robot of radius {}", what,
+                            p.x(), p.y(), culprit, radius));
+}
+
+Scenario parseScenarioDocument(const FieldReader& in, const Json& doc, std::string_view source) {
+  if (!doc.is_object()) {
+    in.wrongType("", "an object", doc);
+  }
+  // The version first: a newer file may have keys that this reader does not know.
+  const std::string format = in.string(in.required(doc, "", "format"), "/format");
+  if (format != kFormat) {
+    in.fail("/format", fmt::format("unsupported format '{}'; expected '{}'", format, kFormat));
+  }
+  in.object(doc, "",
+            {"format", "name", "description", "bounds", "start", "goal", "robot",
+             "goal_tolerance", "blocking_radius", "sensing_range", "optimal_cost", "obstacles",
+             "dynamic_obstacles"});
+  Scenario s;
+  const Json* name = FieldReader::optional(doc, "name");
+  s.name = name ? in.string(*name, "/name") : defaultName(source);
+  if (const Json* description = FieldReader::optional(doc, "description")) {
+    s.description = in.string(*description, "/description");
+  }
+  const Box bounds = parseBounds(in, in.required(doc, "", "bounds"), "/bounds");
+  s.start = in.point(in.required(doc, "", "start"), "/start");
+  s.goal = in.point(in.required(doc, "", "goal"), "/goal");
+
+  const Json& robot = in.object(in.required(doc, "", "robot"), "/robot", {"radius", "speed"});
+  s.robot.radius = in.positive(in.required(robot, "/robot", "radius"), "/robot/radius");
+  s.robot.speed = in.positive(in.required(robot, "/robot", "speed"), "/robot/speed");
+  const Json* tolerance = FieldReader::optional(doc, "goal_tolerance");
+  s.goalTolerance = tolerance ? in.positive(*tolerance, "/goal_tolerance") : s.robot.radius;
+  s.blockingRadius = in.nonNegative(in.required(doc, "", "blocking_radius"), "/blocking_radius");
+  s.sensingRange = in.nonNegative(in.required(doc, "", "sensing_range"), "/sensing_range");
+  if (const Json* cost = FieldReader::optional(doc, "optimal_cost")) {
+    s.optimalCost = in.positive(*cost, "/optimal_cost");
+  }
+
+  StaticObstacles obstacles;
+  if (const Json* value = FieldReader::optional(doc, "obstacles")) {
+    obstacles = parseObstacles(in, *value, "/obstacles");
+  }
+  if (const Json* list = FieldReader::optional(doc, "dynamic_obstacles")) {
+    in.array(*list, "/dynamic_obstacles");
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      s.dynamicObstacles.push_back(
+          parseDynamicObstacle(in, (*list)[i], childPath("/dynamic_obstacles", i), i));
+    }
+  }
+  auto world = std::make_shared<const StaticWorld>(bounds, obstacles.boxes, obstacles.circles);
+  requireFree(in, "/start", "start", s.start, s.robot.radius, *world, obstacles);
+  requireFree(in, "/goal", "goal", s.goal, s.robot.radius, *world, obstacles);
+  s.world = std::move(world);
+  return s;
+}
+
+Json pointJson(const Vec2& p) { return Json::array({p.x(), p.y()}); }
+
+template <typename... Fs>
+struct Overloaded : Fs... {
+  using Fs::operator()...;
+};
+template <typename... Fs>
+Overloaded(Fs...) -> Overloaded<Fs...>;
+
+Json motionJson(const MotionModel& motion) {
+  return std::visit(
+      Overloaded{
+          [](const RandomWalkMotion& m) {
+            return Json{{"model", "random_walk"}, {"speed", m.speed}, {"smoothing", m.smoothing}};
+          },
+          [](const StraightLineMotion& m) {
+            return Json{{"model", "straight_line"},
+                        {"speed", m.speed},
+                        {"direction", pointJson(m.direction)},
+                        {"cross_center", m.crossCenter}};
+          },
+          [](const BackAndForthMotion& m) {
+            return Json{{"model", "back_and_forth"},
+                        {"speed", m.speed},
+                        {"direction", pointJson(m.direction)},
+                        {"toward_center", m.towardCenter}};
+          },
+          [](const WaypointMotion& m) {
+            Json points = Json::array();
+            for (const Vec2& p : m.points) {
+              points.push_back(pointJson(p));
+            }
+            return Json{{"model", "waypoints"},
+                        {"speed", m.speed},
+                        {"points", std::move(points)},
+                        {"loop", m.loop}};
+          },
+      },
+      motion);
+}
+
+Json shapeJson(const ObstacleShape& shape) {
+  if (const auto* disc = std::get_if<DiscShape>(&shape)) {
+    return Json{{"type", "disc"}, {"radius", disc->radius}};
+  }
+  return Json{{"type", "box"}, {"size", pointJson(std::get<BoxShape>(shape).size)}};
+}
+
+}  // namespace
+
+Scenario parseScenario(std::string_view jsonText, std::string_view source) {
+  const FieldReader in(source);
+  const Json doc = detail::parseDocument(jsonText, source);
+  return parseScenarioDocument(in, doc, source);
+}
+
+Scenario loadScenarioFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ConfigError(fmt::format("{}: cannot read the file: it is a directory", path));
+  }
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    throw ConfigError(fmt::format("{}: cannot read the file: {}", path, std::strerror(errno)));
+  }
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) {
+    throw ConfigError(fmt::format("{}: cannot read the file: read error", path));
+  }
+  return parseScenario(text.str(), path);
+}
+
+Json toJson(const Scenario& scenario) {
+  if (!scenario.world) {
+    throw ConfigError(fmt::format("scenario '{}' has no world to write", scenario.name));
+  }
+  const StaticWorld& world = *scenario.world;
+  Json boxes = Json::array();
+  for (const Box& box : world.boxes()) {
+    boxes.push_back(Json{{"min", pointJson(box.min)}, {"max", pointJson(box.max)}});
+  }
+  Json circles = Json::array();
+  for (const Circle& circle : world.circles()) {
+    circles.push_back(Json{{"center", pointJson(circle.center)}, {"radius", circle.radius}});
+  }
+  Json dynamic = Json::array();
+  for (const DynamicObstacleSpec& spec : scenario.dynamicObstacles) {
+    Json item{{"name", spec.name},
+              {"shape", shapeJson(spec.shape)},
+              {"start", pointJson(spec.start)},
+              {"motion", motionJson(spec.motion)},
+              {"seed", spec.seed},
+              {"collides_with_static", spec.collidesWithStatic}};
+    if (!spec.startChoices.empty()) {
+      Json choices = Json::array();
+      for (const Vec2& p : spec.startChoices) {
+        choices.push_back(pointJson(p));
+      }
+      item["start_choices"] = std::move(choices);
+    }
+    dynamic.push_back(std::move(item));
+  }
+  const Box& b = world.bounds();
+  Json doc{{"format", kFormat},
+           {"name", scenario.name},
+           {"description", scenario.description},
+           {"bounds", {{"x", {b.min.x(), b.max.x()}}, {"y", {b.min.y(), b.max.y()}}}},
+           {"start", pointJson(scenario.start)},
+           {"goal", pointJson(scenario.goal)},
+           {"robot", {{"radius", scenario.robot.radius}, {"speed", scenario.robot.speed}}},
+           {"goal_tolerance", scenario.goalTolerance},
+           {"blocking_radius", scenario.blockingRadius},
+           {"sensing_range", scenario.sensingRange},
+           {"obstacles", {{"boxes", std::move(boxes)}, {"circles", std::move(circles)}}},
+           {"dynamic_obstacles", std::move(dynamic)}};
+  if (scenario.optimalCost) {
+    doc["optimal_cost"] = *scenario.optimalCost;
+  }
+  return doc;
+}
+
+}  // namespace rtplan::environments

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace rtplan {
+
+/// How the measure of the free space, mu(X_free), is estimated from rejection sampling.
+enum class FreeMeasureEstimate {
+  kWaldUpper,  ///< authors' code: (p + 1.96 sqrt(p (1 - p) / trials)) * area (rt-fmt.md 3.3)
+  kPoint,      ///< p * area
+};
+
+FreeMeasureEstimate parseFreeMeasureEstimate(std::string_view text);
+
+/// mu(X_free) from `successes` accepted out of `trials` samples drawn in a region of `area`.
+double estimateFreeMeasure(std::uint64_t trials, std::uint64_t successes, double area,
+                           FreeMeasureEstimate method);
+
+enum class RadiusLog { kNatural, kLog10 };
+RadiusLog parseRadiusLog(std::string_view text);
+
+/// The RT-FMT paper's eq. (1) in 2-D with the PRM* constant:
+///   r_n = gamma_s * 2 (1 + 1/d)^(1/d) (mu / zeta_d)^(1/d) (log(n) / n)^(1/d), d = 2.
+double prmStarRadius(std::uint64_t n, double freeMeasure, double gammaS, RadiusLog log);
+
+}  // namespace rtplan

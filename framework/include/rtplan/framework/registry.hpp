@@ -1,0 +1,92 @@
+#pragma once
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "rtplan/framework/errors.hpp"
+#include "rtplan/framework/params.hpp"
+#include "rtplan/framework/planner.hpp"
+#include "rtplan/framework/rng.hpp"
+#include "rtplan/framework/scenario.hpp"
+
+namespace rtplan {
+
+/// A string-keyed table of plugins, filled by explicit registration calls (never by static
+/// initialisers; cpp-style.md 3.3 says why). `Entry` must have `name`.
+template <typename Entry>
+class Registry {
+ public:
+  explicit Registry(std::string kind) : kind_(std::move(kind)) {}
+
+  void add(Entry entry) {
+    const std::string name = entry.name;
+    if (!entries_.emplace(name, std::move(entry)).second) {
+      throw ConfigError(fmt::format("{} '{}' is registered twice", kind_, name));
+    }
+  }
+
+  const Entry& get(std::string_view name) const {
+    auto it = entries_.find(name);
+    if (it == entries_.end()) {
+      throw ConfigError(fmt::format("unknown {} '{}'; known: {}", kind_, name,
+                                    fmt::join(names(), ", ")));
+    }
+    return it->second;
+  }
+
+  bool contains(std::string_view name) const { return entries_.find(name) != entries_.end(); }
+
+  /// Sorted names.
+  std::vector<std::string> names() const {
+    std::vector<std::string> out;
+    out.reserve(entries_.size());
+    for (const auto& [name, entry] : entries_) {
+      out.push_back(name);
+    }
+    return out;
+  }
+
+ private:
+  std::string kind_;
+  std::map<std::string, Entry, std::less<>> entries_;
+};
+
+/// Creates a planner for one trial. The Rng is the planner's own stream.
+using PlannerFactory = std::function<std::unique_ptr<Planner>(const PlanningProblem&,
+                                                              const ParamSet&, Rng)>;
+
+struct PlannerEntry {
+  std::string name;     ///< registry key, e.g. "fmt_star"
+  std::string summary;  ///< one line: what it is and its paper
+  bool realTime = false;  ///< keeps its tree across ticks and moves the root with the robot
+  ParamSchema schema;
+  PlannerFactory factory;
+};
+
+/// Builds a scenario; generators may use the parameters.
+using EnvironmentFactory = std::function<Scenario(const ParamSet&)>;
+
+struct EnvironmentEntry {
+  std::string name;
+  std::string summary;
+  ParamSchema schema;
+  EnvironmentFactory factory;
+};
+
+using PlannerRegistry = Registry<PlannerEntry>;
+using EnvironmentRegistry = Registry<EnvironmentEntry>;
+
+struct Registries {
+  PlannerRegistry planners{"planner"};
+  EnvironmentRegistry environments{"scenario"};
+};
+
+}  // namespace rtplan

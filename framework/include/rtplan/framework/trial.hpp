@@ -1,0 +1,107 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rtplan/framework/params.hpp"
+#include "rtplan/framework/planner.hpp"
+#include "rtplan/framework/registry.hpp"
+#include "rtplan/framework/scenario.hpp"
+
+namespace rtplan {
+
+/// The paper's three experiments (rt-fmt.md 4.1).
+enum class Experiment {
+  kWaitForGlobalPath = 1,  ///< static world; the robot moves once a complete global path exists
+  kMoveAtOnce = 2,         ///< static world; the robot follows local paths from the first tick
+  kDynamic = 3,            ///< as 2, with the scenario's dynamic obstacles active
+};
+Experiment parseExperiment(std::int64_t number);
+
+enum class BudgetMode {
+  kIterations,  ///< N_e iterations per tick: deterministic (the default)
+  kWallClock,   ///< iterate until a wall-clock budget per tick is spent: real time
+};
+
+enum class TrialStatus { kReachedGoal, kCollision, kPlannerFailed, kTimeout };
+std::string_view toString(TrialStatus status);
+std::string_view toString(BudgetMode mode);
+
+struct TrialConfig {
+  Experiment experiment = Experiment::kWaitForGlobalPath;
+  std::size_t samples = 1000;
+  std::uint64_t seed = 1;
+  double dt = 0.02;                  ///< tick length [s]
+  BudgetMode budgetMode = BudgetMode::kIterations;
+  std::int64_t iterationsPerTick = 32;  ///< N_e
+  double tickBudgetUs = 1000.0;         ///< wall-clock budget per tick in kWallClock mode
+  double timeLimitS = 300.0;            ///< simulated time after which the trial times out
+  ParamOverrides plannerParams;
+  /// Called after every tick with the planner (tests use it for invariant checks).
+  std::function<void(const Planner&, std::int64_t tick)> afterTick;
+};
+
+/// One trial, as written to JSON. Fields ending in `_cpu_s` or `_cpu_*_us` are measured CPU
+/// time and are the only ones that may differ between two runs of the same trial in
+/// iteration-budget mode. Optional fields are null when undefined (e.g. no plan ever).
+struct TrialRecord {
+  std::string scenario;
+  std::string planner;
+  int experiment = 1;
+  std::size_t samples = 0;
+  std::uint64_t seed = 0;
+  std::uint64_t plannerSeed = 0;
+  std::vector<std::uint64_t> obstacleSeeds;
+  TrialStatus status = TrialStatus::kTimeout;
+  std::string failureReason;
+  std::optional<double> plannedCost;     ///< cost of the first complete global path
+  double executedCost = 0.0;             ///< distance driven [m]
+  std::optional<double> planningTimeS;   ///< simulated time until a complete global path
+  std::optional<double> planningCpuS;    ///< planner CPU time (set-up included) until then
+  std::optional<std::uint64_t> planningIterations;  ///< iterations until then
+  std::optional<double> arrivalTimeS;    ///< simulated time of arrival
+  std::optional<double> firstMotionS;    ///< simulated time of the first move
+  double durationS = 0.0;                ///< simulated time at the end of the trial
+  std::size_t treeNodes = 0;             ///< at the end of the trial
+  std::int64_t ticks = 0;
+  std::uint64_t iterations = 0;
+  std::uint64_t collisionChecks = 0;
+  std::int64_t staticContacts = 0;       ///< ticks in which a wall stopped part of the motion
+  double setupCpuS = 0.0;
+  double totalCpuS = 0.0;
+  double tickCpuP50Us = 0.0;
+  double tickCpuP99Us = 0.0;
+  double tickCpuMaxUs = 0.0;
+  std::optional<double> minClearance;  ///< to active dynamic obstacles [m]; null without any
+  double dt = 0.02;
+  std::string budgetMode;
+  std::int64_t iterationsPerTick = 32;
+  double tickBudgetUs = 0.0;
+  double timeLimitS = 300.0;
+  std::map<std::string, ParamValue, std::less<>> params;
+};
+
+/// A record plus what is needed to draw the trial.
+struct TrialResult {
+  TrialRecord record;
+  std::vector<Vec2> plannedPath;   ///< the first complete global path
+  std::vector<Vec2> executedPath;  ///< the robot's positions, one per tick with motion
+  TreeSnapshot finalTree;
+  std::vector<std::vector<Vec2>> obstacleTracks;
+};
+
+/// Runs one trial of `plannerName` on `scenario`: the tick scheduler and simulator.
+/// Throws ConfigError for bad configuration; every other outcome is in the record.
+TrialResult runTrial(const Scenario& scenario, const PlannerEntry& planner,
+                     const TrialConfig& config);
+
+/// Seeds of a trial's streams, all derived from the trial seed.
+std::uint64_t plannerStreamSeed(std::uint64_t trialSeed);
+std::uint64_t obstacleStreamSeed(std::uint64_t trialSeed, std::size_t index,
+                                 std::uint64_t obstacleSeed);
+
+}  // namespace rtplan

@@ -1,0 +1,15 @@
+# Each planner lives in its own folder (<name>/<name>.hpp and .cpp); common/ holds what the
+# planners share. Headers are included as "<name>/<name>.hpp".
+add_library(rtplan_planners STATIC
+  common/path_follower.cpp
+  common/sampling.cpp
+  fmt_star/fmt_star.cpp
+  rrt_star/rrt_star.cpp
+  src/register.cpp
+)
+add_library(rtplan::planners ALIAS rtplan_planners)
+rtplan_target_defaults(rtplan_planners)
+target_include_directories(rtplan_planners PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(rtplan_planners PUBLIC rtplan::framework)

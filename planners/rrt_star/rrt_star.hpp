@@ -1,0 +1,75 @@
+#pragma once
+
+// RRT* (Karaman and Frazzoli, "Sampling-based algorithms for optimal motion planning", IJRR
+// 2011, Algorithm 6), run inside the tick loop: each iterate() is one sampling iteration
+// (sample, nearest, steer, choose parent, rewire). The sample budget counts iterations,
+// including those whose new state collides, as the RT-FMT paper counts RRT-family samples.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "common/path_follower.hpp"
+#include "rtplan/framework/neighbor_index.hpp"
+#include "rtplan/framework/params.hpp"
+#include "rtplan/framework/planner.hpp"
+#include "rtplan/framework/registry.hpp"
+#include "rtplan/framework/rng.hpp"
+
+namespace rtplan::planners {
+
+struct RrtStarParams {
+  double range = 0.0;  ///< steering distance; 0 = 0.2 x the bounds' diagonal (OMPL default)
+  double goalBias = 0.05;
+  double rewireFactor = 1.1;
+  bool useKNearest = false;
+  double goalRadius = 0.0;  ///< a node this close to the goal reaches it; 0 = exactly the goal
+
+  static ParamSchema schema();
+  static RrtStarParams fromParamSet(const ParamSet& set);
+};
+
+class RrtStar final : public Planner {
+ public:
+  static constexpr const char* kName = "rrt_star";
+  static PlannerEntry entry();
+
+  RrtStar(const PlanningProblem& problem, const RrtStarParams& params, Rng rng);
+
+  void updateContext(const PlannerContext& context) override;
+  IterationResult iterate() override;
+  const Plan& plan() override;
+  void handOverRoot(const Vec2& robot) override;
+  TreeSnapshot tree() const override;
+  std::size_t treeSize() const override { return positions_.size(); }
+  PlannerCounters counters() const override { return counters_; }
+
+ private:
+  using Id = NeighborIndex::Id;
+
+  void nearSet(const Vec2& x, std::vector<NeighborIndex::Neighbor>& out) const;
+  bool collisionFree(const Vec2& a, const Vec2& b);
+  Id addNode(const Vec2& x, Id parent, double cost);
+  void reparent(Id node, Id newParent, double newCost);
+  std::int32_t bestGoalNode() const;
+  std::vector<Vec2> treePath(Id node) const;
+
+  PlanningProblem problem_;
+  RrtStarParams params_;
+  Rng rng_;
+  std::unique_ptr<NeighborIndex> index_;
+  std::vector<Vec2> positions_;
+  std::vector<std::int32_t> parent_;
+  std::vector<double> cost_;
+  std::vector<std::vector<Id>> children_;
+  std::vector<Id> goalNodes_;
+  double range_ = 0.0;
+  double gammaRrt_ = 0.0;
+  double kRrt_ = 0.0;
+  std::uint64_t attempts_ = 0;
+  PlannerCounters counters_;
+  PathFollower follower_;
+  Plan plan_;
+};
+
+}  // namespace rtplan::planners

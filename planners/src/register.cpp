@@ -1,0 +1,13 @@
+#include "rtplan/planners/register.hpp"
+
+#include "fmt_star/fmt_star.hpp"
+#include "rrt_star/rrt_star.hpp"
+
+namespace rtplan::planners {
+
+void registerAll(PlannerRegistry& registry) {
+  registry.add(FmtStar::entry());
+  registry.add(RrtStar::entry());
+}
+
+}  // namespace rtplan::planners

@@ -1,0 +1,9 @@
+# Shared helpers for the tests: the built-in registries and small fixtures.
+add_library(rtplan_test_support STATIC support/test_support.cpp)
+rtplan_target_defaults(rtplan_test_support)
+target_include_directories(rtplan_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(rtplan_test_support PUBLIC rtplan::builtin GTest::gmock)
+
+add_subdirectory(framework)
+add_subdirectory(environments)
+add_subdirectory(planners)

@@ -1,0 +1,1 @@
+# Tests of environments/ and of the dynamic-obstacle motion models.
