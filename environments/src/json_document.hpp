@@ -60,13 +60,14 @@ class PathTrackingSax : public nlohmann::json_sax<nlohmann::json> {
                    const nlohmann::detail::exception& ex) override {
     std::string reason = ex.what();
     // Drop nlohmann's "[json.exception.parse_error.101] " tag; keep its explanation.
-    if (const auto close = reason.find("] "); reason.rfind("[json.exception", 0) == 0 &&
-                                              close != std::string::npos) {
+    if (const auto close = reason.find("] ");
+        reason.rfind("[json.exception", 0) == 0 && close != std::string::npos) {
       reason.erase(0, close + 2);
     }
-    const bool overflow = ex.id == 406;
-    problem_ = fmt::format("{} ({})", overflow ? "non-finite number" : "malformed JSON",
-                           locate(position) + ": " + reason);
+    // nlohmann's parse errors say where they are; its overflow error (a literal such as 1e999
+    // that is infinite as a double) does not.
+    problem_ = ex.id == 406 ? fmt::format("non-finite number at {}: {}", locate(position), reason)
+                            : fmt::format("malformed JSON: {}", reason);
     return false;
   }
 

@@ -85,9 +85,8 @@ class FieldReader {
         known = known || item.key() == key;
       }
       if (!known) {
-        fail(childPath(path, item.key()),
-             fmt::format("unknown key '{}'; allowed keys: {}", item.key(),
-                         fmt::join(allowed, ", ")));
+        fail(childPath(path, item.key()), fmt::format("unknown key '{}'; allowed keys: {}",
+                                                      item.key(), fmt::join(allowed, ", ")));
       }
     }
     return value;
@@ -100,8 +99,7 @@ class FieldReader {
     return value;
   }
 
-  const Json& required(const Json& object, const std::string& path,
-                       std::string_view key) const {
+  const Json& required(const Json& object, const std::string& path, std::string_view key) const {
     auto it = object.find(key);
     if (it == object.end()) {
       fail(childPath(path, key), "missing required key");

@@ -27,14 +27,15 @@ Scenario makeRandomBoxes(const ParamSet& params) {
   const double radius = params.real("robot_radius");
   const std::string owner = "scenario 'random_boxes'";
   if (minSize > maxSize) {
-    throw ConfigError(fmt::format("{}: min_size ({}) must not exceed max_size ({})", owner,
-                                  minSize, maxSize));
+    throw ConfigError(
+        fmt::format("{}: min_size ({}) must not exceed max_size ({})", owner, minSize, maxSize));
   }
   // The start and the goal sit 2 radii in from opposite corners; they need room.
   if (width <= 4.0 * radius || height <= 4.0 * radius) {
-    throw ConfigError(fmt::format("{}: width ({}) and height ({}) must exceed 4 * robot_radius "
-                                  "({})",
-                                  owner, width, height, 4.0 * radius));
+    throw ConfigError(
+        fmt::format("{}: width ({}) and height ({}) must exceed 4 * robot_radius "
+                    "({})",
+                    owner, width, height, 4.0 * radius));
   }
 
   const Box bounds{Vec2(-0.5 * width, -0.5 * height), Vec2(0.5 * width, 0.5 * height)};

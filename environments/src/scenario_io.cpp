@@ -96,8 +96,7 @@ std::vector<double> parseCoordinates(const FieldReader& in, const Json& value,
   return out;
 }
 
-StaticObstacles parseObstacles(const FieldReader& in, const Json& value,
-                               const std::string& path) {
+StaticObstacles parseObstacles(const FieldReader& in, const Json& value, const std::string& path) {
   in.object(value, path, {"boxes", "circles", "box_grids"});
   StaticObstacles out;
   if (const Json* boxes = FieldReader::optional(value, "boxes")) {
@@ -115,9 +114,9 @@ StaticObstacles parseObstacles(const FieldReader& in, const Json& value,
     for (std::size_t i = 0; i < circles->size(); ++i) {
       const std::string itemPath = childPath(listPath, i);
       const Json& item = in.object((*circles)[i], itemPath, {"name", "center", "radius"});
-      Circle circle{in.point(in.required(item, itemPath, "center"), childPath(itemPath, "center")),
-                    in.positive(in.required(item, itemPath, "radius"),
-                                childPath(itemPath, "radius"))};
+      Circle circle{
+          in.point(in.required(item, itemPath, "center"), childPath(itemPath, "center")),
+          in.positive(in.required(item, itemPath, "radius"), childPath(itemPath, "radius"))};
       out.circles.push_back(circle);
       out.circleLabels.push_back(label("circle", optionalName(in, item, itemPath), itemPath));
     }
@@ -224,10 +223,9 @@ MotionModel parseMotion(const FieldReader& in, const Json& value, const std::str
     if (const Json* v = field("loop")) m.loop = in.boolean(*v, at("loop"));
     return m;
   }
-  in.fail(modelPath,
-          fmt::format("unknown motion model '{}'; known: random_walk, straight_line, "
-                      "back_and_forth, waypoints",
-                      model));
+  in.fail(modelPath, fmt::format("unknown motion model '{}'; known: random_walk, straight_line, "
+                                 "back_and_forth, waypoints",
+                                 model));
 }
 
 DynamicObstacleSpec parseDynamicObstacle(const FieldReader& in, const Json& value,
@@ -298,9 +296,8 @@ Scenario parseScenarioDocument(const FieldReader& in, const Json& doc, std::stri
     in.fail("/format", fmt::format("unsupported format '{}'; expected '{}'", format, kFormat));
   }
   in.object(doc, "",
-            {"format", "name", "description", "bounds", "start", "goal", "robot",
-             "goal_tolerance", "blocking_radius", "sensing_range", "optimal_cost", "obstacles",
-             "dynamic_obstacles"});
+            {"format", "name", "description", "bounds", "start", "goal", "robot", "goal_tolerance",
+             "blocking_radius", "sensing_range", "optimal_cost", "obstacles", "dynamic_obstacles"});
   Scenario s;
   const Json* name = FieldReader::optional(doc, "name");
   s.name = name ? in.string(*name, "/name") : defaultName(source);

@@ -38,12 +38,10 @@ DynamicObstacle::DynamicObstacle(const DynamicObstacleSpec& spec, std::uint64_t 
     position_ = spec_.startChoices[static_cast<std::size_t>(rng_.uniformInt(0, last))];
   }
   if (const auto* line = std::get_if<StraightLineMotion>(&spec_.motion)) {
-    sign_ = line->crossCenter ? signTowardCenter(position_, line->direction, world.bounds())
-                              : 1.0;
+    sign_ = line->crossCenter ? signTowardCenter(position_, line->direction, world.bounds()) : 1.0;
   } else if (const auto* shuttle = std::get_if<BackAndForthMotion>(&spec_.motion)) {
-    sign_ = shuttle->towardCenter
-                ? signTowardCenter(position_, shuttle->direction, world.bounds())
-                : 1.0;
+    sign_ = shuttle->towardCenter ? signTowardCenter(position_, shuttle->direction, world.bounds())
+                                  : 1.0;
   }
 }
 
@@ -73,8 +71,7 @@ Vec2 DynamicObstacle::desiredVelocity(double dt) {
   Vec2 target = position_;
   double budget = path.speed * dt;
   // Bounds the loop when consecutive waypoints coincide (zero-length legs).
-  for (std::size_t legs = 0; budget > 0.0 && nextWaypoint_ < count && legs <= 2 * count;
-       ++legs) {
+  for (std::size_t legs = 0; budget > 0.0 && nextWaypoint_ < count && legs <= 2 * count; ++legs) {
     const Vec2& next = path.points[nextWaypoint_];
     const double gap = (next - target).norm();
     if (gap > budget) {
@@ -106,7 +103,8 @@ void DynamicObstacle::advance(double dt, const StaticWorld& world) {
   }
   const std::size_t waypointBefore = nextWaypoint_;
   const Vec2 old = position_;
-  const Vec2 step = desiredVelocity(dt) * dt;
+  const Vec2 desired = desiredVelocity(dt);
+  const Vec2 step = desired * dt;
   Vec2 next = old + step;
   // An obstacle that already overlaps static geometry (a badly placed start) moves freely
   // until it is clear; otherwise it could never get out.
@@ -126,9 +124,13 @@ void DynamicObstacle::advance(double dt, const StaticWorld& world) {
     }
     // A blocked waypoint follower has not reached the waypoints this step planned to pass.
     nextWaypoint_ = waypointBefore;
+    position_ = next;
+    velocity_ = (next - old) / dt;
+    return;
   }
+  // Unobstructed: report the commanded velocity itself, free of the rounding in (next - old).
   position_ = next;
-  velocity_ = (next - old) / dt;
+  velocity_ = desired;
 }
 
 double DynamicObstacle::surfaceDistance(const Vec2& p) const {

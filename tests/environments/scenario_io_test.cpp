@@ -128,13 +128,13 @@ TEST(ScenarioIo, AppliesDocumentedDefaults) {
 
 TEST(ScenarioIo, RejectsMalformedJson) {
   const std::string text = R"({"format": "rtplan-scenario/1", "bounds": {"x": [1, 2})";
-  EXPECT_THAT(errorOf(text),
-              AllOf(HasSubstr("test.json: /bounds/x/1: "), HasSubstr("malformed JSON"),
-                    HasSubstr("line 1, column")));
+  EXPECT_THAT(errorOf(text), AllOf(HasSubstr("test.json: /bounds/x/1: "),
+                                   HasSubstr("malformed JSON"), HasSubstr("line 1, column")));
 }
 
 TEST(ScenarioIo, RejectsDuplicateKey) {
-  const std::string text = R"({"format": "rtplan-scenario/1", "robot": {"radius": 1, "radius": 2}})";
+  const std::string text =
+      R"({"format": "rtplan-scenario/1", "robot": {"radius": 1, "radius": 2}})";
   EXPECT_THAT(errorOf(text), HasSubstr("test.json: /robot/radius: duplicate key 'radius'"));
 }
 
@@ -169,7 +169,8 @@ TEST(ScenarioIo, RejectsWrongType) {
   EXPECT_THAT(errorOf(doc), HasSubstr("test.json: /start: expected an array of 2 numbers"));
   doc = validDocument();
   doc["dynamic_obstacles"][0]["seed"] = 1.5;
-  EXPECT_THAT(errorOf(doc), HasSubstr("/dynamic_obstacles/0/seed: expected a non-negative integer"));
+  EXPECT_THAT(errorOf(doc),
+              HasSubstr("/dynamic_obstacles/0/seed: expected a non-negative integer"));
   doc = validDocument();
   doc["dynamic_obstacles"][1]["collides_with_static"] = 0;
   EXPECT_THAT(errorOf(doc), HasSubstr("/dynamic_obstacles/1/collides_with_static: expected a "

@@ -1,0 +1,227 @@
+// The tick scheduler and simulator, driven by a scripted planner so that every rule of the
+// loop is checked in isolation: budgets, experiments, end conditions, records.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "rtplan/framework/errors.hpp"
+#include "rtplan/framework/record_json.hpp"
+#include "rtplan/framework/trial.hpp"
+
+namespace rtplan {
+namespace {
+
+using ::testing::HasSubstr;
+
+/// Does `workIterations` iterations of nothing, then offers the straight path to the goal.
+class ScriptedPlanner final : public Planner {
+ public:
+  struct Log {
+    std::vector<int> iterationsPerTick;
+    std::vector<std::size_t> obstaclesSeen;
+  };
+
+  ScriptedPlanner(const PlanningProblem& problem, std::int64_t workIterations, bool fail,
+                  std::shared_ptr<Log> log)
+      : problem_(problem), workLeft_(workIterations), fail_(fail), log_(std::move(log)) {}
+
+  void updateContext(const PlannerContext& context) override {
+    log_->iterationsPerTick.push_back(0);
+    log_->obstaclesSeen.push_back(context.obstacles.size());
+  }
+  IterationResult iterate() override {
+    ++log_->iterationsPerTick.back();
+    ++counters_.iterations;
+    if (workLeft_ == 0) {
+      return IterationResult::kIdle;
+    }
+    --workLeft_;
+    return IterationResult::kWorked;
+  }
+  const Plan& plan() override {
+    if (workLeft_ == 0) {
+      plan_.failed = fail_;
+      plan_.failureReason = fail_ ? "scripted failure" : "";
+      plan_.complete = !fail_;
+      plan_.reachesGoal = !fail_;
+      plan_.waypoints = {problem_.goal};
+      plan_.cost = 1.0;
+    }
+    return plan_;
+  }
+  void handOverRoot(const Vec2& /*robot*/) override {}
+  TreeSnapshot tree() const override { return {}; }
+  std::size_t treeSize() const override { return 1; }
+  PlannerCounters counters() const override { return counters_; }
+
+ private:
+  PlanningProblem problem_;
+  std::int64_t workLeft_;
+  bool fail_;
+  std::shared_ptr<Log> log_;
+  PlannerCounters counters_;
+  Plan plan_;
+};
+
+PlannerEntry scriptedEntry(std::int64_t work, bool fail, std::shared_ptr<ScriptedPlanner::Log> log) {
+  PlannerEntry entry;
+  entry.name = "scripted";
+  entry.summary = "test double";
+  entry.factory = [=](const PlanningProblem& problem, const ParamSet&, Rng) {
+    return std::make_unique<ScriptedPlanner>(problem, work, fail, log);
+  };
+  return entry;
+}
+
+/// An open 20 x 20 m room; start (-8, 0), goal (8, 0): 16 m straight.
+Scenario openRoom() {
+  Scenario s;
+  s.name = "room";
+  s.world = std::make_shared<StaticWorld>(Box{{-10, -10}, {10, 10}}, std::vector<Box>{},
+                                          std::vector<Circle>{});
+  s.start = {-8, 0};
+  s.goal = {8, 0};
+  s.robot = {0.5, 2.0};
+  s.goalTolerance = 0.5;
+  return s;
+}
+
+TEST(Trial, IterationBudgetIsExactlyNePerTick) {
+  auto log = std::make_shared<ScriptedPlanner::Log>();
+  TrialConfig config;
+  config.iterationsPerTick = 7;
+  config.experiment = Experiment::kWaitForGlobalPath;
+  const TrialRecord r = runTrial(openRoom(), scriptedEntry(100, false, log), config).record;
+  ASSERT_GE(log->iterationsPerTick.size(), 15U);
+  // 100 iterations of work at 7 per tick: 14 full ticks, then the 15th stops when idle.
+  for (std::size_t t = 0; t < 14; ++t) {
+    EXPECT_EQ(log->iterationsPerTick[t], 7) << "tick " << t;
+  }
+  EXPECT_EQ(log->iterationsPerTick[14], 3);  // 2 of work, then the idle one
+  EXPECT_DOUBLE_EQ(*r.planningTimeS, 15 * 0.02);
+  EXPECT_EQ(*r.planningIterations, 101U);  // the idle call counts too
+}
+
+TEST(Trial, ExperimentOneWaitsForTheGlobalPathAndExperimentTwoDoesNot) {
+  auto log = std::make_shared<ScriptedPlanner::Log>();
+  TrialConfig config;
+  config.iterationsPerTick = 10;
+  config.experiment = Experiment::kWaitForGlobalPath;
+  const TrialRecord one = runTrial(openRoom(), scriptedEntry(500, false, log), config).record;
+  EXPECT_EQ(one.status, TrialStatus::kReachedGoal);
+  EXPECT_DOUBLE_EQ(*one.planningTimeS, 50 * 0.02);
+  EXPECT_DOUBLE_EQ(*one.firstMotionS, *one.planningTimeS);  // moves in the same tick
+  // 16 m minus the 0.5 m goal tolerance, at 2 m/s, after 1 s of planning.
+  EXPECT_NEAR(one.executedCost, 15.5, 0.04 + 1e-9);
+  EXPECT_NEAR(*one.arrivalTimeS, 1.0 + 15.5 / 2.0, 0.021);
+  EXPECT_EQ(one.ticks, static_cast<std::int64_t>(std::llround(*one.arrivalTimeS / 0.02)));
+}
+
+TEST(Trial, PlannerFailureEndsTheTrial) {
+  auto log = std::make_shared<ScriptedPlanner::Log>();
+  const TrialRecord r = runTrial(openRoom(), scriptedEntry(10, true, log), TrialConfig{}).record;
+  EXPECT_EQ(r.status, TrialStatus::kPlannerFailed);
+  EXPECT_EQ(r.failureReason, "scripted failure");
+  EXPECT_FALSE(r.plannedCost.has_value());
+  EXPECT_FALSE(r.arrivalTimeS.has_value());
+}
+
+TEST(Trial, TimeLimitEndsATrialThatNeverPlans) {
+  auto log = std::make_shared<ScriptedPlanner::Log>();
+  TrialConfig config;
+  config.timeLimitS = 1.0;
+  const TrialRecord r =
+      runTrial(openRoom(), scriptedEntry(1'000'000'000, false, log), config).record;
+  EXPECT_EQ(r.status, TrialStatus::kTimeout);
+  EXPECT_EQ(r.ticks, 50);
+  EXPECT_DOUBLE_EQ(r.durationS, 1.0);
+}
+
+TEST(Trial, DynamicObstaclesOnlyInExperimentThreeAndCollisionsEndTheTrial) {
+  Scenario s = openRoom();
+  DynamicObstacleSpec truck;
+  truck.name = "truck";
+  truck.shape = DiscShape{0.5};
+  truck.start = {8, 0};
+  truck.motion = StraightLineMotion{1.0, Vec2(-1, 0), false};
+  s.dynamicObstacles.push_back(truck);
+  s.sensingRange = 5.0;
+
+  auto log = std::make_shared<ScriptedPlanner::Log>();
+  TrialConfig config;
+  config.experiment = Experiment::kMoveAtOnce;
+  const TrialRecord two = runTrial(s, scriptedEntry(0, false, log), config).record;
+  EXPECT_EQ(two.status, TrialStatus::kReachedGoal);
+  EXPECT_FALSE(two.minClearance.has_value());
+  EXPECT_TRUE(two.obstacleSeeds.empty());
+
+  log = std::make_shared<ScriptedPlanner::Log>();
+  config.experiment = Experiment::kDynamic;
+  const TrialRecord three = runTrial(s, scriptedEntry(0, false, log), config).record;
+  EXPECT_EQ(three.status, TrialStatus::kCollision);
+  ASSERT_TRUE(three.minClearance.has_value());
+  EXPECT_LE(*three.minClearance, 0.0);
+  EXPECT_EQ(three.obstacleSeeds.size(), 1U);
+  // Robot and obstacle close at 3 m/s over 16 m minus the two radii: about 5 s.
+  EXPECT_NEAR(three.durationS, 15.0 / 3.0, 0.05);
+  // Sensing: nothing beyond r_o = 5 m at the start, the obstacle once it is closer.
+  EXPECT_EQ(log->obstaclesSeen.front(), 0U);
+  EXPECT_EQ(log->obstaclesSeen.back(), 1U);
+}
+
+TEST(Trial, RobotSlidesAlongAWallInsteadOfStopping) {
+  Scenario s = openRoom();
+  // A wall across the straight line, with a gap above it.
+  s.world = std::make_shared<StaticWorld>(Box{{-10, -10}, {10, 10}},
+                                          std::vector<Box>{Box{{-0.25, -10}, {0.25, 1.0}}},
+                                          std::vector<Circle>{});
+  s.goal = {8, 2};  // the straight line meets the wall 0.1 m below its end
+  auto log = std::make_shared<ScriptedPlanner::Log>();
+  TrialConfig config;
+  config.timeLimitS = 30.0;
+  const TrialResult result = runTrial(s, scriptedEntry(0, false, log), config);
+  const TrialRecord& r = result.record;
+  EXPECT_EQ(r.status, TrialStatus::kReachedGoal) << result.executedPath.back().transpose();
+  EXPECT_GT(r.staticContacts, 0);
+}
+
+TEST(Trial, InvalidConfigurationNamesTheField) {
+  auto log = std::make_shared<ScriptedPlanner::Log>();
+  TrialConfig config;
+  config.dt = 0.0;
+  EXPECT_THAT([&] { runTrial(openRoom(), scriptedEntry(1, false, log), config); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("dt")));
+  config = TrialConfig{};
+  config.iterationsPerTick = 0;
+  EXPECT_THAT([&] { runTrial(openRoom(), scriptedEntry(1, false, log), config); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("n_e")));
+  config = TrialConfig{};
+  config.plannerParams = {{"nope", "1"}};
+  EXPECT_THAT([&] { runTrial(openRoom(), scriptedEntry(1, false, log), config); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("unknown parameter 'nope'")));
+}
+
+TEST(TrialRecord, JsonHasEveryDocumentedFieldAndCpuFieldsCanBeStripped) {
+  auto log = std::make_shared<ScriptedPlanner::Log>();
+  const TrialRecord r = runTrial(openRoom(), scriptedEntry(5, false, log), TrialConfig{}).record;
+  const nlohmann::json j = toJson(r);
+  for (const char* key :
+       {"scenario", "planner", "experiment", "samples", "seed", "status", "planned_cost",
+        "executed_cost", "planning_time_s", "planning_cpu_s", "arrival_time_s", "first_motion_s",
+        "tree_nodes", "ticks", "tick_cpu_p50_us", "tick_cpu_p99_us", "tick_cpu_max_us",
+        "min_clearance", "params"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["status"], "reached_goal");
+  EXPECT_TRUE(j["min_clearance"].is_null());
+  const nlohmann::json stripped = withoutCpuFields(j);
+  for (const char* key : {"planning_cpu_s", "setup_cpu_s", "total_cpu_s", "tick_cpu_p50_us",
+                          "tick_cpu_p99_us", "tick_cpu_max_us"}) {
+    EXPECT_FALSE(stripped.contains(key)) << key;
+  }
+  EXPECT_EQ(stripped.size(), j.size() - 6);
+}
+
+}  // namespace
+}  // namespace rtplan
