@@ -97,8 +97,8 @@ void describe(const Registries& registries, const std::string& name, std::ostrea
 
 void run(const Registries& registries, const RunOptions& options, std::ostream& out) {
   const PlannerEntry& planner = registries.planners.get(options.planner);
-  const Scenario scenario = environments::resolveScenario(
-      registries.environments, options.scenario, parseSets(options.scenarioSets));
+  const Scenario scenario = environments::resolveScenario(registries.environments, options.scenario,
+                                                          parseSets(options.scenarioSets));
   TrialConfig config;
   config.experiment = parseExperiment(options.experiment);
   config.samples = options.samples;
@@ -146,13 +146,12 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
              "trials that reached the goal)\n\n",
              options.experiment, options.samples, options.seeds);
   fmt::print(out, "| {:<8} | {:<10} | {:>7} | {:>12} | {:>13} | {:>13} | {:>12} | {:>14} |\n",
-             "scenario", "planner", "reached", "planned cost", "executed cost",
-             "planning time", "planning cpu", "tick cpu p99 us");
-  fmt::print(out, "|{:-<10}|{:-<12}|{:->9}|{:->14}|{:->15}|{:->15}|{:->14}|{:->16}|\n", "", "",
-             "", "", "", "", "", "");
+             "scenario", "planner", "reached", "planned cost", "executed cost", "planning time",
+             "planning cpu", "tick cpu p99 us");
+  fmt::print(out, "|{:-<10}|{:-<12}|{:->9}|{:->14}|{:->15}|{:->15}|{:->14}|{:->16}|\n", "", "", "",
+             "", "", "", "", "");
   for (const std::string& scenarioName : options.scenarios) {
-    const Scenario scenario =
-        environments::resolveScenario(registries.environments, scenarioName);
+    const Scenario scenario = environments::resolveScenario(registries.environments, scenarioName);
     for (const std::string& plannerName : options.planners) {
       const PlannerEntry& planner = registries.planners.get(plannerName);
       std::vector<double> planned, executed, planningTime, planningCpu, tickP99;
@@ -183,10 +182,10 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
         }
         return fmt::format("{:.3f}", sum / static_cast<double>(v.size()));
       };
-      fmt::print(out, "| {:<8} | {:<10} | {:>7} | {:>12} | {:>13} | {:>13} | {:>12} | {:>15.1f} |\n",
-                 scenarioName, plannerName, fmt::format("{}/{}", reached, options.seeds),
-                 mean(planned), mean(executed), mean(planningTime), mean(planningCpu),
-                 quantile(tickP99, 0.5));
+      fmt::print(
+          out, "| {:<8} | {:<10} | {:>7} | {:>12} | {:>13} | {:>13} | {:>12} | {:>15.1f} |\n",
+          scenarioName, plannerName, fmt::format("{}/{}", reached, options.seeds), mean(planned),
+          mean(executed), mean(planningTime), mean(planningCpu), quantile(tickP99, 0.5));
     }
   }
   out << "\ntick cpu p99: the median over trials of each trial's 99th-percentile tick CPU time.\n";

@@ -45,8 +45,9 @@ int main(int argc, char** argv) {
   runCmd->add_option("--dt", run.dt, "tick length [s]")->check(CLI::Range(1e-4, 1.0));
   runCmd->add_option("--time-limit", run.timeLimitS, "simulated time limit [s]")
       ->check(CLI::Range(1e-3, 1e6));
-  runCmd->add_option("--tick-budget-us", run.tickBudgetUs,
-                     "real-time mode: wall-clock planning budget per tick [us]")
+  runCmd
+      ->add_option("--tick-budget-us", run.tickBudgetUs,
+                   "real-time mode: wall-clock planning budget per tick [us]")
       ->check(CLI::Range(1.0, 1e7));
   runCmd->add_flag("--json", run.json, "print the trial record as one JSON object");
   runCmd->add_option("--svg", run.svgPath, "draw the trial to this SVG file");

@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "rtplan/framework/neighbor_index.hpp"
 #include "neighbor_order.hpp"
+#include "rtplan/framework/neighbor_index.hpp"
 
 namespace rtplan {
 namespace {
@@ -38,8 +38,7 @@ class BruteForceIndex final : public NeighborIndex {
     out.resize(std::min(k, out.size()));
   }
 
-  void withinRadius(const Vec2& query, double radius,
-                    std::vector<Neighbor>& out) const override {
+  void withinRadius(const Vec2& query, double radius, std::vector<Neighbor>& out) const override {
     out.clear();
     const double radiusSquared = radius * radius;
     for (std::size_t i = 0; i < points_.size(); ++i) {
@@ -56,8 +55,6 @@ class BruteForceIndex final : public NeighborIndex {
 
 }  // namespace
 
-std::unique_ptr<NeighborIndex> makeBruteForceIndex() {
-  return std::make_unique<BruteForceIndex>();
-}
+std::unique_ptr<NeighborIndex> makeBruteForceIndex() { return std::make_unique<BruteForceIndex>(); }
 
 }  // namespace rtplan

@@ -17,8 +17,8 @@ FreeMeasureEstimate parseFreeMeasureEstimate(std::string_view text) {
   if (text == "point") {
     return FreeMeasureEstimate::kPoint;
   }
-  throw ConfigError(fmt::format("unknown free-measure estimate '{}'; known: wald_upper, point",
-                                text));
+  throw ConfigError(
+      fmt::format("unknown free-measure estimate '{}'; known: wald_upper, point", text));
 }
 
 double estimateFreeMeasure(std::uint64_t trials, std::uint64_t successes, double area,

@@ -18,7 +18,7 @@ struct PointCloud {
   std::vector<Vec2> points;
 
   std::size_t kdtree_get_point_count() const { return points.size(); }  // NOLINT
-  double kdtree_get_pt(std::size_t index, std::size_t dim) const {        // NOLINT
+  double kdtree_get_pt(std::size_t index, std::size_t dim) const {      // NOLINT
     return points[index][static_cast<Eigen::Index>(dim)];
   }
   template <class BoundingBox>
@@ -51,8 +51,7 @@ class KdTreeIndex final : public NeighborIndex {
           2, staticCloud_, nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize));
     }
     dynamicTree_ = std::make_unique<DynamicTree>(
-        2, dynamicCloud_, nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize),
-        kMaxDynamicPoints);
+        2, dynamicCloud_, nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize), kMaxDynamicPoints);
   }
 
   Id add(const Vec2& point) override {
@@ -97,8 +96,7 @@ class KdTreeIndex final : public NeighborIndex {
     }
   }
 
-  void withinRadius(const Vec2& query, double radius,
-                    std::vector<Neighbor>& out) const override {
+  void withinRadius(const Vec2& query, double radius, std::vector<Neighbor>& out) const override {
     out.clear();
     const double radiusSquared = radius * radius;  // nanoflann's L2 works on squared distances
     const double q[2] = {query.x(), query.y()};

@@ -21,26 +21,41 @@ ParamSchema& ParamSchema::add(ParamSpec spec) {
 }
 
 ParamSchema& ParamSchema::addBool(std::string key, bool defaultValue, std::string doc) {
-  return add({std::move(key), ParamType::kBool, defaultValue ? "true" : "false", 0, 1, {},
+  return add({std::move(key),
+              ParamType::kBool,
+              defaultValue ? "true" : "false",
+              0,
+              1,
+              {},
               std::move(doc)});
 }
 
 ParamSchema& ParamSchema::addInt(std::string key, std::int64_t defaultValue, std::int64_t min,
                                  std::int64_t max, std::string doc) {
-  return add({std::move(key), ParamType::kInt, std::to_string(defaultValue),
-              static_cast<double>(min), static_cast<double>(max), {}, std::move(doc)});
+  return add({std::move(key),
+              ParamType::kInt,
+              std::to_string(defaultValue),
+              static_cast<double>(min),
+              static_cast<double>(max),
+              {},
+              std::move(doc)});
 }
 
 ParamSchema& ParamSchema::addReal(std::string key, double defaultValue, double min, double max,
                                   std::string doc) {
-  return add({std::move(key), ParamType::kReal, fmt::format("{}", defaultValue), min, max, {},
+  return add({std::move(key),
+              ParamType::kReal,
+              fmt::format("{}", defaultValue),
+              min,
+              max,
+              {},
               std::move(doc)});
 }
 
 ParamSchema& ParamSchema::addChoice(std::string key, std::string defaultValue,
                                     std::vector<std::string> choices, std::string doc) {
-  return add({std::move(key), ParamType::kChoice, std::move(defaultValue), 0, 0,
-              std::move(choices), std::move(doc)});
+  return add({std::move(key), ParamType::kChoice, std::move(defaultValue), 0, 0, std::move(choices),
+              std::move(doc)});
 }
 
 const ParamSpec* ParamSchema::find(std::string_view key) const {
@@ -118,8 +133,9 @@ ParamSet ParamSet::resolve(const ParamSchema& schema, const ParamOverrides& over
   for (const auto& [key, value] : overrides) {
     if (schema.find(key) == nullptr) {
       const std::vector<std::string> known = schema.keys();
-      throw ConfigError(fmt::format("{}: unknown parameter '{}'; known: {}", owner, key,
-                                    known.empty() ? "(none)" : fmt::format("{}", fmt::join(known, ", "))));
+      throw ConfigError(
+          fmt::format("{}: unknown parameter '{}'; known: {}", owner, key,
+                      known.empty() ? "(none)" : fmt::format("{}", fmt::join(known, ", "))));
     }
   }
   ParamSet set;

@@ -60,11 +60,10 @@ void validate(const TrialConfig& config) {
           "must be in (0, 1] seconds");
   require(config.iterationsPerTick >= 1 && config.iterationsPerTick <= 1'000'000, "n_e",
           "must be in [1, 1000000]");
-  require(std::isfinite(config.tickBudgetUs) && config.tickBudgetUs > 0.0 &&
-              config.tickBudgetUs <= 1e7,
-          "tick_budget_us", "must be in (0, 1e7] microseconds");
-  require(std::isfinite(config.timeLimitS) && config.timeLimitS > 0.0 &&
-              config.timeLimitS <= 1e6,
+  require(
+      std::isfinite(config.tickBudgetUs) && config.tickBudgetUs > 0.0 && config.tickBudgetUs <= 1e7,
+      "tick_budget_us", "must be in (0, 1e7] microseconds");
+  require(std::isfinite(config.timeLimitS) && config.timeLimitS > 0.0 && config.timeLimitS <= 1e6,
           "time_limit_s", "must be in (0, 1e6] seconds");
 }
 
@@ -138,8 +137,8 @@ TrialResult runTrial(const Scenario& scenario, const PlannerEntry& entry,
     throw ConfigError(fmt::format("scenario '{}' has no world", scenario.name));
   }
   const StaticWorld& world = *scenario.world;
-  const ParamSet params =
-      ParamSet::resolve(entry.schema, config.plannerParams, fmt::format("planner '{}'", entry.name));
+  const ParamSet params = ParamSet::resolve(entry.schema, config.plannerParams,
+                                            fmt::format("planner '{}'", entry.name));
 
   TrialResult result;
   TrialRecord& record = result.record;
@@ -229,7 +228,8 @@ TrialResult runTrial(const Scenario& scenario, const PlannerEntry& entry,
     const bool mayMove =
         config.experiment != Experiment::kWaitForGlobalPath || record.planningTimeS.has_value();
     if (mayMove && !plan.waypoints.empty()) {
-      const StepResult step = steer(robot, plan.waypoints.front(), scenario.robot, config.dt, world);
+      const StepResult step =
+          steer(robot, plan.waypoints.front(), scenario.robot, config.dt, world);
       const double moved = (step.position - robot).norm();
       record.staticContacts += step.blocked ? 1 : 0;
       if (moved > 0.0) {
@@ -275,7 +275,8 @@ TrialResult runTrial(const Scenario& scenario, const PlannerEntry& entry,
   record.totalCpuS = plannerCpu;
   record.tickCpuP50Us = quantile(tickCpuUs, 0.50);
   record.tickCpuP99Us = quantile(tickCpuUs, 0.99);
-  record.tickCpuMaxUs = tickCpuUs.empty() ? 0.0 : *std::max_element(tickCpuUs.begin(), tickCpuUs.end());
+  record.tickCpuMaxUs =
+      tickCpuUs.empty() ? 0.0 : *std::max_element(tickCpuUs.begin(), tickCpuUs.end());
   if (!obstacles.empty()) {
     record.minClearance = minClearance;
   }

@@ -72,9 +72,8 @@ FmtStar::FmtStar(const PlanningProblem& problem, const FmtStarParams& params, Rn
   z_ = start_;
   if (!samples.complete) {
     plan_.failed = true;
-    plan_.failureReason =
-        fmt::format("drew only {} free samples of {} in {} trials", positions_.size() - 2,
-                    problem.samples, samples.trials);
+    plan_.failureReason = fmt::format("drew only {} free samples of {} in {} trials",
+                                      positions_.size() - 2, problem.samples, samples.trials);
   }
 }
 
@@ -104,8 +103,8 @@ bool FmtStar::collisionFree(Id from, Id to) {
     return false;
   }
   ++counters_.collisionChecks;
-  const bool free = problem_.world->isSegmentFree(positions_[from], positions_[to],
-                                                  problem_.robotRadius);
+  const bool free =
+      problem_.world->isSegmentFree(positions_[from], positions_[to], problem_.robotRadius);
   if (!free && params_.cacheCollisionChecks) {
     failedEdges_.insert(key);
   }
@@ -206,9 +205,7 @@ const Plan& FmtStar::plan() {
   return plan_;
 }
 
-void FmtStar::handOverRoot(const Vec2& robot) {
-  follower_.handOver(robot, problem_.robotRadius);
-}
+void FmtStar::handOverRoot(const Vec2& robot) { follower_.handOver(robot, problem_.robotRadius); }
 
 TreeSnapshot FmtStar::tree() const {
   TreeSnapshot snapshot;
@@ -223,9 +220,8 @@ TreeSnapshot FmtStar::tree() const {
   for (std::size_t i = 0; i < positions_.size(); ++i) {
     if (state_[i] != State::kUnvisited) {
       const std::int32_t p = parent_[i];
-      snapshot.parents.push_back(p == TreeSnapshot::kNoParent
-                                     ? TreeSnapshot::kNoParent
-                                     : remap[static_cast<std::size_t>(p)]);
+      snapshot.parents.push_back(p == TreeSnapshot::kNoParent ? TreeSnapshot::kNoParent
+                                                              : remap[static_cast<std::size_t>(p)]);
     }
   }
   snapshot.root = remap[start_];

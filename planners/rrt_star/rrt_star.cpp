@@ -197,9 +197,7 @@ const Plan& RrtStar::plan() {
   return plan_;
 }
 
-void RrtStar::handOverRoot(const Vec2& robot) {
-  follower_.handOver(robot, problem_.robotRadius);
-}
+void RrtStar::handOverRoot(const Vec2& robot) { follower_.handOver(robot, problem_.robotRadius); }
 
 TreeSnapshot RrtStar::tree() const {
   TreeSnapshot snapshot;

@@ -1,8 +1,8 @@
-#include <gtest/gtest.h>
+#include "rtplan/framework/free_space.hpp"
 
 #include <cmath>
 
-#include "rtplan/framework/free_space.hpp"
+#include <gtest/gtest.h>
 
 namespace rtplan {
 namespace {

@@ -1,9 +1,10 @@
-#include <gtest/gtest.h>
+#include "rtplan/framework/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "rtplan/framework/geometry.hpp"
+#include <gtest/gtest.h>
+
 #include "rtplan/framework/rng.hpp"
 #include "rtplan/framework/world.hpp"
 
@@ -79,9 +80,9 @@ TEST(StaticWorld, SweptDiscAgreesWithOracleAwayFromTheBoundary) {
 TEST(StaticWorld, DiscMustStayInBoundsAndClear) {
   const StaticWorld world(Box{{0, 0}, {10, 10}}, {Box{{4, 4}, {6, 6}}}, {});
   EXPECT_TRUE(world.isDiscFree({1, 1}, 0.5));
-  EXPECT_FALSE(world.isDiscFree({-0.1, 1}, 0.5));    // centre out of bounds
-  EXPECT_FALSE(world.isDiscFree({3.6, 5}, 0.5));     // 0.4 from the box
-  EXPECT_FALSE(world.isDiscFree({3.5, 5}, 0.5));     // touching counts as collision
+  EXPECT_FALSE(world.isDiscFree({-0.1, 1}, 0.5));  // centre out of bounds
+  EXPECT_FALSE(world.isDiscFree({3.6, 5}, 0.5));   // 0.4 from the box
+  EXPECT_FALSE(world.isDiscFree({3.5, 5}, 0.5));   // touching counts as collision
   EXPECT_TRUE(world.isDiscFree({3.4, 5}, 0.5));
   EXPECT_FALSE(world.isSegmentFree({1, 5}, {9, 5}, 0.5));
   EXPECT_TRUE(world.isSegmentFree({1, 3.4}, {9, 3.4}, 0.5));

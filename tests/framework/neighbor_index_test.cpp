@@ -1,9 +1,10 @@
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
+#include "rtplan/framework/neighbor_index.hpp"
 
 #include <algorithm>
 
-#include "rtplan/framework/neighbor_index.hpp"
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include "rtplan/framework/rng.hpp"
 
 namespace rtplan {

@@ -1,8 +1,9 @@
+#include "rtplan/framework/params.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "rtplan/framework/errors.hpp"
-#include "rtplan/framework/params.hpp"
 
 namespace rtplan {
 namespace {
@@ -38,7 +39,8 @@ TEST(Params, DefaultsApplyWhenNothingIsOverridden) {
 
 TEST(Params, OverridesAreParsedByType) {
   const ParamSet set = ParamSet::resolve(
-      exampleSchema(), {{"gamma_s", "2.5"}, {"n_e", "8"}, {"guard", "false"}, {"radius_log", "log10"}},
+      exampleSchema(),
+      {{"gamma_s", "2.5"}, {"n_e", "8"}, {"guard", "false"}, {"radius_log", "log10"}},
       "planner 'x'");
   EXPECT_DOUBLE_EQ(set.real("gamma_s"), 2.5);
   EXPECT_EQ(set.integer("n_e"), 8);
@@ -71,7 +73,8 @@ TEST(Params, DuplicateDeclarationIsRejected) {
 }
 
 TEST(Params, AssignmentParsing) {
-  EXPECT_EQ(parseAssignment("gamma_s=1.5"), std::make_pair(std::string("gamma_s"), std::string("1.5")));
+  EXPECT_EQ(parseAssignment("gamma_s=1.5"),
+            std::make_pair(std::string("gamma_s"), std::string("1.5")));
   EXPECT_EQ(parseAssignment("k=").second, "");
   EXPECT_THROW(parseAssignment("gamma_s"), ConfigError);
   EXPECT_THROW(parseAssignment("=3"), ConfigError);

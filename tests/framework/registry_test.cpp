@@ -1,8 +1,9 @@
+#include "rtplan/framework/registry.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "rtplan/framework/errors.hpp"
-#include "rtplan/framework/registry.hpp"
 #include "test_support.hpp"
 
 namespace rtplan {

@@ -1,8 +1,8 @@
-#include <gtest/gtest.h>
+#include "rtplan/framework/rng.hpp"
 
 #include <set>
 
-#include "rtplan/framework/rng.hpp"
+#include <gtest/gtest.h>
 
 namespace rtplan {
 namespace {

@@ -1,13 +1,14 @@
 // The tick scheduler and simulator, driven by a scripted planner so that every rule of the
 // loop is checked in isolation: budgets, experiments, end conditions, records.
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
+#include "rtplan/framework/trial.hpp"
 
 #include <memory>
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/record_json.hpp"
-#include "rtplan/framework/trial.hpp"
 
 namespace rtplan {
 namespace {
@@ -64,7 +65,8 @@ class ScriptedPlanner final : public Planner {
   Plan plan_;
 };
 
-PlannerEntry scriptedEntry(std::int64_t work, bool fail, std::shared_ptr<ScriptedPlanner::Log> log) {
+PlannerEntry scriptedEntry(std::int64_t work, bool fail,
+                           std::shared_ptr<ScriptedPlanner::Log> log) {
   PlannerEntry entry;
   entry.name = "scripted";
   entry.summary = "test double";

@@ -69,9 +69,8 @@ TEST_P(PlannerConformance, WorkDependsOnIterationsNotOnTicks) {
 }
 
 TEST_P(PlannerConformance, ReportsATreeRootedAtTheStart) {
-  const TrialResult result =
-      runTrial(testing::scenario("wall"), testing::builtins().planners.get(GetParam()),
-               wallConfig(2));
+  const TrialResult result = runTrial(testing::scenario("wall"),
+                                      testing::builtins().planners.get(GetParam()), wallConfig(2));
   const TreeSnapshot& tree = result.finalTree;
   ASSERT_GE(tree.root, 0);
   EXPECT_EQ(tree.positions.size(), result.record.treeNodes);

@@ -1,8 +1,9 @@
-#include <gtest/gtest.h>
+#include "fmt_star/fmt_star.hpp"
 
 #include <cmath>
 
-#include "fmt_star/fmt_star.hpp"
+#include <gtest/gtest.h>
+
 #include "rtplan/framework/free_space.hpp"
 #include "test_support.hpp"
 
@@ -42,8 +43,8 @@ TEST(FmtStar, RadiusFollowsEquationOneWithTheEstimatedFreeMeasure) {
   // The maze's free fraction for r = 0.5 is 0.783 (rt-fmt.md 3.2): r_n = 1.16 m at n = 4500.
   EXPECT_NEAR(planner.freeMeasure() / 900.0, 0.783 + 0.012, 0.02);
   EXPECT_NEAR(planner.radius(), 1.16, 0.02);
-  EXPECT_DOUBLE_EQ(planner.radius(), prmStarRadius(4500, planner.freeMeasure(), 1.1,
-                                                   RadiusLog::kLog10));
+  EXPECT_DOUBLE_EQ(planner.radius(),
+                   prmStarRadius(4500, planner.freeMeasure(), 1.1, RadiusLog::kLog10));
 }
 
 TEST(FmtStar, UnreachableGoalEndsAsPlannerFailure) {

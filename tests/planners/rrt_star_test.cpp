@@ -17,8 +17,10 @@ TEST(RrtStar, MoreIterationsNeverGiveAWorsePath) {
   // The same seed draws the same samples, so the tree after 2000 iterations is a prefix of
   // the tree after 6000: RRT*'s cost can only improve.
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    const TrialRecord shortRun = testing::runBuiltin("wall", "rrt_star", experimentOne(2000, seed)).record;
-    const TrialRecord longRun = testing::runBuiltin("wall", "rrt_star", experimentOne(6000, seed)).record;
+    const TrialRecord shortRun =
+        testing::runBuiltin("wall", "rrt_star", experimentOne(2000, seed)).record;
+    const TrialRecord longRun =
+        testing::runBuiltin("wall", "rrt_star", experimentOne(6000, seed)).record;
     ASSERT_TRUE(shortRun.plannedCost && longRun.plannedCost) << "seed " << seed;
     EXPECT_LE(*longRun.plannedCost, *shortRun.plannedCost + 1e-9) << "seed " << seed;
   }

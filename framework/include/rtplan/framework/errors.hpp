@@ -24,7 +24,7 @@ namespace detail {
 #ifdef NDEBUG
 #define RTPLAN_ASSERT(condition, message) static_cast<void>(0)
 #else
-#define RTPLAN_ASSERT(condition, message)                                                   \
-  ((condition) ? static_cast<void>(0)                                                      \
+#define RTPLAN_ASSERT(condition, message) \
+  ((condition) ? static_cast<void>(0)     \
                : ::rtplan::detail::assertionFailed(#condition, message, __FILE__, __LINE__))
 #endif

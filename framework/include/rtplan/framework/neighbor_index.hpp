@@ -36,8 +36,7 @@ class NeighborIndex {
   virtual void nearestK(const Vec2& query, std::size_t k, std::vector<Neighbor>& out) const = 0;
   /// Every point at distance strictly below `radius`, sorted by id so that results do not
   /// depend on the tree's internal order.
-  virtual void withinRadius(const Vec2& query, double radius,
-                            std::vector<Neighbor>& out) const = 0;
+  virtual void withinRadius(const Vec2& query, double radius, std::vector<Neighbor>& out) const = 0;
 };
 
 /// The nanoflann kd-tree: a static tree for build() plus a dynamic one for add().

@@ -49,8 +49,8 @@ struct WaypointMotion {
   std::vector<Vec2> points;
   bool loop = true;
 };
-using MotionModel = std::variant<RandomWalkMotion, StraightLineMotion, BackAndForthMotion,
-                                 WaypointMotion>;
+using MotionModel =
+    std::variant<RandomWalkMotion, StraightLineMotion, BackAndForthMotion, WaypointMotion>;
 
 /// A dynamic obstacle as a scenario declares it.
 struct DynamicObstacleSpec {

@@ -36,8 +36,8 @@ class Registry {
   const Entry& get(std::string_view name) const {
     auto it = entries_.find(name);
     if (it == entries_.end()) {
-      throw ConfigError(fmt::format("unknown {} '{}'; known: {}", kind_, name,
-                                    fmt::join(names(), ", ")));
+      throw ConfigError(
+          fmt::format("unknown {} '{}'; known: {}", kind_, name, fmt::join(names(), ", ")));
     }
     return it->second;
   }
@@ -60,12 +60,12 @@ class Registry {
 };
 
 /// Creates a planner for one trial. The Rng is the planner's own stream.
-using PlannerFactory = std::function<std::unique_ptr<Planner>(const PlanningProblem&,
-                                                              const ParamSet&, Rng)>;
+using PlannerFactory =
+    std::function<std::unique_ptr<Planner>(const PlanningProblem&, const ParamSet&, Rng)>;
 
 struct PlannerEntry {
-  std::string name;     ///< registry key, e.g. "fmt_star"
-  std::string summary;  ///< one line: what it is and its paper
+  std::string name;       ///< registry key, e.g. "fmt_star"
+  std::string summary;    ///< one line: what it is and its paper
   bool realTime = false;  ///< keeps its tree across ticks and moves the root with the robot
   ParamSchema schema;
   PlannerFactory factory;

@@ -28,7 +28,6 @@ class Rng {
 /// Derives the seed of a named stream from a trial seed, e.g. deriveSeed(seed, "planner") or
 /// deriveSeed(seed, "obstacle", 2). A stable FNV-1a hash of the name and splitmix64 mixing:
 /// independent of the platform, and streams do not overlap for nearby trial seeds.
-std::uint64_t deriveSeed(std::uint64_t trialSeed, std::string_view stream,
-                         std::uint64_t index = 0);
+std::uint64_t deriveSeed(std::uint64_t trialSeed, std::string_view stream, std::uint64_t index = 0);
 
 }  // namespace rtplan

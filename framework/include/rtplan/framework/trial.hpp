@@ -35,7 +35,7 @@ struct TrialConfig {
   Experiment experiment = Experiment::kWaitForGlobalPath;
   std::size_t samples = 1000;
   std::uint64_t seed = 1;
-  double dt = 0.02;                  ///< tick length [s]
+  double dt = 0.02;  ///< tick length [s]
   BudgetMode budgetMode = BudgetMode::kIterations;
   std::int64_t iterationsPerTick = 32;  ///< N_e
   double tickBudgetUs = 1000.0;         ///< wall-clock budget per tick in kWallClock mode
@@ -58,19 +58,19 @@ struct TrialRecord {
   std::vector<std::uint64_t> obstacleSeeds;
   TrialStatus status = TrialStatus::kTimeout;
   std::string failureReason;
-  std::optional<double> plannedCost;     ///< cost of the first complete global path
-  double executedCost = 0.0;             ///< distance driven [m]
-  std::optional<double> planningTimeS;   ///< simulated time until a complete global path
-  std::optional<double> planningCpuS;    ///< planner CPU time (set-up included) until then
+  std::optional<double> plannedCost;    ///< cost of the first complete global path
+  double executedCost = 0.0;            ///< distance driven [m]
+  std::optional<double> planningTimeS;  ///< simulated time until a complete global path
+  std::optional<double> planningCpuS;   ///< planner CPU time (set-up included) until then
   std::optional<std::uint64_t> planningIterations;  ///< iterations until then
-  std::optional<double> arrivalTimeS;    ///< simulated time of arrival
-  std::optional<double> firstMotionS;    ///< simulated time of the first move
-  double durationS = 0.0;                ///< simulated time at the end of the trial
-  std::size_t treeNodes = 0;             ///< at the end of the trial
+  std::optional<double> arrivalTimeS;               ///< simulated time of arrival
+  std::optional<double> firstMotionS;               ///< simulated time of the first move
+  double durationS = 0.0;                           ///< simulated time at the end of the trial
+  std::size_t treeNodes = 0;                        ///< at the end of the trial
   std::int64_t ticks = 0;
   std::uint64_t iterations = 0;
   std::uint64_t collisionChecks = 0;
-  std::int64_t staticContacts = 0;       ///< ticks in which a wall stopped part of the motion
+  std::int64_t staticContacts = 0;  ///< ticks in which a wall stopped part of the motion
   double setupCpuS = 0.0;
   double totalCpuS = 0.0;
   double tickCpuP50Us = 0.0;

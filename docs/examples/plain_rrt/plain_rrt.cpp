@@ -1,0 +1,87 @@
+#include "plain_rrt.hpp"
+
+namespace rtplan::examples {
+
+PlannerEntry PlainRrt::entry() {
+  PlannerEntry e;
+  e.name = "plain_rrt";
+  e.summary = "RRT (LaValle 1998): the example plugin of docs/adding-a-planner.md";
+  e.schema.addReal("range", 2.0, 0.01, 1e6, "steering distance [m]")
+      .addReal("goal_bias", 0.05, 0.0, 1.0, "probability of sampling the goal");
+  e.factory = [](const PlanningProblem& problem, const ParamSet& set, Rng rng) {
+    const PlainRrtParams params{set.real("range"), set.real("goal_bias")};
+    return std::make_unique<PlainRrt>(problem, params, std::move(rng));
+  };
+  return e;
+}
+
+PlainRrt::PlainRrt(const PlanningProblem& problem, const PlainRrtParams& params, Rng rng)
+    : problem_(problem), params_(params), rng_(std::move(rng)) {
+  positions_.push_back(problem.start);
+  parents_.push_back(TreeSnapshot::kNoParent);
+  index_->add(problem.start);
+}
+
+void PlainRrt::updateContext(const PlannerContext& /*context*/) {}  // static worlds only
+
+IterationResult PlainRrt::iterate() {
+  if (plan_.complete || attempts_ >= problem_.samples) {
+    return IterationResult::kIdle;  // nothing left to do: the scheduler stops calling
+  }
+  ++attempts_;
+  ++counters_.iterations;
+  const Box& bounds = problem_.world->bounds();
+  const Vec2 sample = rng_.uniform01() < params_.goalBias
+                          ? problem_.goal
+                          : Vec2(rng_.uniform(bounds.min.x(), bounds.max.x()),
+                                 rng_.uniform(bounds.min.y(), bounds.max.y()));
+  const NeighborIndex::Neighbor nearest = *index_->nearest(sample);
+  if (nearest.distance == 0.0) {
+    return IterationResult::kWorked;
+  }
+  const Vec2& from = positions_[nearest.id];
+  const double step = std::min(1.0, params_.range / nearest.distance);
+  const Vec2 x = from + step * (sample - from);
+  ++counters_.collisionChecks;
+  if (!problem_.world->isSegmentFree(from, x, problem_.robotRadius)) {
+    return IterationResult::kWorked;
+  }
+  index_->add(x);
+  positions_.push_back(x);
+  parents_.push_back(static_cast<std::int32_t>(nearest.id));
+  if (x == problem_.goal) {  // reached by a goal-biased sample
+    std::vector<Vec2> path;
+    for (auto n = static_cast<std::int32_t>(positions_.size() - 1); n != TreeSnapshot::kNoParent;
+         n = parents_[static_cast<std::size_t>(n)]) {
+      path.insert(path.begin(), positions_[static_cast<std::size_t>(n)]);
+    }
+    follower_.setPath(std::move(path));
+    plan_.complete = true;
+    plan_.reachesGoal = true;
+  }
+  return IterationResult::kWorked;
+}
+
+const Plan& PlainRrt::plan() {
+  if (plan_.complete) {
+    plan_.waypoints = follower_.remaining();
+    plan_.cost = follower_.remainingCost();
+  } else if (attempts_ >= problem_.samples) {
+    plan_.failed = true;
+    plan_.failureReason = "sample budget spent without reaching the goal";
+  }
+  return plan_;
+}
+
+void PlainRrt::handOverRoot(const Vec2& robot) { follower_.handOver(robot, problem_.robotRadius); }
+
+TreeSnapshot PlainRrt::tree() const {
+  TreeSnapshot snapshot;
+  snapshot.positions = positions_;
+  snapshot.parents = parents_;
+  snapshot.costs.assign(positions_.size(), 0.0);  // plain RRT does not track costs
+  snapshot.root = 0;
+  return snapshot;
+}
+
+}  // namespace rtplan::examples

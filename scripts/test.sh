@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs the dependencies, then builds and runs the whole test suite: the ci preset
+# (warnings as errors, assertions on) and, unless RTPLAN_SKIP_ASAN=1, the sanitizer preset.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+jobs=$(nproc)
+cmake --preset ci
+cmake --build --preset ci -j "$jobs"
+ctest --preset ci -j "$jobs"
+scripts/format-check.sh
+if [[ "${RTPLAN_SKIP_ASAN:-0}" != 1 ]]; then
+  cmake --preset asan
+  cmake --build --preset asan -j "$jobs"
+  ctest --preset asan -j "$jobs" -LE bench
+fi
