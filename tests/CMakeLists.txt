@@ -8,3 +8,6 @@ add_subdirectory(framework)
 add_subdirectory(environments)
 add_subdirectory(planners)
 add_subdirectory(docs)
+
+add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rtplan>)
+set_tests_properties(cli.end_to_end PROPERTIES LABELS cli TIMEOUT 120)

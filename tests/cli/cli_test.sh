@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# End-to-end checks of the rtplan command line: bad input gives one line on stderr and exit
+# code 2, never a crash; good input gives a record; the same seed gives the same record.
+set -uo pipefail
+rtplan="$1"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+passed=0
+
+expect_error() {  # expect_error <substring> <args...>
+  local want="$1"
+  shift
+  "$rtplan" "$@" >"$tmp/out" 2>"$tmp/err"
+  local code=$?
+  local lines
+  lines=$(wc -l <"$tmp/err")
+  if [[ $code -ne 2 || $lines -ne 1 ]] || ! grep -q "^rtplan: error: .*$want" "$tmp/err"; then
+    echo "FAIL: rtplan $* -> exit $code, $lines stderr lines: $(cat "$tmp/err")"
+    failures=$((failures + 1))
+  else
+    passed=$((passed + 1))
+  fi
+}
+
+expect_error "unknown scenario 'nowhere'" run --scenario nowhere --planner fmt_star
+expect_error "unknown planner 'fmt'" run --scenario maze --planner fmt
+expect_error "unknown parameter 'gama_s'" run --scenario maze --planner fmt_star --set gama_s=1
+expect_error "expected key=value" run --scenario maze --planner fmt_star --set gamma_s
+expect_error "must be in" run --scenario maze --planner fmt_star --set gamma_s=-3
+expect_error "experiment" run --scenario maze --planner fmt_star --experiment 4
+expect_error "samples" run --scenario maze --planner fmt_star --samples 0
+expect_error "samples" run --scenario maze --planner fmt_star --samples abc
+expect_error "" run --planner fmt_star
+expect_error "" frobnicate
+expect_error "unknown planner or scenario" describe nothing
+printf '{"format": "rtplan-scenario/1", "name": ' >"$tmp/broken.json"
+expect_error "broken.json" run --scenario "$tmp/broken.json" --planner fmt_star
+expect_error "cannot write" run --scenario wall --planner fmt_star --samples 200 --svg /nonexistent/dir/x.svg
+
+# A good run prints one JSON record; two runs agree but for the CPU-time fields.
+strip_cpu() { sed -E 's/"[a-z_0-9]*_cpu_[a-z_0-9]*":[^,}]*,?//g'; }
+for i in 1 2; do
+  "$rtplan" run --scenario wall --planner fmt_star --samples 500 --seed 7 --experiment 2 --json \
+    --svg "$tmp/wall.svg" | strip_cpu >"$tmp/run$i.json" || { echo "FAIL: good run exited non-zero"; failures=$((failures + 1)); }
+done
+if cmp -s "$tmp/run1.json" "$tmp/run2.json" && grep -q '"status":"reached_goal"' "$tmp/run1.json" &&
+  grep -q '<svg' "$tmp/wall.svg"; then
+  passed=$((passed + 1))
+else
+  echo "FAIL: repeated runs differ or did not reach the goal"
+  failures=$((failures + 1))
+fi
+if "$rtplan" list | grep -q "fmt_star" && "$rtplan" describe fmt_star | grep -q "gamma_s"; then
+  passed=$((passed + 1))
+else
+  echo "FAIL: list/describe"
+  failures=$((failures + 1))
+fi
+
+echo "cli: $passed passed, $failures failed"
+[[ $failures -eq 0 ]]
