@@ -1,6 +1,13 @@
 // The only file that includes nanoflann. Debian 12 ships nanoflann 1.4 (the old API:
 // SearchParams, results as std::vector<std::pair<Index, Dist>>, and a dynamic index with
 // findNeighbors() only), so everything version-specific stays here.
+// GCC 12 at -O2 reports -Wmaybe-uninitialized inside nanoflann 1.4's dynamic index, where
+// std::vector copies a KDTreeBaseClass whose root_bbox is computed later, before any use.
+// The warning fires at our instantiation, so it is silenced for this file only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include <cmath>
 #include <limits>
 #include <memory>
