@@ -141,14 +141,23 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
 }
 
 void compare(const Registries& registries, const CompareOptions& options, std::ostream& out) {
+  // Resolve every name before printing anything, so a typo fails at once.
+  std::vector<Scenario> scenarios;
+  for (const std::string& name : options.scenarios) {
+    scenarios.push_back(environments::resolveScenario(registries.environments, name));
+  }
+  for (const std::string& name : options.planners) {
+    registries.planners.get(name);
+  }
+  const Experiment experiment = parseExperiment(options.experiment);
   fmt::print(out,
              "experiment {}, {} samples, seeds 1..{} (costs in m, times in s; means over the "
              "trials that reached the goal)\n\n",
              options.experiment, options.samples, options.seeds);
-  fmt::print(out, "| {:<8} | {:<10} | {:>7} | {:>12} | {:>13} | {:>13} | {:>12} | {:>14} |\n",
+  fmt::print(out, "| {:<8} | {:<10} | {:>7} | {:>12} | {:>13} | {:>13} | {:>12} | {:>15} |\n",
              "scenario", "planner", "reached", "planned cost", "executed cost", "planning time",
              "planning cpu", "tick cpu p99 us");
-  fmt::print(out, "|{:-<10}|{:-<12}|{:->9}|{:->14}|{:->15}|{:->15}|{:->14}|{:->16}|\n", "", "", "",
+  fmt::print(out, "|{:-<10}|{:-<12}|{:->9}|{:->14}|{:->15}|{:->15}|{:->14}|{:->17}|\n", "", "", "",
              "", "", "", "", "");
   for (const std::string& scenarioName : options.scenarios) {
     const Scenario scenario = environments::resolveScenario(registries.environments, scenarioName);
@@ -158,7 +167,7 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
       std::uint64_t reached = 0;
       for (std::uint64_t seed = 1; seed <= options.seeds; ++seed) {
         TrialConfig config;
-        config.experiment = parseExperiment(options.experiment);
+        config.experiment = experiment;
         config.samples = options.samples;
         config.seed = seed;
         const TrialRecord r = runTrial(scenario, planner, config).record;

@@ -42,7 +42,21 @@ std::optional<Vec2> StaticWorld::closestObstaclePoint(const Vec2& p) const {
 }
 
 bool StaticWorld::isDiscFree(const Vec2& p, double radius) const {
-  return bounds_.contains(p) && clearance(p) > radius;
+  if (!bounds_.contains(p)) {
+    return false;
+  }
+  // Stop at the first obstacle within `radius`; the samplers call this for every candidate.
+  for (const Box& box : boxes_) {
+    if (distance(p, box) <= radius) {
+      return false;
+    }
+  }
+  for (const Circle& circle : circles_) {
+    if ((p - circle.center).norm() <= radius + circle.radius) {
+      return false;
+    }
+  }
+  return true;
 }
 
 bool StaticWorld::isSegmentFree(const Vec2& a, const Vec2& b, double radius) const {
