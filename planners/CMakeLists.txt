@@ -5,6 +5,8 @@ add_library(rtplan_planners STATIC
   common/sampling.cpp
   fmt_star/fmt_star.cpp
   rrt_star/rrt_star.cpp
+  rt_fmt/rt_fmt.cpp
+  rt_fmt/rt_fmt_params.cpp
   src/register.cpp
 )
 add_library(rtplan::planners ALIAS rtplan_planners)

@@ -241,9 +241,11 @@ TrialResult runTrial(const Scenario& scenario, const PlannerEntry& entry,
         }
       }
     }
-    const double handOverStart = threadCpuSeconds();
-    planner->handOverRoot(robot);
-    tickCpu += threadCpuSeconds() - handOverStart;
+    if (mayMove) {  // the root follows the robot only while the robot may move
+      const double handOverStart = threadCpuSeconds();
+      planner->handOverRoot(robot);
+      tickCpu += threadCpuSeconds() - handOverStart;
+    }
     plannerCpu += tickCpu;
     tickCpuUs.push_back(1e6 * tickCpu);
     if (config.afterTick) {

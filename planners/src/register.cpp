@@ -2,12 +2,14 @@
 
 #include "fmt_star/fmt_star.hpp"
 #include "rrt_star/rrt_star.hpp"
+#include "rt_fmt/rt_fmt.hpp"
 
 namespace rtplan::planners {
 
 void registerAll(PlannerRegistry& registry) {
   registry.add(FmtStar::entry());
   registry.add(RrtStar::entry());
+  registry.add(RtFmt::entry());
 }
 
 }  // namespace rtplan::planners

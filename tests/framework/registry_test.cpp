@@ -15,7 +15,7 @@ using ::testing::HasSubstr;
 // The completeness tests pin the registry keys: result files depend on them, so a forgotten
 // registration or a renamed key must fail here.
 TEST(Registry, BuiltinPlannersAreExactlyThese) {
-  EXPECT_THAT(testing::builtins().planners.names(), ElementsAre("fmt_star", "rrt_star"));
+  EXPECT_THAT(testing::builtins().planners.names(), ElementsAre("fmt_star", "rrt_star", "rt_fmt"));
 }
 
 TEST(Registry, BuiltinEnvironmentsAreExactlyThese) {
@@ -29,7 +29,7 @@ TEST(Registry, UnknownNameListsTheKnownOnes) {
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("unknown planner 'rt_fmtt'"));
-    EXPECT_THAT(e.what(), HasSubstr("fmt_star, rrt_star"));
+    EXPECT_THAT(e.what(), HasSubstr("fmt_star, rrt_star, rt_fmt"));
   }
 }
 

@@ -22,8 +22,12 @@ class PlannerConformance : public ::testing::TestWithParam<std::string> {
 TEST_P(PlannerConformance, SolvesWallWithACollisionFreePathNoShorterThanTheOptimum) {
   const Scenario wall = testing::scenario("wall");
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    const TrialResult result =
-        runTrial(wall, testing::builtins().planners.get(GetParam()), wallConfig(seed));
+    TrialConfig config = wallConfig(seed);
+    config.afterTick = [&](const Planner& planner, std::int64_t tick) {
+      const std::vector<std::string> errors = planner.checkInvariants();
+      ASSERT_TRUE(errors.empty()) << "seed " << seed << " tick " << tick << ": " << errors[0];
+    };
+    const TrialResult result = runTrial(wall, testing::builtins().planners.get(GetParam()), config);
     const TrialRecord& r = result.record;
     EXPECT_EQ(r.status, TrialStatus::kReachedGoal) << "seed " << seed;
     ASSERT_TRUE(r.plannedCost.has_value()) << "seed " << seed;

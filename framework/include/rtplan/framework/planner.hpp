@@ -93,6 +93,10 @@ class Planner {
   /// robot has reached it.
   virtual void handOverRoot(const Vec2& robot) = 0;
 
+  /// Debug check of the planner's own invariants (tree costs, no cycles, blocked sets, ...);
+  /// returns one message per violation. The tests call it after every tick.
+  virtual std::vector<std::string> checkInvariants() const { return {}; }
+
   virtual TreeSnapshot tree() const = 0;
   virtual std::size_t treeSize() const = 0;
   virtual PlannerCounters counters() const = 0;

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <cstdint>
+
+#include "rtplan/framework/free_space.hpp"
+#include "rtplan/framework/params.hpp"
+
+namespace rtplan::planners {
+
+/// Order of the three steps inside one iteration (rt-fmt.md 3.1).
+enum class InnerOrder {
+  kObstaclesExpandRoot,  ///< authors' code: Q_o, ExpandFMT, Q_r
+  kExpandObstaclesRoot,  ///< paper, Algorithm 1 lines 9-11: ExpandFMT, Q_o, Q_r
+};
+
+/// How the path is built while the goal is not in the tree (rt-fmt.md 3.12 vs 2.8).
+enum class LocalPath {
+  kGreedyDescent,   ///< authors' code: one greedy descent per tick with checked-leaf marking
+  kArgminCostToGo,  ///< paper eq. (4): argmin over the tree of c(x) + ||x - x_goal||
+};
+
+/// What the robot does when the global path runs through blocked nodes (rt-fmt.md 3.11).
+enum class BlockedPath {
+  kFollow,  ///< authors' code: follow it anyway
+  kStop,    ///< stop before the first blocked node and wait (as RT-RRT* does)
+};
+
+/// When a closing z is recorded in V_toOpen (rt-fmt.md 3.7).
+enum class ReopenRule {
+  kAnyUnvisited,  ///< code and pseudo-code: z has a statically free edge to an unvisited node
+  kWhileBlocked,  ///< the paper's stated intent ("in case a dynamic obstacle moves"): as
+                  ///< above, but only while some tree node is blocked
+};
+
+struct RtFmtParams {
+  double gammaS = 1.1;
+  RadiusLog radiusLog = RadiusLog::kLog10;
+  FreeMeasureEstimate freeMeasure = FreeMeasureEstimate::kWaldUpper;
+  double radiusOverride = 0.0;  ///< > 0: use this r_n instead of eq. (1)
+  InnerOrder innerOrder = InnerOrder::kObstaclesExpandRoot;
+  LocalPath localPath = LocalPath::kGreedyDescent;
+  BlockedPath blockedPath = BlockedPath::kFollow;
+  ReopenRule reopenRule = ReopenRule::kAnyUnvisited;
+  /// Declare failure after this many consecutive reopen passes that connect no node while
+  /// nothing else changes (0: never, which can loop forever as the authors' code does).
+  std::int64_t reopenGuardPasses = 3;
+  std::int64_t maxTrialsPerSample = 1000;
+
+  /// The declared parameters. `preset` chooses the defaults of the switches whose value is
+  /// `auto`; an explicit value always wins.
+  static ParamSchema schema();
+  static RtFmtParams fromParamSet(const ParamSet& set);
+};
+
+}  // namespace rtplan::planners

@@ -1,0 +1,227 @@
+#include "rt_fmt/rt_fmt.hpp"
+
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+namespace rtplan {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::IsEmpty;
+
+PlanningProblem problemFor(const Scenario& s, std::size_t samples) {
+  PlanningProblem problem;
+  problem.world = s.world;
+  problem.start = s.start;
+  problem.goal = s.goal;
+  problem.robotRadius = s.robot.radius;
+  problem.goalTolerance = s.goalTolerance;
+  problem.samples = samples;
+  problem.blockingRadius = s.blockingRadius;
+  problem.sensingRange = s.sensingRange;
+  return problem;
+}
+
+/// Ticks the planner by hand (no robot motion) until the goal is in the tree.
+void planUntilGlobalPath(planners::RtFmt& planner, const PlannerContext& context) {
+  for (int tick = 0; tick < 5000 && !planner.plan().reachesGoal; ++tick) {
+    planner.updateContext(context);
+    for (int i = 0; i < 32; ++i) {
+      planner.iterate();
+    }
+  }
+  ASSERT_TRUE(planner.plan().reachesGoal);
+}
+
+TEST(RtFmt, InvariantsHoldAfterEveryTickWithMovingObstacles) {
+  for (const char* scene : {"maze", "wall"}) {
+    TrialConfig config;
+    config.experiment = Experiment::kDynamic;
+    config.samples = 800;
+    config.seed = 2;
+    std::int64_t checked = 0;
+    config.afterTick = [&](const Planner& planner, std::int64_t tick) {
+      ++checked;
+      ASSERT_THAT(planner.checkInvariants(), IsEmpty()) << scene << " tick " << tick;
+    };
+    const TrialRecord r = testing::runBuiltin(scene, "rt_fmt", config).record;
+    EXPECT_EQ(checked, r.ticks);
+    EXPECT_GT(r.ticks, 100);
+  }
+}
+
+TEST(RtFmt, BlockingAndUnblockingANodeRestoresItsCost) {
+  const Scenario maze = testing::scenario("maze");
+  planners::RtFmt planner(problemFor(maze, 1500), planners::RtFmtParams{}, Rng(4));
+  PlannerContext context;
+  context.robot = maze.start;
+  context.goal = maze.goal;
+  planUntilGlobalPath(planner, context);
+  const TreeSnapshot before = planner.tree();
+  const double goalCost = planner.costNear(maze.goal);
+  ASSERT_TRUE(std::isfinite(goalCost));
+
+  // An obstacle on the global path, two thirds of the way: the goal's branch is blocked.
+  const std::vector<Vec2> path = planner.plan().waypoints;
+  context.obstacles = {ObstacleObservation{path[2 * path.size() / 3], Vec2::Zero(), DiscShape{}}};
+  planner.updateContext(context);
+  EXPECT_THAT(planner.checkInvariants(), IsEmpty());
+  EXPECT_GT(planner.blockedCount(), 0U);
+  EXPECT_TRUE(std::isinf(planner.costNear(maze.goal)));
+
+  context.obstacles.clear();
+  planner.updateContext(context);
+  EXPECT_THAT(planner.checkInvariants(), IsEmpty());
+  EXPECT_EQ(planner.blockedCount(), 0U);
+  EXPECT_DOUBLE_EQ(planner.costNear(maze.goal), goalCost);
+  const TreeSnapshot after = planner.tree();
+  ASSERT_EQ(after.costs.size(), before.costs.size());
+  for (std::size_t i = 0; i < after.costs.size(); ++i) {
+    EXPECT_DOUBLE_EQ(after.costs[i], before.costs[i]) << "node " << i;
+  }
+}
+
+TEST(RtFmt, RewiringRoutesAroundABlockedNode) {
+  const Scenario maze = testing::scenario("maze");
+  planners::RtFmt planner(problemFor(maze, 1500), planners::RtFmtParams{}, Rng(5));
+  PlannerContext context;
+  context.robot = maze.start;
+  context.goal = maze.goal;
+  planUntilGlobalPath(planner, context);
+  // Block a node in the middle of a wide corridor: the tree routes around it in Q_o steps.
+  const std::vector<Vec2> path = planner.plan().waypoints;
+  const Vec2 obstacle = path[path.size() / 2];
+  context.obstacles = {ObstacleObservation{obstacle, Vec2::Zero(), DiscShape{}}};
+  for (int tick = 0; tick < 200; ++tick) {
+    planner.updateContext(context);
+    for (int i = 0; i < 32; ++i) {
+      planner.iterate();
+    }
+  }
+  EXPECT_THAT(planner.checkInvariants(), IsEmpty());
+  EXPECT_TRUE(std::isfinite(planner.costNear(maze.goal)));
+  // The repaired global path keeps r_b away from the obstacle.
+  for (const Vec2& p : planner.plan().waypoints) {
+    EXPECT_GE((p - obstacle).norm(), maze.blockingRadius);
+  }
+}
+
+/// Drives a robot by hand (the scheduler's steering rule) until it is near `goal`.
+int driveTo(planners::RtFmt& planner, Vec2& robot, const Vec2& goal, const Scenario& s) {
+  for (int tick = 0; tick < 20000; ++tick) {
+    PlannerContext context;
+    context.robot = robot;
+    context.goal = goal;
+    planner.updateContext(context);
+    for (int i = 0; i < 32; ++i) {
+      planner.iterate();
+    }
+    const Plan& plan = planner.plan();
+    if (!plan.waypoints.empty()) {
+      const Vec2 offset = plan.waypoints.front() - robot;
+      const double d = offset.norm();
+      if (d > 0.5 * s.robot.radius) {
+        robot += offset * std::min(1.0, s.robot.speed * 0.02 / d);
+      }
+    }
+    planner.handOverRoot(robot);
+    if ((robot - goal).norm() < s.goalTolerance) {
+      return tick;
+    }
+  }
+  return -1;
+}
+
+TEST(RtFmt, ANewGoalIsReachedWithTheSameTree) {
+  const Scenario maze = testing::scenario("maze");
+  planners::RtFmt planner(problemFor(maze, 1500), planners::RtFmtParams{}, Rng(6));
+  Vec2 robot = maze.start;
+  ASSERT_GE(driveTo(planner, robot, maze.goal, maze), 0);
+  const std::size_t nodes = planner.nodeCount();
+  const std::size_t treeSize = planner.treeSize();
+  // Back to the start corridor: one new goal node, no resampling, no tree reset.
+  const Vec2 second(-12.0, -11.0);
+  ASSERT_GE(driveTo(planner, robot, second, maze), 0);
+  EXPECT_EQ(planner.nodeCount(), nodes + 1);
+  EXPECT_GE(planner.treeSize(), treeSize);
+  EXPECT_THAT(planner.checkInvariants(), IsEmpty());
+}
+
+/// The wall scene with a parked obstacle on the goal whose r_b covers every neighbour of the
+/// goal: the goal can never join the tree, and the closed nodes next to it are recorded for
+/// reopening again and again (rt-fmt.md 3.7).
+Scenario reopenTrap() {
+  Scenario s = testing::scenario("wall");
+  s.blockingRadius = 5.0;
+  s.sensingRange = 100.0;
+  DynamicObstacleSpec parked;
+  parked.name = "parked";
+  parked.start = s.goal;
+  parked.motion = WaypointMotion{0.0, {s.goal}, false};
+  s.dynamicObstacles = {parked};
+  return s;
+}
+
+TEST(RtFmt, ReopenGuardEndsTheEndlessReopenCycle) {
+  const Scenario trap = reopenTrap();
+  TrialConfig config;
+  config.experiment = Experiment::kDynamic;
+  config.samples = 1000;
+  config.timeLimitS = 120.0;
+  const TrialRecord guarded = runTrial(trap, planners::RtFmt::entry(), config).record;
+  EXPECT_EQ(guarded.status, TrialStatus::kPlannerFailed);
+  EXPECT_THAT(guarded.failureReason, HasSubstr("reopen cycle"));
+  EXPECT_LT(guarded.durationS, 60.0);
+
+  // Without the guard (the authors' code) the same trial never ends by itself.
+  config.plannerParams = {{"reopen_guard_passes", "0"}};
+  config.timeLimitS = 2.0 * guarded.durationS;
+  const TrialRecord unguarded = runTrial(trap, planners::RtFmt::entry(), config).record;
+  EXPECT_EQ(unguarded.status, TrialStatus::kTimeout);
+}
+
+TEST(RtFmt, PresetsChooseTheSwitchesAndExplicitValuesWin) {
+  const auto resolve = [](const ParamOverrides& overrides) {
+    return planners::RtFmtParams::fromParamSet(
+        ParamSet::resolve(planners::RtFmtParams::schema(), overrides, "rt_fmt"));
+  };
+  const planners::RtFmtParams code = resolve({});
+  EXPECT_EQ(code.radiusLog, RadiusLog::kLog10);
+  EXPECT_EQ(code.innerOrder, planners::InnerOrder::kObstaclesExpandRoot);
+  EXPECT_EQ(code.localPath, planners::LocalPath::kGreedyDescent);
+  const planners::RtFmtParams paper = resolve({{"preset", "paper"}});
+  EXPECT_EQ(paper.radiusLog, RadiusLog::kNatural);
+  EXPECT_EQ(paper.innerOrder, planners::InnerOrder::kExpandObstaclesRoot);
+  EXPECT_EQ(paper.localPath, planners::LocalPath::kArgminCostToGo);
+  EXPECT_EQ(paper.reopenRule, planners::ReopenRule::kWhileBlocked);
+  const planners::RtFmtParams mixed = resolve({{"preset", "paper"}, {"radius_log", "log10"}});
+  EXPECT_EQ(mixed.radiusLog, RadiusLog::kLog10);
+}
+
+TEST(RtFmt, RadiusIsTheAuthorsLog10RadiusByDefault) {
+  const Scenario maze = testing::scenario("maze");
+  const planners::RtFmt planner(problemFor(maze, 4500), planners::RtFmtParams{}, Rng(1));
+  EXPECT_NEAR(planner.radius(), 1.16, 0.02);  // rt-fmt.md 3.2
+}
+
+TEST(RtFmt, PaperPresetAlsoReachesTheGoal) {
+  TrialConfig config;
+  config.experiment = Experiment::kMoveAtOnce;
+  config.samples = 1500;
+  config.seed = 3;
+  config.plannerParams = {{"preset", "paper"}};
+  config.afterTick = [](const Planner& planner, std::int64_t tick) {
+    if (tick % 25 == 0) {
+      ASSERT_THAT(planner.checkInvariants(), IsEmpty()) << "tick " << tick;
+    }
+  };
+  const TrialRecord r = testing::runBuiltin("maze", "rt_fmt", config).record;
+  EXPECT_EQ(r.status, TrialStatus::kReachedGoal);
+}
+
+}  // namespace
+}  // namespace rtplan
