@@ -7,6 +7,8 @@ add_library(rtplan_planners STATIC
   rrt_star/rrt_star.cpp
   rt_fmt/rt_fmt.cpp
   rt_fmt/rt_fmt_params.cpp
+  rt_rrt_star/rt_rrt_star.cpp
+  rt_rrt_star/tree_index.cpp
   src/register.cpp
 )
 add_library(rtplan::planners ALIAS rtplan_planners)

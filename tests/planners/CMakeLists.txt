@@ -6,3 +6,4 @@ rtplan_add_test(rtplan_planners_test SOURCES
 )
 # Multi-seed acceptance runs on the real scenes; skipped by the sanitizer preset.
 rtplan_add_test(rtplan_rt_fmt_paper_test SOURCES rt_fmt_paper_test.cpp)
+include(${CMAKE_CURRENT_SOURCE_DIR}/rt_rrt_star_tests.cmake)
