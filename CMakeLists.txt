@@ -21,6 +21,7 @@ add_subdirectory(environments)
 add_subdirectory(planners)
 add_subdirectory(metrics)
 add_subdirectory(apps)
+add_subdirectory(experiments)
 
 if(RTPLAN_BUILD_TESTS)
   add_subdirectory(tests)

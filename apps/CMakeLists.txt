@@ -7,4 +7,4 @@ target_link_libraries(rtplan_builtin PUBLIC rtplan::planners rtplan::environment
 
 add_executable(rtplan cli/main.cpp cli/commands.cpp)
 rtplan_target_defaults(rtplan)
-target_link_libraries(rtplan PRIVATE rtplan::builtin rtplan::metrics CLI11::CLI11)
+target_link_libraries(rtplan PRIVATE rtplan::builtin rtplan::metrics rtplan::experiments CLI11::CLI11)

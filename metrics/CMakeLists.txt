@@ -1,9 +1,14 @@
 add_library(rtplan_metrics STATIC
   src/path_metrics.cpp
   src/trial_svg.cpp
+  src/statistics.cpp
+  src/summary.cpp
 )
 add_library(rtplan::metrics ALIAS rtplan_metrics)
 rtplan_target_defaults(rtplan_metrics)
 target_include_directories(rtplan_metrics PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(rtplan_metrics PUBLIC rtplan::framework)
+# Eigen (the ellipse's eigen-solver), fmt and nlohmann_json (the summary) come through the
+# framework's PUBLIC links; Eigen is named too because statistics.cpp uses it directly.
+target_link_libraries(rtplan_metrics PUBLIC rtplan::framework Eigen3::Eigen
+  nlohmann_json::nlohmann_json fmt::fmt)

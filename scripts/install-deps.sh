@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Installs rtplan's build dependencies from Debian 12's packages (needs root or sudo).
+# Installs rtplan's build dependencies from Debian 12's packages (needs root or sudo), and
+# Debian's matplotlib for the report figures (used through /usr/bin/python3).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build clang-format clang-tidy
   libeigen3-dev libnanoflann-dev libfmt-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-matplotlib python3-numpy
 )
 missing=()
 for p in "${packages[@]}"; do

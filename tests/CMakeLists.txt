@@ -7,6 +7,7 @@ target_link_libraries(rtplan_test_support PUBLIC rtplan::builtin GTest::gmock)
 add_subdirectory(framework)
 add_subdirectory(environments)
 add_subdirectory(planners)
+add_subdirectory(experiments)
 add_subdirectory(docs)
 
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rtplan>)

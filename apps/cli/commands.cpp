@@ -1,12 +1,15 @@
 #include "commands.hpp"
 
 #include <fstream>
+#include <iostream>
 #include <ostream>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
 #include "rtplan/environments/scenario_io.hpp"
+#include "rtplan/experiments/runner.hpp"
+#include "rtplan/experiments/suite.hpp"
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/record_json.hpp"
 #include "rtplan/framework/stats.hpp"
@@ -198,6 +201,27 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
     }
   }
   out << "\ntick cpu p99: the median over trials of each trial's 99th-percentile tick CPU time.\n";
+}
+
+void experiment(const Registries& registries, const std::string& suitePath,
+                const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet) {
+  const experiments::Suite suite = experiments::loadSuiteFile(suitePath, registries);
+  experiments::RunOptions options;
+  options.jobs = jobs;
+  options.shard = experiments::parseShard(shard);
+  options.progress = quiet ? nullptr : &std::cerr;
+  const experiments::RunStats stats = experiments::runSuite(suite, registries, outDir, options);
+  fmt::print("suite {}: {} trials in this shard, {} already done, {} run now, {} errors; "
+             "results in {}\n",
+             suite.name, stats.matrix, stats.skipped, stats.ran, stats.errors, outDir);
+}
+
+void merge(const Registries& registries, const std::vector<std::string>& dirs,
+           const std::string& outDir) {
+  experiments::RunOptions options;
+  options.progress = &std::cerr;
+  const std::size_t n = experiments::mergeShards(dirs, outDir, registries, options);
+  fmt::print("merged {} trials from {} directories into {}\n", n, dirs.size(), outDir);
 }
 
 }  // namespace rtplan::cli

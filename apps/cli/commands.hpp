@@ -37,5 +37,9 @@ void listPlugins(const Registries& registries, std::ostream& out);
 void describe(const Registries& registries, const std::string& name, std::ostream& out);
 void run(const Registries& registries, const RunOptions& options, std::ostream& out);
 void compare(const Registries& registries, const CompareOptions& options, std::ostream& out);
+void experiment(const Registries& registries, const std::string& suitePath,
+                const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet);
+void merge(const Registries& registries, const std::vector<std::string>& dirs,
+           const std::string& outDir);
 
 }  // namespace rtplan::cli

@@ -1,6 +1,8 @@
 // rtplan: list plugins, describe them, run one trial, compare planners.
+#include <algorithm>
 #include <exception>
 #include <iostream>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 
@@ -63,6 +65,26 @@ int main(int argc, char** argv) {
   compareCmd->add_option("--seeds", compare.seeds, "trials per cell (seeds 1..N)")
       ->check(CLI::Range(1, 100000));
 
+  std::string suitePath;
+  std::string outDir;
+  std::size_t jobs = std::max(1U, std::thread::hardware_concurrency());
+  std::string shard = "0/1";
+  bool quiet = false;
+  auto* experimentCmd = app.add_subcommand(
+      "experiment", "run an experiment suite: trials.jsonl, trials.csv, summary.json, OMPL logs, report");
+  experimentCmd->add_option("suite", suitePath, "suite file (docs/experiment-suites.md)")->required();
+  experimentCmd->add_option("--out", outDir, "output directory (resumed if it exists)")->required();
+  experimentCmd->add_option("--jobs", jobs, "parallel trials (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  experimentCmd->add_option("--shard", shard, "run only shard I of N (0-based), e.g. 3/16");
+  experimentCmd->add_flag("--quiet", quiet, "no progress bar");
+
+  std::vector<std::string> mergeInputs;
+  std::string mergeOut;
+  auto* mergeCmd = app.add_subcommand("merge", "combine shard outputs into one directory");
+  mergeCmd->add_option("--out", mergeOut, "output directory")->required();
+  mergeCmd->add_option("dirs", mergeInputs, "shard output directories")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -83,6 +105,10 @@ int main(int argc, char** argv) {
       rtplan::cli::run(registries, run, std::cout);
     } else if (compareCmd->parsed()) {
       rtplan::cli::compare(registries, compare, std::cout);
+    } else if (experimentCmd->parsed()) {
+      rtplan::cli::experiment(registries, suitePath, outDir, jobs, shard, quiet);
+    } else if (mergeCmd->parsed()) {
+      rtplan::cli::merge(registries, mergeInputs, mergeOut);
     }
   } catch (const std::exception& e) {
     return fail(e.what());

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rtplan/framework/params.hpp"
+#include "rtplan/framework/registry.hpp"
+#include "rtplan/framework/trial.hpp"
+
+namespace rtplan::experiments {
+
+/// One planner configuration of a suite: a registered planner with a parameter set, under a
+/// name of its own (the same planner may appear twice with different parameters).
+struct PlannerConfig {
+  std::string config;  ///< unique name in the suite, e.g. "rt_rrt_star_paper"
+  std::string label;   ///< display name, e.g. "RT-RRT* (paper)"
+  std::string planner;  ///< registry key
+  ParamOverrides params;
+  std::vector<int> experiments;      ///< empty: the suite's
+  std::vector<std::size_t> samples;  ///< empty: the suite's
+};
+
+/// An experiment suite (docs/experiment-suites.md): scenarios x experiments x planner
+/// configurations x sample counts x repetitions.
+struct Suite {
+  std::string name;
+  std::string description;
+  std::uint64_t seed = 1;
+  std::vector<std::string> scenarios;  ///< registered names or scenario files
+  std::vector<int> experiments;
+  std::vector<std::size_t> samples;
+  int repetitions = 1;
+  std::vector<PlannerConfig> planners;
+  double dt = 0.02;
+  std::int64_t iterationsPerTick = 32;
+  double timeLimitS = 300.0;
+  double tickBudgetUs = 0.0;  ///< > 0: real-time (wall-clock) mode
+};
+
+/// Parses and validates a suite document against the registries: unknown keys, wrong types,
+/// unknown planners or scenarios and invalid parameters are ConfigErrors naming the source
+/// and the field. Scenario files are resolved relative to `baseDir`.
+Suite parseSuite(std::string_view jsonText, std::string_view source, const Registries& registries,
+                 const std::string& baseDir = ".");
+Suite loadSuiteFile(const std::string& path, const Registries& registries);
+
+/// One trial of the matrix.
+struct TrialSpec {
+  std::string key;  ///< unique: scenario/config/exp<e>/n<samples>/rep<r>
+  std::string scenario;
+  const PlannerConfig* config = nullptr;
+  int experiment = 1;
+  std::size_t samples = 0;
+  int repetition = 0;
+  std::uint64_t seed = 0;
+};
+
+/// The whole matrix in a fixed order. The seed depends only on the suite seed and the
+/// repetition, so every configuration, experiment and sample count of repetition r sees the
+/// same obstacle motion: comparisons are paired.
+std::vector<TrialSpec> expandMatrix(const Suite& suite);
+
+}  // namespace rtplan::experiments

@@ -1,0 +1,294 @@
+#include "rtplan/experiments/runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <ostream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "rtplan/environments/scenario_io.hpp"
+#include "rtplan/experiments/outputs.hpp"
+#include "rtplan/framework/errors.hpp"
+#include "rtplan/framework/record_json.hpp"
+#include "rtplan/metrics/summary.hpp"
+
+#ifndef RTPLAN_REPORT_SCRIPT
+#define RTPLAN_REPORT_SCRIPT "scripts/report.py"
+#endif
+
+namespace rtplan::experiments {
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+Shard parseShard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  try {
+    if (slash != std::string::npos) {
+      std::size_t used = 0;
+      const std::string indexText = text.substr(0, slash);
+      const std::string countText = text.substr(slash + 1);
+      const unsigned long index = std::stoul(indexText, &used);
+      if (used == indexText.size()) {
+        const unsigned long count = std::stoul(countText, &used);
+        if (used == countText.size() && count >= 1 && index < count) {
+          return {index, count};
+        }
+      }
+    }
+  } catch (const std::exception&) {
+    // fall through to the error below
+  }
+  throw ConfigError(fmt::format("--shard: expected I/N with 0 <= I < N, got '{}'", text));
+}
+
+Json runOne(const Suite& suite, const Registries& registries, const TrialSpec& spec) {
+  Json record;
+  try {
+    const Scenario scenario = environments::resolveScenario(registries.environments, spec.scenario);
+    TrialConfig config;
+    config.experiment = parseExperiment(spec.experiment);
+    config.samples = spec.samples;
+    config.seed = spec.seed;
+    config.dt = suite.dt;
+    config.iterationsPerTick = suite.iterationsPerTick;
+    config.timeLimitS = suite.timeLimitS;
+    if (suite.tickBudgetUs > 0.0) {
+      config.budgetMode = BudgetMode::kWallClock;
+      config.tickBudgetUs = suite.tickBudgetUs;
+    }
+    config.plannerParams = spec.config->params;
+    record = toJson(runTrial(scenario, registries.planners.get(spec.config->planner), config).record);
+  } catch (const std::exception& e) {
+    record = {{"scenario", fs::path(spec.scenario).stem().string()},
+              {"planner", spec.config->planner},
+              {"experiment", spec.experiment},
+              {"samples", spec.samples},
+              {"seed", spec.seed},
+              {"status", "error"},
+              {"error", e.what()}};
+  }
+  record["suite"] = suite.name;
+  record["key"] = spec.key;
+  record["config"] = spec.config->config;
+  record["label"] = spec.config->label;
+  record["repetition"] = spec.repetition;
+  return record;
+}
+
+std::vector<Json> readTrials(const std::string& path) {
+  std::vector<Json> trials;
+  std::ifstream file(path);
+  if (!file) {
+    return trials;
+  }
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(file, line)) {
+    ++number;
+    if (line.empty()) {
+      continue;
+    }
+    try {
+      trials.push_back(Json::parse(line));
+    } catch (const Json::parse_error&) {
+      if (file.peek() == EOF) {
+        break;  // the last line of a killed run: that trial simply runs again
+      }
+      throw ConfigError(fmt::format("{}:{}: malformed trial record", path, number));
+    }
+  }
+  return trials;
+}
+
+namespace {
+
+/// Rewrites trials.jsonl without a truncated last line, so that appends start on a new line.
+void repairTrialsFile(const std::string& path, const std::vector<Json>& trials) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string content = text.str();
+  if (content.empty() || content.back() == '\n') {
+    return;
+  }
+  std::ofstream out(path, std::ios::trunc);
+  for (const Json& trial : trials) {
+    out << trial.dump() << '\n';
+  }
+}
+
+/// Trials done, rate and time left, redrawn in place on a terminal.
+class ProgressBar {
+ public:
+  ProgressBar(std::ostream* out, std::size_t total)
+      : out_(out), total_(total), start_(std::chrono::steady_clock::now()) {}
+
+  void update(std::size_t done, std::size_t errors) {
+    if (out_ == nullptr) {
+      return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (done < total_ && now - lastDraw_ < std::chrono::milliseconds(200)) {
+      return;
+    }
+    lastDraw_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;
+    const double left = rate > 0.0 ? static_cast<double>(total_ - done) / rate : 0.0;
+    constexpr std::size_t kWidth = 30;
+    const std::size_t filled = total_ == 0 ? kWidth : kWidth * done / total_;
+    *out_ << fmt::format("\r[{:#<{}}{:.<{}}] {}/{} trials, {:.1f}/s, {} left{}", "", filled, "",
+                         kWidth - filled, done, total_, rate, formatDuration(left),
+                         errors > 0 ? fmt::format(", {} errors", errors) : "")
+          << std::flush;
+    if (done == total_) {
+      *out_ << '\n';
+    }
+  }
+
+ private:
+  static std::string formatDuration(double seconds) {
+    const auto s = static_cast<long>(seconds);
+    return s >= 3600 ? fmt::format("{}h{:02}m", s / 3600, s / 60 % 60)
+                     : fmt::format("{}m{:02}s", s / 60, s % 60);
+  }
+
+  std::ostream* out_;
+  std::size_t total_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point lastDraw_{};
+};
+
+}  // namespace
+
+RunStats runSuite(const Suite& suite, const Registries& registries, const std::string& outDir,
+                  const RunOptions& options) {
+  fs::create_directories(outDir);
+  const std::string trialsPath = (fs::path(outDir) / "trials.jsonl").string();
+  std::vector<Json> existing = readTrials(trialsPath);
+  repairTrialsFile(trialsPath, existing);
+  std::set<std::string> done;
+  for (const Json& trial : existing) {
+    if (trial.contains("key")) {
+      done.insert(trial["key"].get<std::string>());
+    }
+  }
+
+  const std::vector<TrialSpec> matrix = expandMatrix(suite);
+  std::vector<const TrialSpec*> todo;
+  RunStats stats;
+  for (std::size_t i = 0; i < matrix.size(); ++i) {
+    if (i % options.shard.count != options.shard.index) {
+      continue;
+    }
+    ++stats.matrix;
+    if (done.count(matrix[i].key) != 0) {
+      ++stats.skipped;
+    } else {
+      todo.push_back(&matrix[i]);
+    }
+  }
+
+  std::ofstream out(trialsPath, std::ios::app);
+  if (!out) {
+    throw ConfigError(fmt::format("--out: cannot write '{}'", trialsPath));
+  }
+  std::mutex mutex;
+  std::atomic<std::size_t> next{0};
+  std::size_t finished = 0;
+  ProgressBar bar(options.progress, todo.size());
+  bar.update(0, 0);
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < todo.size(); i = next++) {
+      const Json record = runOne(suite, registries, *todo[i]);
+      const std::lock_guard<std::mutex> lock(mutex);
+      out << record.dump() << '\n' << std::flush;  // a killed run loses only trials in flight
+      ++finished;
+      if (record["status"] == "error") {
+        ++stats.errors;
+      }
+      bar.update(finished, stats.errors);
+    }
+  };
+  const std::size_t jobs = std::max<std::size_t>(1, std::min(options.jobs, todo.size()));
+  std::vector<std::thread> threads;
+  for (std::size_t j = 1; j < jobs; ++j) {
+    threads.emplace_back(worker);
+  }
+  worker();
+  for (std::thread& t : threads) {
+    t.join();
+  }
+  out.close();
+  stats.ran = finished;
+
+  // A copy of the suite for provenance and for `rtplan merge`.
+  std::ofstream(fs::path(outDir) / "suite.name") << suite.name << '\n';
+  if (options.writeReports) {
+    writeReports(outDir, readTrials(trialsPath), options);
+  }
+  return stats;
+}
+
+std::size_t mergeShards(const std::vector<std::string>& shardDirs, const std::string& outDir,
+                        const Registries& /*registries*/, const RunOptions& options) {
+  std::map<std::string, Json> byKey;
+  for (const std::string& dir : shardDirs) {
+    const std::string path = (fs::path(dir) / "trials.jsonl").string();
+    if (!fs::exists(path)) {
+      throw ConfigError(fmt::format("merge: '{}' has no trials.jsonl", dir));
+    }
+    for (Json& trial : readTrials(path)) {
+      if (!trial.contains("key")) {
+        throw ConfigError(fmt::format("merge: a record in '{}' has no key", path));
+      }
+      byKey.emplace(trial["key"].get<std::string>(), std::move(trial));
+    }
+  }
+  fs::create_directories(outDir);
+  std::vector<Json> trials;
+  std::ofstream out(fs::path(outDir) / "trials.jsonl", std::ios::trunc);
+  for (auto& [key, trial] : byKey) {
+    out << trial.dump() << '\n';
+    trials.push_back(std::move(trial));
+  }
+  out.close();
+  if (options.writeReports) {
+    writeReports(outDir, trials, options);
+  }
+  return trials.size();
+}
+
+void writeReports(const std::string& outDir, const std::vector<Json>& trials,
+                  const RunOptions& options) {
+  const fs::path dir(outDir);
+  writeTrialsCsv((dir / "trials.csv").string(), trials);
+  std::ofstream(dir / "summary.json") << metrics::summarizeTrials(trials, 1).dump(2) << '\n';
+  writeOmplLogs((dir / "ompl").string(), trials);
+  const std::string script = options.reportScript.empty() ? RTPLAN_REPORT_SCRIPT : options.reportScript;
+  if (!fs::exists(script) || !fs::exists("/usr/bin/python3")) {
+    if (options.progress != nullptr) {
+      *options.progress << fmt::format("report: {} or /usr/bin/python3 not found; no report.html\n",
+                                       script);
+    }
+    return;
+  }
+  const std::string command = fmt::format("/usr/bin/python3 '{}' '{}'", script, outDir);
+  if (std::system(command.c_str()) != 0 && options.progress != nullptr) {
+    *options.progress << fmt::format("report: '{}' failed; the data files are complete\n", command);
+  }
+}
+
+}  // namespace rtplan::experiments

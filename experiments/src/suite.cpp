@@ -1,0 +1,280 @@
+#include "rtplan/experiments/suite.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include "rtplan/environments/scenario_io.hpp"
+#include "rtplan/framework/errors.hpp"
+
+namespace rtplan::experiments {
+namespace {
+
+using Json = nlohmann::json;
+
+/// Field access with errors of the form "<source>: <pointer>: <problem>".
+class Reader {
+ public:
+  explicit Reader(std::string_view source) : source_(source) {}
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& problem) const {
+    throw ConfigError(fmt::format("{}: {}: {}", source_, pointer.empty() ? "/" : pointer, problem));
+  }
+
+  void keys(const Json& object, const std::string& pointer,
+            const std::vector<std::string>& allowed) const {
+    if (!object.is_object()) {
+      fail(pointer, fmt::format("expected an object, found {}", object.type_name()));
+    }
+    for (const auto& item : object.items()) {
+      if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end()) {
+        fail(pointer + "/" + item.key(),
+             fmt::format("unknown key; allowed: {}", fmt::join(allowed, ", ")));
+      }
+    }
+  }
+
+  const Json& required(const Json& object, const std::string& pointer,
+                       const std::string& key) const {
+    if (!object.contains(key)) {
+      fail(pointer + "/" + key, "missing");
+    }
+    return object.at(key);
+  }
+
+  std::string string(const Json& value, const std::string& pointer) const {
+    if (!value.is_string()) {
+      fail(pointer, fmt::format("expected a string, found {}", value.type_name()));
+    }
+    return value.get<std::string>();
+  }
+
+  double number(const Json& value, const std::string& pointer, double min, double max) const {
+    if (!value.is_number()) {
+      fail(pointer, fmt::format("expected a number, found {}", value.type_name()));
+    }
+    const double x = value.get<double>();
+    if (!std::isfinite(x) || x < min || x > max) {
+      fail(pointer, fmt::format("must be a finite number in [{}, {}], got {}", min, max, x));
+    }
+    return x;
+  }
+
+  std::int64_t integer(const Json& value, const std::string& pointer, std::int64_t min,
+                       std::int64_t max) const {
+    if (!value.is_number_integer()) {
+      fail(pointer, fmt::format("expected an integer, found {}", value.dump()));
+    }
+    const auto x = value.get<std::int64_t>();
+    if (x < min || x > max) {
+      fail(pointer, fmt::format("must be in [{}, {}], got {}", min, max, x));
+    }
+    return x;
+  }
+
+  const Json& array(const Json& value, const std::string& pointer, bool nonEmpty) const {
+    if (!value.is_array()) {
+      fail(pointer, fmt::format("expected an array, found {}", value.type_name()));
+    }
+    if (nonEmpty && value.empty()) {
+      fail(pointer, "must not be empty");
+    }
+    return value;
+  }
+
+  std::vector<int> experiments(const Json& value, const std::string& pointer) const {
+    std::vector<int> out;
+    const Json& list = array(value, pointer, true);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      out.push_back(static_cast<int>(integer(list[i], fmt::format("{}/{}", pointer, i), 1, 3)));
+    }
+    return out;
+  }
+
+  std::vector<std::size_t> samples(const Json& value, const std::string& pointer) const {
+    std::vector<std::size_t> out;
+    const Json& list = array(value, pointer, true);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      out.push_back(
+          static_cast<std::size_t>(integer(list[i], fmt::format("{}/{}", pointer, i), 1, 10000000)));
+    }
+    return out;
+  }
+
+ private:
+  std::string source_;
+};
+
+std::string paramText(const Reader& in, const Json& value, const std::string& pointer) {
+  if (value.is_string()) {
+    return value.get<std::string>();
+  }
+  if (value.is_boolean()) {
+    return value.get<bool>() ? "true" : "false";
+  }
+  if (value.is_number_integer()) {
+    return std::to_string(value.get<std::int64_t>());
+  }
+  if (value.is_number()) {
+    return fmt::format("{}", value.get<double>());
+  }
+  in.fail(pointer, fmt::format("expected a string, number or boolean, found {}", value.type_name()));
+}
+
+}  // namespace
+
+Suite parseSuite(std::string_view jsonText, std::string_view source, const Registries& registries,
+                 const std::string& baseDir) {
+  const Reader in(source);
+  Json doc;
+  try {
+    doc = Json::parse(jsonText);
+  } catch (const Json::parse_error& e) {
+    throw ConfigError(fmt::format("{}: malformed JSON: {}", source, e.what()));
+  }
+  in.keys(doc, "", {"format", "name", "description", "seed", "scenarios", "experiments", "samples",
+                    "repetitions", "planners", "trial"});
+  if (in.string(in.required(doc, "", "format"), "/format") != "rtplan-suite/1") {
+    in.fail("/format", "expected \"rtplan-suite/1\"");
+  }
+  Suite suite;
+  suite.name = in.string(in.required(doc, "", "name"), "/name");
+  if (suite.name.empty() || suite.name.find_first_of(" \t/\\") != std::string::npos) {
+    in.fail("/name", "must be a non-empty name without spaces or slashes");
+  }
+  if (doc.contains("description")) {
+    suite.description = in.string(doc["description"], "/description");
+  }
+  if (doc.contains("seed")) {
+    suite.seed = static_cast<std::uint64_t>(in.integer(doc["seed"], "/seed", 0, INT64_MAX));
+  }
+  const Json& scenarios = in.array(in.required(doc, "", "scenarios"), "/scenarios", true);
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const std::string pointer = fmt::format("/scenarios/{}", i);
+    std::string name = in.string(scenarios[i], pointer);
+    if (!registries.environments.contains(name)) {
+      const std::filesystem::path path = std::filesystem::path(baseDir) / name;
+      if (!std::filesystem::exists(path)) {
+        in.fail(pointer, fmt::format("'{}' is neither a registered scenario ({}) nor a file", name,
+                                     fmt::join(registries.environments.names(), ", ")));
+      }
+      name = path.string();
+    }
+    try {
+      environments::resolveScenario(registries.environments, name);
+    } catch (const ConfigError& e) {
+      in.fail(pointer, e.what());
+    }
+    suite.scenarios.push_back(name);
+  }
+  suite.experiments = in.experiments(in.required(doc, "", "experiments"), "/experiments");
+  suite.samples = in.samples(in.required(doc, "", "samples"), "/samples");
+  suite.repetitions =
+      static_cast<int>(in.integer(in.required(doc, "", "repetitions"), "/repetitions", 1, 1000000));
+
+  const Json& planners = in.array(in.required(doc, "", "planners"), "/planners", true);
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < planners.size(); ++i) {
+    const std::string pointer = fmt::format("/planners/{}", i);
+    const Json& p = planners[i];
+    in.keys(p, pointer, {"config", "label", "planner", "params", "experiments", "samples"});
+    PlannerConfig config;
+    config.planner = in.string(in.required(p, pointer, "planner"), pointer + "/planner");
+    if (!registries.planners.contains(config.planner)) {
+      in.fail(pointer + "/planner", fmt::format("unknown planner '{}'; known: {}", config.planner,
+                                                fmt::join(registries.planners.names(), ", ")));
+    }
+    config.config = p.contains("config") ? in.string(p["config"], pointer + "/config")
+                                         : config.planner;
+    config.label = p.contains("label") ? in.string(p["label"], pointer + "/label") : config.config;
+    if (!names.insert(config.config).second) {
+      in.fail(pointer + "/config", fmt::format("duplicate configuration name '{}'", config.config));
+    }
+    if (p.contains("params")) {
+      if (!p["params"].is_object()) {
+        in.fail(pointer + "/params", "expected an object of parameter values");
+      }
+      for (const auto& item : p["params"].items()) {
+        config.params[item.key()] =
+            paramText(in, item.value(), pointer + "/params/" + item.key());
+      }
+    }
+    try {  // validate now, so that a typo fails before hours of sweep, not in every trial
+      const PlannerEntry& entry = registries.planners.get(config.planner);
+      ParamSet::resolve(entry.schema, config.params, fmt::format("planner '{}'", config.planner));
+    } catch (const ConfigError& e) {
+      in.fail(pointer + "/params", e.what());
+    }
+    if (p.contains("experiments")) {
+      config.experiments = in.experiments(p["experiments"], pointer + "/experiments");
+    }
+    if (p.contains("samples")) {
+      config.samples = in.samples(p["samples"], pointer + "/samples");
+    }
+    suite.planners.push_back(std::move(config));
+  }
+
+  if (doc.contains("trial")) {
+    const Json& t = doc["trial"];
+    in.keys(t, "/trial", {"dt", "n_e", "time_limit_s", "tick_budget_us"});
+    if (t.contains("dt")) suite.dt = in.number(t["dt"], "/trial/dt", 1e-4, 1.0);
+    if (t.contains("n_e")) suite.iterationsPerTick = in.integer(t["n_e"], "/trial/n_e", 1, 1000000);
+    if (t.contains("time_limit_s")) {
+      suite.timeLimitS = in.number(t["time_limit_s"], "/trial/time_limit_s", 1e-3, 1e6);
+    }
+    if (t.contains("tick_budget_us")) {
+      suite.tickBudgetUs = in.number(t["tick_budget_us"], "/trial/tick_budget_us", 0.0, 1e7);
+    }
+  }
+  return suite;
+}
+
+Suite loadSuiteFile(const std::string& path, const Registries& registries) {
+  std::ifstream file(path);
+  if (!file) {
+    throw ConfigError(fmt::format("{}: cannot read the suite file", path));
+  }
+  std::stringstream text;
+  text << file.rdbuf();
+  const std::string baseDir = std::filesystem::path(path).parent_path().string();
+  return parseSuite(text.str(), path, registries, baseDir.empty() ? "." : baseDir);
+}
+
+std::vector<TrialSpec> expandMatrix(const Suite& suite) {
+  std::vector<TrialSpec> specs;
+  for (const std::string& scenario : suite.scenarios) {
+    const std::string scenarioKey = std::filesystem::path(scenario).stem().string();
+    for (const int experiment : suite.experiments) {
+      for (const PlannerConfig& config : suite.planners) {
+        const auto& experiments = config.experiments.empty() ? suite.experiments : config.experiments;
+        if (std::find(experiments.begin(), experiments.end(), experiment) == experiments.end()) {
+          continue;
+        }
+        for (const std::size_t samples : config.samples.empty() ? suite.samples : config.samples) {
+          for (int rep = 0; rep < suite.repetitions; ++rep) {
+            TrialSpec spec;
+            spec.key = fmt::format("{}/{}/exp{}/n{}/rep{}", scenarioKey, config.config, experiment,
+                                   samples, rep);
+            spec.scenario = scenario;
+            spec.config = &config;
+            spec.experiment = experiment;
+            spec.samples = samples;
+            spec.repetition = rep;
+            spec.seed = deriveSeed(suite.seed, "repetition", static_cast<std::uint64_t>(rep));
+            specs.push_back(std::move(spec));
+          }
+        }
+      }
+    }
+  }
+  return specs;
+}
+
+}  // namespace rtplan::experiments

@@ -1,0 +1,177 @@
+#pragma once
+
+// RT-RRT* (Naderi, Rajamaki, Hamalainen, "RT-RRT*: a real-time path planning algorithm based
+// on RRT*", MIG 2015): one tree kept for the whole trial and rooted at the robot, grown and
+// rewired a bounded step at a time. Each iterate() is one pass of the paper's Algorithm 2:
+// one sample and expansion (Algorithm 3), then a bounded slice of RewireRandomNode (Algorithm 4,
+// queue Q_r) and of RewireFromRoot (Algorithm 5, queue Q_s). plan() is Algorithm 6 (the goal
+// path, or a k-step local path by greedy c + h descent with dead-end marking); handOverRoot()
+// moves the root to the next path node. Costs-to-reach are lazy, as in the paper (section 4.4).
+//
+// Two presets: `paper` (the published algorithm) and `rtfmt_baseline` (the copy the RT-FMT
+// authors benchmarked: sample budget counted in attempts, no density control, the scene's r_b,
+// the 2 m grid with its 3x3-window truncation). Every difference is also its own parameter;
+// docs/rt-rrt-star.md has the table.
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rt_rrt_star/tree_index.hpp"
+#include "rtplan/framework/params.hpp"
+#include "rtplan/framework/planner.hpp"
+#include "rtplan/framework/registry.hpp"
+#include "rtplan/framework/rng.hpp"
+
+namespace rtplan::planners {
+
+enum class RtRrtPreset { kPaper, kRtfmtBaseline };
+enum class RtRrtIndex { kGrid, kKdTree };
+enum class EllipseSampler { kUniform, kCentreBiased };
+
+/// Every value resolved: the `auto` choices replaced by what the preset says. Radii left at 0
+/// in the schema are resolved by the planner against the problem (robot radius, scene r_b).
+struct RtRrtStarParams {
+  RtRrtPreset preset = RtRrtPreset::kRtfmtBaseline;
+  RtRrtIndex spatialIndex = RtRrtIndex::kGrid;
+  double gridCellSize = 2.0;
+  bool densityControl = false;
+  std::int64_t kMax = 5;
+  double densityDistance = 0.0;  ///< r_s of the density rule; 0 = the robot radius
+  double searchBallFloor = 0.0;  ///< lower bound on epsilon; 0 = the robot radius
+  double blockingRadius = 0.0;   ///< r_b; 0 = preset (paper 3 r, rtfmt_baseline the scene's)
+  double goalRegion = 0.0;       ///< r_g; 0 = the robot radius
+  double goalBias = 0.1;         ///< alpha
+  double ellipseProbability = 0.4;
+  EllipseSampler ellipseSampler = EllipseSampler::kCentreBiased;
+  bool markLeaves = false;
+  bool outwardOnlyRootRewire = true;
+  bool exemptRoot = true;
+  bool connectNewGoal = true;
+  std::int64_t pathHorizon = 100;
+  std::int64_t rewireRandomSteps = 8;
+  std::int64_t rewireRootSteps = 8;
+
+  static ParamSchema schema();
+  static RtRrtStarParams fromParamSet(const ParamSet& set);
+};
+
+class RtRrtStar final : public Planner {
+ public:
+  static constexpr const char* kName = "rt_rrt_star";
+  static PlannerEntry entry();
+
+  RtRrtStar(const PlanningProblem& problem, const RtRrtStarParams& params, Rng rng);
+
+  void updateContext(const PlannerContext& context) override;
+  IterationResult iterate() override;
+  const Plan& plan() override;
+  void handOverRoot(const Vec2& robot) override;
+  std::vector<std::string> checkInvariants() const override;
+  TreeSnapshot tree() const override;
+  std::size_t treeSize() const override { return position_.size(); }
+  PlannerCounters counters() const override;
+
+  // Introspection for tests and benchmarks.
+  std::uint64_t attempts() const { return attempts_; }
+  std::size_t root() const { return root_; }
+  bool isBlocked(std::size_t node) const { return blocked_[node] != 0; }
+  double costOf(std::size_t node) { return cost(static_cast<Id>(node)); }
+  double searchBall() const;
+  double blockingRadius() const { return blockingRadius_; }
+
+ private:
+  using Id = TreeIndex::Id;
+  static constexpr Id kNone = 0xFFFFFFFFU;
+
+  struct BlockingObstacle {
+    Vec2 center;
+    BlockRegion region;
+  };
+
+  // Algorithm 2 and the pieces it calls, named as in the paper.
+  void expandTree();
+  Vec2 sample(bool& goalLine);
+  Vec2 sampleEllipse(double cBest);
+  void addNodeToTree(const Vec2& xNew, Id xClosest, const std::vector<Id>& xNear);
+  void rewireRandomNode();
+  void rewireFromRoot();
+  void restartRootRewiring();
+  // Algorithm 6.
+  void planPathForKSteps();
+  std::vector<Id> treePath(Id to) const;
+
+  Id addNode(const Vec2& x, Id parent);
+  void reparent(Id node, Id newParent);
+  double cost(Id node);
+  double rootCost() const;
+  void invalidateCosts() { ++costStamp_; }
+  bool collisionFree(const Vec2& a, const Vec2& b);
+  void tryConnectGoal(Id node, bool anyDistance);
+  void blockNodes(const std::vector<ObstacleObservation>& obstacles);
+  bool blockedByRule(Id node) const;
+  void reviveAncestors(Id node);
+  bool isDeadEnd(Id node) const { return deadEpoch_[node] == goalEpoch_; }
+  double h(Id node) const;
+  double nodeDistance(Id a, Id b) const;
+
+  PlanningProblem problem_;
+  RtRrtStarParams params_;
+  Rng rng_;
+  std::unique_ptr<TreeIndex> index_;
+  double robotRadius_ = 0.5;
+  double area_ = 1.0;  // mu(X): the bounding-box area
+  double blockingRadius_ = 2.0;
+  double densityDistance_ = 0.5;
+  double searchBallFloor_ = 0.5;
+  double goalRegion_ = 0.5;
+
+  // The tree. edge_[x] is the length of the edge to parent_[x].
+  std::vector<Vec2> position_;
+  struct Point {  // a plain copy of position_ for the hot distance loops (Debug builds too)
+    double x;
+    double y;
+  };
+  std::vector<Point> point_;
+  std::vector<Id> parent_;
+  std::vector<double> edge_;
+  std::vector<std::vector<Id>> children_;
+  Id root_ = 0;
+
+  // Lazy costs-to-reach: cost_[x] is valid when costStamp_[x] == costStamp_.
+  std::vector<double> cost_;
+  std::vector<std::uint64_t> nodeStamp_;
+  std::uint64_t costStamp_ = 1;
+  std::vector<Id> chain_;
+
+  // Dynamic obstacles: the sensed obstacles and the nodes within r_b of one (the rule).
+  std::vector<BlockingObstacle> obstacles_;
+  std::vector<std::uint8_t> blocked_;  // bytes, not vector<bool>: read in every rewiring step
+  std::vector<Id> blockedList_;
+
+  // Rewiring queues. Q_s pushes a node once per restart (visitEpoch_ == rootEpoch_).
+  std::deque<Id> qr_;
+  std::deque<Id> qs_;
+  std::vector<std::uint64_t> qsEpoch_;
+  std::uint64_t rootEpoch_ = 1;
+  double circleCost_ = 0.0;
+
+  // The goal, the node that reaches it, and Algorithm 6's state for the current goal.
+  Vec2 goal_;
+  Id goalNode_ = kNone;
+  std::uint64_t goalEpoch_ = 1;
+  std::vector<std::uint64_t> deadEpoch_;
+  Id bestEnd_ = 0;  // end of the best local path so far
+
+  std::uint64_t attempts_ = 0;
+  bool growthFinishedChecked_ = false;
+  bool failed_ = false;
+  PlannerCounters counters_;
+  std::vector<Id> near_;
+  std::vector<Id> planNodes_;
+  Plan plan_;
+};
+
+}  // namespace rtplan::planners

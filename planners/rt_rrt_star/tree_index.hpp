@@ -1,0 +1,123 @@
+#pragma once
+
+// The spatial index X_SI of RT-RRT* (Naderi et al. 2015, section 4.1): which tree nodes the
+// planner looks at for x_closest, for the epsilon-ball X_near and for obstacle blocking.
+//
+// Two implementations:
+//   - GridTreeIndex: the original's square cells, where a query sees only the nodes of its own
+//     cell and of the nearest *populated* cell in each of 8 directions (the 3x3 "window"). This
+//     truncates large neighbourhoods and blocking footprints, as the RT-FMT authors' baseline
+//     does (rt-rrt-star.md 4.4, 4.5).
+//   - KdTreeTreeIndex: the shared kd-tree; exact nearest node and exact balls.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "rtplan/framework/geometry.hpp"
+#include "rtplan/framework/neighbor_index.hpp"
+
+namespace rtplan::planners {
+
+/// The part of the tree an obstacle can block, captured once per tick: a list of grid cells
+/// (the window of the obstacle's cell), or everything.
+struct BlockRegion {
+  bool everywhere = true;
+  std::vector<std::int32_t> cells;  ///< sorted, when !everywhere
+};
+
+class TreeIndex {
+ public:
+  using Id = std::uint32_t;
+  virtual ~TreeIndex() = default;
+
+  /// Appends node `id` (ids are dense and added in order).
+  virtual void add(Id id, const Vec2& p) = 0;
+  /// The closest node among those the index lets a query at q see.
+  virtual std::optional<Id> closest(const Vec2& q) const = 0;
+  /// The visible nodes at distance strictly below `radius`, in a deterministic order.
+  virtual void near(const Vec2& q, double radius, std::vector<Id>& out) const = 0;
+  /// The region an obstacle centred at `center` may block.
+  virtual BlockRegion blockRegion(const Vec2& center) const = 0;
+  /// Whether node `id` lies in the region.
+  virtual bool inRegion(const BlockRegion& region, Id id) const = 0;
+  /// The nodes of the region at distance strictly below `radius` from `center`.
+  virtual void nodesInRegion(const BlockRegion& region, const Vec2& center, double radius,
+                             std::vector<Id>& out) const = 0;
+  /// Neighbour queries issued (closest, near and region scans), for the planner counters.
+  std::uint64_t queries() const { return queries_; }
+
+ protected:
+  mutable std::uint64_t queries_ = 0;
+};
+
+/// The original's grid: `cellSize` squares covering `bounds` (ceil division, so 15 x 15 cells
+/// of 2 m in the maze and 49 x 71 in the mine). Each cell keeps a link to the nearest populated
+/// cell in each of 8 directions (same row or column for W/N/E/S, the open quadrant for the
+/// diagonals, nearest by index distance, the first-populated cell winning ties), as [A]'s
+/// regionManager does. [A] refreshes the links of every cell on every insertion; we do it only
+/// when a cell becomes populated, which gives the same links: O(#cells) at most #cells times.
+class GridTreeIndex final : public TreeIndex {
+ public:
+  GridTreeIndex(const Box& bounds, double cellSize);
+
+  void add(Id id, const Vec2& p) override;
+  std::optional<Id> closest(const Vec2& q) const override;
+  void near(const Vec2& q, double radius, std::vector<Id>& out) const override;
+  BlockRegion blockRegion(const Vec2& center) const override;
+  bool inRegion(const BlockRegion& region, Id id) const override;
+  void nodesInRegion(const BlockRegion& region, const Vec2& center, double radius,
+                     std::vector<Id>& out) const override;
+
+  std::int32_t cellOf(const Vec2& p) const;
+  /// The cell itself and its up to 8 linked cells.
+  void window(std::int32_t cell, std::vector<std::int32_t>& out) const;
+  std::int32_t columns() const { return columns_; }
+  std::int32_t rows() const { return rows_; }
+
+ private:
+  static constexpr int kDirections = 8;
+  void linkNewlyPopulated(std::int32_t cell);
+
+  struct Point {  // plain doubles: the scans below are the hot loop, also in Debug builds
+    double x;
+    double y;
+  };
+  static double squaredDistance(const Point& a, const Point& b) {
+    const double dx = a.x - b.x;
+    const double dy = a.y - b.y;
+    return dx * dx + dy * dy;
+  }
+
+  Box bounds_;
+  double cellSize_;
+  std::int32_t columns_ = 0;
+  std::int32_t rows_ = 0;
+  std::vector<Point> points_;
+  std::vector<std::int32_t> nodeCell_;
+  std::vector<std::vector<Id>> cellNodes_;
+  std::vector<std::array<std::int32_t, kDirections>> links_;
+  mutable std::vector<std::int32_t> scratchCells_;
+};
+
+/// The shared kd-tree (rtplan::makeKdTreeIndex): exact queries; an obstacle may block any node.
+class KdTreeTreeIndex final : public TreeIndex {
+ public:
+  KdTreeTreeIndex();
+
+  void add(Id id, const Vec2& p) override;
+  std::optional<Id> closest(const Vec2& q) const override;
+  void near(const Vec2& q, double radius, std::vector<Id>& out) const override;
+  BlockRegion blockRegion(const Vec2& center) const override;
+  bool inRegion(const BlockRegion& region, Id id) const override;
+  void nodesInRegion(const BlockRegion& region, const Vec2& center, double radius,
+                     std::vector<Id>& out) const override;
+
+ private:
+  std::unique_ptr<NeighborIndex> index_;
+  mutable std::vector<NeighborIndex::Neighbor> scratch_;
+};
+
+}  // namespace rtplan::planners

@@ -1,0 +1,316 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "rtplan/experiments/outputs.hpp"
+#include "rtplan/experiments/runner.hpp"
+#include "rtplan/experiments/suite.hpp"
+#include "rtplan/framework/errors.hpp"
+#include "rtplan/framework/record_json.hpp"
+#include "test_support.hpp"
+
+namespace rtplan::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using Json = nlohmann::json;
+
+const char* kSmallSuite = R"({
+  "format": "rtplan-suite/1", "name": "small", "seed": 7,
+  "scenarios": ["wall"], "experiments": [1, 2], "samples": [300], "repetitions": 3,
+  "planners": [
+    {"config": "fmt", "label": "FMT*", "planner": "fmt_star"},
+    {"config": "rtfmt", "label": "RT-FMT", "planner": "rt_fmt", "params": {"preset": "reference_code"}}
+  ],
+  "trial": {"time_limit_s": 60}
+})";
+
+Suite smallSuite() { return parseSuite(kSmallSuite, "small.json", testing::builtins()); }
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("rtplan_test_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+RunOptions quietOptions(std::size_t jobs) {
+  RunOptions options;
+  options.jobs = jobs;
+  options.writeReports = false;
+  return options;
+}
+
+/// The trials of a directory, sorted by key, without the CPU-time fields (the only ones that
+/// may differ between two runs of the same trial).
+std::vector<Json> comparable(const fs::path& dir) {
+  std::vector<Json> trials = readTrials((dir / "trials.jsonl").string());
+  for (Json& t : trials) {
+    t = withoutCpuFields(t);
+  }
+  std::sort(trials.begin(), trials.end(),
+            [](const Json& a, const Json& b) { return a["key"] < b["key"]; });
+  return trials;
+}
+
+std::string suiteError(const std::string& text) {
+  try {
+    parseSuite(text, "s.json", testing::builtins());
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Suite, BadSuitesNameTheFieldAndTheProblem) {
+  const std::string base = R"("format": "rtplan-suite/1", "name": "x", "scenarios": ["wall"],
+      "experiments": [1], "samples": [100], "repetitions": 1)";
+  const std::string fmtPlanner = R"("planners": [{"planner": "fmt_star"}])";
+  EXPECT_THAT(suiteError("{"), HasSubstr("s.json: malformed JSON"));
+  EXPECT_THAT(suiteError("{" + base + ", " + fmtPlanner + R"(, "extra": 1})"),
+              HasSubstr("/extra: unknown key"));
+  EXPECT_THAT(suiteError("{" + base + R"(, "planners": [{"planner": "fmt"}]})"),
+              HasSubstr("/planners/0/planner: unknown planner 'fmt'"));
+  EXPECT_THAT(suiteError("{" + base + R"(, "planners": [{"planner": "fmt_star", "params": {"gama_s": 1}}]})"),
+              HasSubstr("/planners/0/params"));
+  EXPECT_THAT(suiteError(R"({"format": "rtplan-suite/1", "name": "x", "scenarios": ["nowhere"],
+      "experiments": [1], "samples": [100], "repetitions": 1, )" + fmtPlanner + "}"),
+              HasSubstr("/scenarios/0: 'nowhere' is neither a registered scenario"));
+  EXPECT_THAT(suiteError(R"({"format": "rtplan-suite/1", "name": "x", "scenarios": ["wall"],
+      "experiments": [4], "samples": [100], "repetitions": 1, )" + fmtPlanner + "}"),
+              HasSubstr("/experiments/0: must be in [1, 3]"));
+  EXPECT_THAT(suiteError(R"({"format": "rtplan-suite/1", "name": "x", "scenarios": ["wall"],
+      "experiments": [1], "samples": [], "repetitions": 1, )" + fmtPlanner + "}"),
+              HasSubstr("/samples: must not be empty"));
+  EXPECT_THAT(suiteError("{" + base + R"(, "planners": [{"planner": "fmt_star"}, {"planner": "fmt_star"}]})"),
+              HasSubstr("duplicate configuration name 'fmt_star'"));
+  EXPECT_THAT(suiteError(R"({"format": "rtplan-suite/2"})"), HasSubstr("/format"));
+  EXPECT_THROW(parseShard("3/3"), ConfigError);
+  EXPECT_THROW(parseShard("a/b"), ConfigError);
+  EXPECT_EQ(parseShard("2/5").index, 2U);
+}
+
+TEST(Suite, ShippedSuitesLoad) {
+  for (const char* name : {"bench/suites/paper.json", "bench/suites/quick.json"}) {
+    if (!testing::builtins().planners.contains("rt_rrt_star")) {
+      GTEST_SKIP() << "rt_rrt_star is not registered in this build";
+    }
+    const Suite suite = loadSuiteFile(name, testing::builtins());
+    EXPECT_FALSE(expandMatrix(suite).empty()) << name;
+  }
+  const Suite paper = loadSuiteFile("bench/suites/paper.json", testing::builtins());
+  // 2 scenes x 3 experiments x 2 real-time planners + 2 x 1 x 2 static ones, x 5 x 50.
+  EXPECT_EQ(expandMatrix(paper).size(), (2U * 3U * 2U + 2U * 1U * 2U) * 5U * 50U);
+}
+
+TEST(Suite, MatrixKeysAreUniqueAndSeedsArePairedByRepetition) {
+  const Suite suite = smallSuite();
+  const std::vector<TrialSpec> matrix = expandMatrix(suite);
+  ASSERT_EQ(matrix.size(), 2U * 2U * 3U);
+  std::set<std::string> keys;
+  for (const TrialSpec& spec : matrix) {
+    EXPECT_TRUE(keys.insert(spec.key).second) << spec.key;
+    for (const TrialSpec& other : matrix) {
+      EXPECT_EQ(spec.repetition == other.repetition, spec.seed == other.seed);
+    }
+  }
+}
+
+TEST(Runner, ResultsDoNotDependOnTheNumberOfJobs) {
+  const Suite suite = smallSuite();
+  const fs::path one = freshDir("jobs1");
+  const fs::path two = freshDir("jobs2");
+  EXPECT_EQ(runSuite(suite, testing::builtins(), one.string(), quietOptions(1)).ran, 12U);
+  EXPECT_EQ(runSuite(suite, testing::builtins(), two.string(), quietOptions(2)).ran, 12U);
+  EXPECT_EQ(comparable(one), comparable(two));
+}
+
+TEST(Runner, ResumesAfterAKillAndRunsOnlyTheMissingTrials) {
+  const Suite suite = smallSuite();
+  const fs::path full = freshDir("full");
+  runSuite(suite, testing::builtins(), full.string(), quietOptions(2));
+
+  // A killed run: five complete records and half of a sixth.
+  const fs::path killed = freshDir("killed");
+  fs::create_directories(killed);
+  std::ifstream in(full / "trials.jsonl");
+  std::ofstream out(killed / "trials.jsonl");
+  std::string line;
+  for (int i = 0; i < 5 && std::getline(in, line); ++i) {
+    out << line << '\n';
+  }
+  std::getline(in, line);
+  out << line.substr(0, line.size() / 2);
+  out.close();
+
+  const RunStats stats = runSuite(suite, testing::builtins(), killed.string(), quietOptions(2));
+  EXPECT_EQ(stats.skipped, 5U);
+  EXPECT_EQ(stats.ran, 7U);
+  EXPECT_EQ(comparable(killed), comparable(full));
+  // Running again finds nothing to do.
+  EXPECT_EQ(runSuite(suite, testing::builtins(), killed.string(), quietOptions(2)).ran, 0U);
+}
+
+TEST(Runner, ShardsMergedEqualASingleRun) {
+  const Suite suite = smallSuite();
+  const fs::path single = freshDir("single");
+  runSuite(suite, testing::builtins(), single.string(), quietOptions(1));
+  std::vector<std::string> shardDirs;
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const fs::path dir = freshDir("shard" + std::to_string(i));
+    RunOptions options = quietOptions(1);
+    options.shard = {i, 3};
+    total += runSuite(suite, testing::builtins(), dir.string(), options).ran;
+    shardDirs.push_back(dir.string());
+  }
+  EXPECT_EQ(total, 12U);
+  const fs::path merged = freshDir("merged");
+  EXPECT_EQ(mergeShards(shardDirs, merged.string(), testing::builtins(), quietOptions(1)), 12U);
+  EXPECT_EQ(comparable(merged), comparable(single));
+}
+
+TEST(Runner, AThrowingTrialIsRecordedAndTheSweepGoesOn) {
+  Registries registries = makeBuiltinRegistries();
+  PlannerEntry broken;
+  broken.name = "broken";
+  broken.summary = "throws";
+  broken.factory = [](const PlanningProblem&, const ParamSet&, Rng) -> std::unique_ptr<Planner> {
+    throw std::runtime_error("deliberate failure");
+  };
+  registries.planners.add(broken);
+  const Suite suite = parseSuite(R"({"format": "rtplan-suite/1", "name": "b", "scenarios": ["wall"],
+      "experiments": [1], "samples": [200], "repetitions": 2,
+      "planners": [{"planner": "broken"}, {"planner": "fmt_star"}]})",
+                                 "b.json", registries);
+  const fs::path dir = freshDir("broken");
+  const RunStats stats = runSuite(suite, registries, dir.string(), quietOptions(2));
+  EXPECT_EQ(stats.ran, 4U);
+  EXPECT_EQ(stats.errors, 2U);
+  int errors = 0;
+  for (const Json& t : readTrials((dir / "trials.jsonl").string())) {
+    if (t["status"] == "error") {
+      ++errors;
+      EXPECT_EQ(t["error"], "deliberate failure");
+      EXPECT_EQ(t["config"], "broken");
+    } else {
+      EXPECT_EQ(t["status"], "reached_goal");
+    }
+  }
+  EXPECT_EQ(errors, 2);
+}
+
+/// A reader of the OMPL log grammar (benchmarking-landscape.md 1.2), strict where
+/// ompl_benchmark_statistics.py relies on the layout.
+struct OmplLog {
+  std::string experiment;
+  std::map<std::string, std::vector<std::vector<std::string>>> runs;  // planner -> rows
+  std::map<std::string, std::vector<std::string>> properties;
+};
+
+OmplLog readOmplLog(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  OmplLog log;
+  const auto next = [&] {
+    if (!std::getline(in, line)) {
+      throw std::runtime_error("unexpected end of log");
+    }
+    return line;
+  };
+  const auto count = [&](const std::string& suffix) {
+    next();
+    if (line.size() <= suffix.size() || line.substr(line.size() - suffix.size()) != suffix) {
+      throw std::runtime_error("expected '... " + suffix + "', got '" + line + "'");
+    }
+    return std::stoul(line);
+  };
+  next();  // version line
+  if (next().rfind("Experiment ", 0) != 0) throw std::runtime_error("no Experiment line");
+  log.experiment = line.substr(11);
+  for (unsigned long n = count("experiment properties"); n > 0; --n) {
+    if (next().find(" = ") == std::string::npos) throw std::runtime_error("bad property " + line);
+  }
+  if (next().rfind("Running on ", 0) != 0) throw std::runtime_error("no Running on");
+  if (next().rfind("Starting at ", 0) != 0) throw std::runtime_error("no Starting at");
+  if (next() != "<<<|") throw std::runtime_error("no setup block");
+  while (next() != "|>>>") {
+  }
+  if (next().find(" is the random seed") == std::string::npos) throw std::runtime_error("seed");
+  count("seconds per run");
+  count("MB per run");
+  count("runs per planner");
+  count("seconds spent to collect the data");
+  for (unsigned long n = count("enum type"); n > 0; --n) {
+    next();
+  }
+  for (unsigned long p = count("planners"); p > 0; --p) {
+    const std::string planner = next();
+    for (unsigned long n = count("common properties"); n > 0; --n) {
+      next();
+    }
+    std::vector<std::string>& props = log.properties[planner];
+    for (unsigned long n = count("properties for each run"); n > 0; --n) {
+      props.push_back(next());
+    }
+    for (unsigned long r = count("runs"); r > 0; --r) {
+      next();
+      std::vector<std::string> values;
+      std::size_t start = 0;
+      for (std::size_t end = line.find("; "); end != std::string::npos;
+           end = line.find("; ", start)) {
+        values.push_back(line.substr(start, end - start));
+        start = end + 2;
+      }
+      if (start != line.size()) throw std::runtime_error("a value without '; ': " + line);
+      if (values.size() != props.size()) throw std::runtime_error("wrong value count: " + line);
+      log.runs[planner].push_back(values);
+    }
+    if (next() != ".") throw std::runtime_error("expected '.' after the runs, got " + line);
+  }
+  if (std::getline(in, line)) throw std::runtime_error("trailing content: " + line);
+  return log;
+}
+
+TEST(Outputs, OmplLogsFollowTheGrammarAndCsvHasOneRowPerTrial) {
+  const Suite suite = smallSuite();
+  const fs::path dir = freshDir("outputs");
+  runSuite(suite, testing::builtins(), dir.string(), quietOptions(2));
+  const std::vector<Json> trials = readTrials((dir / "trials.jsonl").string());
+  const std::vector<std::string> logs = writeOmplLogs((dir / "ompl").string(), trials);
+  ASSERT_EQ(logs.size(), 2U);  // one per (scenario, experiment, samples)
+  std::size_t runs = 0;
+  for (const std::string& path : logs) {
+    OmplLog log;
+    ASSERT_NO_THROW(log = readOmplLog(path)) << path;
+    EXPECT_THAT(log.experiment, HasSubstr("small_wall_exp"));
+    ASSERT_EQ(log.runs.size(), 2U);
+    for (const auto& [planner, rows] : log.runs) {
+      runs += rows.size();
+      EXPECT_EQ(log.properties[planner].front(), "time REAL");
+      for (const auto& row : rows) {
+        EXPECT_EQ(row[1], "1");  // solved
+        EXPECT_FALSE(row[0].empty());
+      }
+    }
+  }
+  EXPECT_EQ(runs, trials.size());
+
+  writeTrialsCsv((dir / "trials.csv").string(), trials);
+  std::ifstream csv(dir / "trials.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("key,suite,config,label,scenario,planner,experiment,samples", 0), 0U);
+  std::size_t rows = 0;
+  for (std::string row; std::getline(csv, row);) {
+    ++rows;
+  }
+  EXPECT_EQ(rows, trials.size());
+}
+
+}  // namespace
+}  // namespace rtplan::experiments

@@ -1,0 +1,5 @@
+rtplan_add_test(rtplan_metrics_test SOURCES
+  statistics_test.cpp
+  summary_test.cpp
+  LIBS rtplan::metrics
+)

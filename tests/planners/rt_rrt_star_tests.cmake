@@ -1,0 +1,1 @@
+rtplan_add_test(rtplan_rt_rrt_star_test SOURCES rt_rrt_star_test.cpp)

@@ -1,0 +1,462 @@
+#!/usr/bin/python3
+"""End-to-end test of scripts/report.py on a synthetic sweep directory.
+
+Builds DIR/trials.jsonl (72 trials: 2 scenes x 3 experiments x 2 configs x 2 sample counts x
+3 repetitions, with collisions, planner failures, a timeout and an error) and a matching
+DIR/summary.json, runs report.py, and checks the tables, the claims, the figures and the
+error handling. Prints one line per check and "report: N passed, M failed"; exits 1 if any
+check failed.
+
+Usage: /usr/bin/python3 tests/report/test_report.py [--keep DIR]
+  --keep DIR   build the synthetic sweep in DIR and keep it (to look at the report)
+"""
+
+from __future__ import annotations
+
+import argparse
+import base64
+import importlib.util
+import json
+import math
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+REPORT = REPO / "scripts" / "report.py"
+PYTHON = sys.executable
+SCENES = ("maze", "mine")
+CONFIGS = (("rt_fmt", "RT-FMT", "rt_fmt"), ("rt_rrt_star", "RT-RRT*", "rt_rrt_star"))
+SAMPLES = (500, 1500)
+REPS = 3
+OMITTED_GROUP = ("mine", 2, "rt_rrt_star", 1500)  # in trials.jsonl, not in summary.json
+NULL_ELLIPSE_GROUP = ("maze", 1, "rt_fmt", 1500)  # ellipse90: null -> computed by report
+ERROR_MESSAGE = "std::bad_alloc while building the tree"
+CLAIMS = [
+    {"id": "exp1_cost", "claim": "RT-FMT has lower Exp 1 executed cost", "paper": "lower",
+     "measured": "-3.1 m", "interval": "[-4.0, -2.2]", "holds": True, "note": "paired"},
+    {"id": "exp3_maze_success", "claim": "RT-FMT reaches 100 % in maze Exp 3", "paper": "100 %",
+     "measured": "66.7 %", "interval": "[20.8, 93.9]", "holds": False, "note": "small n"},
+    {"id": "exp3_mine_success", "claim": "RT-FMT 84 % in mine Exp 3", "paper": "84 %",
+     "measured": "–", "interval": "", "holds": None, "note": "not enough trials"},
+]
+
+
+# ---- synthetic data --------------------------------------------------------------------------
+
+
+def status_of(scene: str, exp: int, config: str, samples: int, rep: int) -> str:
+    """Deterministic outcome pattern with every failure kind present."""
+    if (scene, exp, config, samples, rep) == ("mine", 3, "rt_fmt", 1500, 2):
+        return "error"
+    if (scene, exp, config, samples, rep) == ("mine", 1, "rt_rrt_star", 500, 1):
+        return "timeout"
+    if config == "rt_rrt_star" and samples == 500 and rep == 0 and scene == "maze":
+        return "planner_failed"
+    if exp == 3 and (rep + samples // 500 + (config == "rt_rrt_star")) % 3 == 0:
+        return "collision"
+    return "reached_goal"
+
+
+def make_trial(scene: str, exp: int, config: tuple, samples: int, rep: int) -> dict:
+    name, label, planner = config
+    status = status_of(scene, exp, name, samples, rep)
+    key = f"{scene}/{name}/exp{exp}/n{samples}/rep{rep}"
+    base = {"suite": "synthetic_suite", "key": key, "config": name, "label": label,
+            "planner": planner, "scenario": scene, "experiment": exp, "samples": samples,
+            "repetition": rep, "seed": 1000 + rep, "status": status}
+    if status == "error":
+        return dict(base, error=ERROR_MESSAGE)
+    slow = 1.6 if name == "rt_rrt_star" else 1.0
+    scale = 3.0 if scene == "mine" else 1.0
+    plan = 0.4 * slow * samples / 500 + 0.03 * rep
+    cost = scale * (60.0 * slow - samples / 250 + 1.5 * rep + (8 if exp == 3 else 0))
+    found = status not in ("planner_failed", "timeout")
+    reached = status == "reached_goal"
+    first = plan if exp == 1 else 0.02
+    return dict(base, planned_cost=cost - 1 if found else None,
+                executed_cost=cost if status != "planner_failed" else 0.0,
+                planning_time_s=plan if found else None,
+                planning_cpu_s=plan / 4 if found else None,
+                arrival_time_s=(first + cost / 2.0) if reached else None,
+                first_motion_s=first if status != "planner_failed" else None,
+                tick_cpu_p99_us=120.0 * slow + rep, tick_cpu_max_us=300.0 * slow,
+                params={"gamma_s": 1.1}, failure_reason="")
+
+
+def make_trials() -> list[dict]:
+    return [make_trial(s, e, c, n, r) for s in SCENES for e in (1, 2, 3) for c in CONFIGS
+            for n in SAMPLES for r in range(REPS)]
+
+
+def wilson(k: int, n: int, z: float = 1.959963984540054) -> list[float]:
+    p = k / n
+    d = 1 + z * z / n
+    c = (p + z * z / (2 * n)) / d
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return [max(0.0, c - h), min(1.0, c + h)]
+
+
+def stats(values: list, trials: int) -> dict:
+    vals = [v for v in values if v is not None]
+    if not vals:
+        return {"n": 0, "excluded": trials, "mean": None, "sd": 0.0, "median": None,
+                "boot95": [None, None]}
+    mean = sum(vals) / len(vals)
+    sd = math.sqrt(sum((v - mean) ** 2 for v in vals) / (len(vals) - 1)) if len(vals) > 1 else 0
+    return {"n": len(vals), "excluded": trials - len(vals), "mean": mean, "sd": sd,
+            "median": sorted(vals)[len(vals) // 2], "boot95": [min(vals), max(vals)]}
+
+
+def make_group(key: tuple, members: list[dict]) -> dict:
+    scene, exp, config, samples = key
+    n = len(members)
+    counts: dict = {}
+    for t in members:
+        counts[t["status"]] = counts.get(t["status"], 0) + 1
+    k = counts.get("reached_goal", 0)
+    ok = [t for t in members if t["status"] == "reached_goal"]
+    planned = [t for t in members if t.get("planned_cost") is not None]
+    metrics = {
+        "planning_time_s": stats([t["planning_time_s"] for t in planned], n),
+        "planning_cpu_s": stats([t["planning_cpu_s"] for t in planned], n),
+        "executed_cost": stats([t["executed_cost"] for t in ok], n),
+        "arrival_time_s": stats([t["arrival_time_s"] for t in ok], n),
+        "first_motion_s": stats([t.get("first_motion_s") for t in members], n),
+        "tick_cpu_p99_us": stats([t.get("tick_cpu_p99_us") for t in members], n),
+    }
+    ellipse = None
+    if exp == 1 and key != NULL_ELLIPSE_GROUP and len(ok) >= 2:
+        xs = [t["planning_time_s"] for t in ok]
+        ys = [t["executed_cost"] for t in ok]
+        ellipse = {"center": [sum(xs) / len(xs), sum(ys) / len(ys)], "semi_major": 3.0,
+                   "semi_minor": 0.05, "angle_rad": 1.5, "n": len(ok)}
+    return {"scenario": scene, "experiment": exp, "config": config,
+            "label": members[0]["label"], "planner": members[0]["planner"], "samples": samples,
+            "trials": n, "status_counts": counts,
+            "success": {"k": k, "n": n, "rate": k / n, "wilson95": wilson(k, n)},
+            "metrics": metrics, "ellipse90": ellipse}
+
+
+def make_summary(trials: list[dict]) -> dict:
+    by_key: dict = {}
+    for t in trials:
+        by_key.setdefault((t["scenario"], t["experiment"], t["config"], t["samples"]),
+                          []).append(t)
+    groups = [make_group(k, m) for k, m in by_key.items() if k != OMITTED_GROUP]
+    comparisons = [
+        {"scenario": "maze", "experiment": 1, "samples": 1500, "metric": "executed_cost",
+         "a": "rt_fmt", "b": "rt_rrt_star", "n_pairs": 3, "w_plus": 0, "w_minus": 6,
+         "z": -1.6, "p": 0.1088, "effect_r": -0.92, "rank_biserial": -1.0,
+         "median_difference": -36.0},
+        {"scenario": "mine", "experiment": 2, "samples": 500, "metric": "arrival_time_s",
+         "a": "rt_fmt", "b": "rt_rrt_star", "n_pairs": 3, "w_plus": 0, "w_minus": 6,
+         "z": -1.6, "p": 2.5e-7, "effect_r": -0.92, "rank_biserial": -1.0,
+         "median_difference": -54.0},
+    ]
+    return {"format": "rtplan-summary/1", "groups": groups, "comparisons": comparisons,
+            "claims": CLAIMS}
+
+
+def write_dir(path: Path, trials: list[dict], summary: dict) -> Path:
+    path.mkdir(parents=True, exist_ok=True)
+    with open(path / "trials.jsonl", "w", encoding="utf-8") as f:
+        for t in trials:
+            f.write(json.dumps(t) + "\n")
+    (path / "summary.json").write_text(json.dumps(summary, indent=1), encoding="utf-8")
+    return path
+
+
+def run_report(path: Path) -> subprocess.CompletedProcess:
+    return subprocess.run([PYTHON, str(REPORT), str(path)], capture_output=True, text=True,
+                          timeout=300)
+
+
+# ---- checks ----------------------------------------------------------------------------------
+
+
+def md_label(label: str) -> str:
+    return label.replace("*", "\\*")
+
+
+def success_cell(group: dict) -> str:
+    s = group["success"]
+    lo, hi = s["wilson95"]
+    return f"{100 * s['rate']:.1f} % [{100 * lo:.1f}, {100 * hi:.1f}]"
+
+
+def find_group(summary: dict, key: tuple) -> dict:
+    return next(g for g in summary["groups"]
+                if (g["scenario"], g["experiment"], g["config"], g["samples"]) == key)
+
+
+def table_row(md: str, *cells: str) -> str:
+    """The first Markdown table row that starts with these cells."""
+    prefix = "| " + " | ".join(cells) + " |"
+    rows = [line for line in md.splitlines() if line.startswith(prefix)]
+    assert rows, f"no table row starting with {prefix!r}"
+    return rows[0]
+
+
+def section(md: str, heading: str) -> str:
+    """The Markdown text from the '### heading' line to the next heading."""
+    start = md.index(heading)
+    rest = md[start + len(heading):]
+    match = re.search(r"\n#{1,3} ", rest)
+    return rest[: match.start()] if match else rest
+
+
+def check_full_report(ctx: dict) -> None:
+    assert ctx["result"].returncode == 0, ctx["result"].stderr
+    assert (ctx["dir"] / "report.md").is_file() and (ctx["dir"] / "report.html").is_file()
+
+
+def check_header(ctx: dict) -> None:
+    md, trials = ctx["md"], ctx["trials"]
+    first = md.splitlines()[0]
+    assert first == "# rtplan report: synthetic\\_suite", first
+    assert f"{len(trials)} trials" in md
+    for status in ("reached_goal", "collision", "planner_failed", "timeout", "error"):
+        n = sum(t["status"] == status for t in trials)
+        assert n > 0, status
+        table_row(md, status.replace("_", "\\_"), str(n))
+    assert "How failed trials are treated" in md and "excluded" in md
+
+
+def check_group_rows(ctx: dict) -> None:
+    md, summary = ctx["md"], ctx["summary"]
+    for key in [("maze", 1, "rt_fmt", 500), ("maze", 3, "rt_rrt_star", 1500),
+                ("mine", 3, "rt_fmt", 1500), ("mine", 1, "rt_rrt_star", 500)]:
+        group = find_group(summary, key)
+        scene, exp, config, samples = key
+        label = md_label(group["label"])
+        part = section(md, f"### {scene}: Exp {exp} ")
+        prefix = "| " + " | ".join([label, str(samples), str(group["trials"]),
+                                    success_cell(group)]) + " |"
+        rows = [line for line in part.splitlines() if line.startswith(prefix)]
+        assert rows, f"{key}: no row starting with {prefix!r}"
+        for status, n in group["status_counts"].items():
+            assert f"{status.replace('_', chr(92) + '_')} {n}" in rows[0], (key, rows[0])
+    mean = find_group(summary, ("maze", 1, "rt_fmt", 500))["metrics"]["executed_cost"]["mean"]
+    assert f"| {mean:.4g} ± " in md, mean
+
+
+def check_excluded_visible(ctx: dict) -> None:
+    """Groups with failures show (n=k) on the metrics that exclude them."""
+    group = find_group(ctx["summary"], ("maze", 3, "rt_rrt_star", 1500))
+    n_cost = group["metrics"]["executed_cost"]["n"]
+    assert 0 < n_cost < group["trials"], group
+    row = table_row(section(ctx["md"], "### maze: Exp 3 "), "RT-RRT\\*", "1500")
+    assert f"(n={n_cost})" in row, row
+
+
+def check_omitted_group(ctx: dict) -> None:
+    scene, exp, config, samples = OMITTED_GROUP
+    row = table_row(section(ctx["md"], f"### {scene}: Exp {exp} "), "RT-RRT\\*", str(samples))
+    assert "(not in summary.json)" in row, row
+    assert "is not in summary.json" in ctx["md"]
+
+
+def check_error_visible(ctx: dict) -> None:
+    md, html = ctx["md"], ctx["html"]
+    assert ERROR_MESSAGE.replace("_", "\\_") in md and ERROR_MESSAGE in html
+    row = table_row(section(md, "### mine: Exp 3 "), "RT-FMT", "1500")
+    assert "error 1" in row, row
+
+
+def check_comparisons(ctx: dict) -> None:
+    md = ctx["md"]
+    row = table_row(md, "maze", "1", "1500", "Executed cost (m)", "RT-FMT", "RT-RRT\\*", "3")
+    assert "-36" in row and "0.109" in row, row
+    row = table_row(md, "mine", "2", "500", "Arrival time (s)")
+    assert "2.5e-07" in row, row
+
+
+def check_claims_last(ctx: dict) -> None:
+    md = ctx["md"]
+    h2 = [line for line in md.splitlines() if line.startswith("## ")]
+    assert h2[-1] == "## The paper's claims", h2
+    claims_part = md[md.index("## The paper's claims"):]
+    for claim, mark in zip(CLAIMS, ("✓", "✗", "–")):
+        row = table_row(claims_part, claim["id"].replace("_", "\\_"))
+        assert f"| {mark} |" in row, row
+        assert claim["note"] in row
+    html = ctx["html"]
+    assert html.rindex("<h2") == html.index("The paper&#x27;s claims") - len('<h2 id="claims">') \
+        or html.rindex("<h2") > html.rindex("Paired comparisons")
+    assert '<td class="ok">✓</td>' in html and '<td class="bad">✗</td>' in html
+
+
+def check_figures(ctx: dict) -> None:
+    md, html, out = ctx["md"], ctx["html"], ctx["dir"]
+    refs = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", md)
+    expected = {f"figures/{s}_{f}.svg" for s in SCENES
+                for f in ("exp1_cost_vs_planning_time", "exp2_vs_exp1", "exp3_vs_exp1",
+                          "success")}
+    assert set(refs) == expected, sorted(set(refs) ^ expected)
+    for ref in refs:
+        root = ET.parse(out / ref).getroot()
+        assert root.tag.endswith("svg"), ref
+    embedded = re.findall(r'src="data:image/svg\+xml;base64,([^"]+)"', html)
+    assert len(embedded) == len(refs), (len(embedded), len(refs))
+    for data in embedded:
+        assert ET.fromstring(base64.b64decode(data)).tag.endswith("svg")
+    others = [s for s in re.findall(r'src="([^"]*)"', html) if not s.startswith("data:")]
+    assert not others, others
+
+
+def check_fallback_ellipse(ctx: dict) -> None:
+    """Every Exp 1 group with >= 3 runs has an ellipse, the one with ellipse90 null included
+    (computed from its runs); the computation matches the 90 % data ellipse."""
+    svg = (ctx["dir"] / "figures" / "maze_exp1_cost_vs_planning_time.svg").read_text()
+    ids = sorted(re.findall(r'id="(ellipse90-[^"]+)"', svg))
+    assert ids == ["ellipse90-rt_fmt-1500", "ellipse90-rt_fmt-500", "ellipse90-rt_rrt_star-1500",
+                   "ellipse90-rt_rrt_star-500"], ids
+    report = load_report_module()
+    e = report.ellipse_from_points([(1, 0), (-1, 0), (0, 2), (0, -2)])
+    r2 = -2 * math.log(0.1)
+    assert math.isclose(e["semi_major"], math.sqrt(8 / 3 * r2)), e
+    assert math.isclose(e["semi_minor"], math.sqrt(2 / 3 * r2)), e
+    assert math.isclose(abs(e["angle_rad"]), math.pi / 2), e
+    assert report.ellipse_from_points([(0, 0), (1, 1)]) is None
+
+
+def load_report_module():
+    spec = importlib.util.spec_from_file_location("report", REPORT)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["report"] = module  # dataclasses look their module up there
+    spec.loader.exec_module(module)
+    return module
+
+
+def check_html_tables(ctx: dict) -> None:
+    md_tables = sum(1 for line in ctx["md"].splitlines() if re.match(r"^\|-*-?:?\|", line)
+                    or re.match(r"^\|(---:?\|)+$", line))
+    assert ctx["html"].count("<table>") == md_tables, (ctx["html"].count("<table>"), md_tables)
+    assert ctx["html"].startswith("<!DOCTYPE html>") and ctx["html"].rstrip().endswith("</html>")
+
+
+def check_partial_dir(ctx: dict) -> None:
+    """Only Exp 1 of one scene, a sparse summary: report works, absent figures are skipped."""
+    trials = [t for t in ctx["trials"] if t["scenario"] == "maze" and t["experiment"] == 1]
+    summary = {"format": "rtplan-summary/1",
+               "groups": [{"scenario": "maze", "experiment": 1, "config": "rt_fmt",
+                           "samples": 500, "trials": 3, "ellipse90": None,
+                           "metrics": {"executed_cost": {"n": 0}}}]}
+    out = write_dir(ctx["tmp"] / "partial", trials, summary)
+    result = run_report(out)
+    assert result.returncode == 0, result.stderr
+    names = sorted(p.name for p in (out / "figures").iterdir())
+    assert names == ["maze_exp1_cost_vs_planning_time.svg", "maze_success.svg"], names
+    md = (out / "report.md").read_text()
+    assert "summary.json has no claims." in md and "summary.json has no comparisons." in md
+
+
+def check_truncated_last_line(ctx: dict) -> None:
+    out = write_dir(ctx["tmp"] / "truncated", ctx["trials"][:6], make_summary(ctx["trials"][:6]))
+    with open(out / "trials.jsonl", "a", encoding="utf-8") as f:
+        f.write('{"scenario": "maze", "exper')
+    result = run_report(out)
+    assert result.returncode == 0, result.stderr
+    assert "line 7 is truncated" in result.stderr, result.stderr
+
+
+def bad_input_cases(ctx: dict) -> list[tuple[str, Path, str]]:
+    """(name, DIR, expected fragment of the message)."""
+    tmp, trials = ctx["tmp"], ctx["trials"][:6]
+    summary = make_summary(trials)
+    cases = [("missing dir", tmp / "does-not-exist", "not a directory")]
+    d = write_dir(tmp / "no_trials", trials, summary)
+    (d / "trials.jsonl").unlink()
+    cases.append(("missing trials.jsonl", d, "trials.jsonl: not found"))
+    d = write_dir(tmp / "no_summary", trials, summary)
+    (d / "summary.json").unlink()
+    cases.append(("missing summary.json", d, "summary.json: not found"))
+    d = write_dir(tmp / "bad_line", trials, summary)
+    lines = (d / "trials.jsonl").read_text().splitlines(keepends=True)
+    lines[2] = lines[2][:40] + "\n"
+    (d / "trials.jsonl").write_text("".join(lines))
+    cases.append(("malformed line 3", d, "trials.jsonl:3: malformed JSON"))
+    d = write_dir(tmp / "no_status", trials, summary)
+    lines = (d / "trials.jsonl").read_text().splitlines(keepends=True)
+    record = json.loads(lines[4])
+    del record["status"]
+    lines[4] = json.dumps(record) + "\n"
+    (d / "trials.jsonl").write_text("".join(lines))
+    cases.append(("record without status", d, "trials.jsonl:5: trial record lacks status"))
+    d = write_dir(tmp / "bad_summary", trials, summary)
+    (d / "summary.json").write_text('{"format": "rtplan-summary/1", "groups": [')
+    cases.append(("malformed summary", d, "summary.json:1: malformed JSON"))
+    d = write_dir(tmp / "wrong_format", trials, dict(summary, format="other/2"))
+    cases.append(("wrong summary format", d, "format is 'other/2'"))
+    return cases
+
+
+def check_bad_inputs(ctx: dict) -> None:
+    for name, path, fragment in bad_input_cases(ctx):
+        result = run_report(path)
+        lines = result.stderr.strip().splitlines()
+        assert result.returncode != 0, f"{name}: exit 0"
+        assert len(lines) == 1, f"{name}: {len(lines)} lines: {result.stderr!r}"
+        assert lines[0].startswith("report.py: error: "), f"{name}: {lines[0]!r}"
+        assert fragment in lines[0], f"{name}: {lines[0]!r} lacks {fragment!r}"
+        print(f"    {name}: {lines[0]}")
+
+
+def check_deterministic(ctx: dict) -> None:
+    """A second run over the same DIR writes byte-identical files."""
+    out = ctx["dir"]
+    before = {p: p.read_bytes() for p in [out / "report.md", out / "report.html",
+                                          *sorted((out / "figures").iterdir())]}
+    result = run_report(out)
+    assert result.returncode == 0, result.stderr
+    changed = [p.name for p, data in before.items() if p.read_bytes() != data]
+    assert not changed, changed
+
+
+CHECKS = [check_full_report, check_header, check_group_rows, check_excluded_visible,
+          check_omitted_group, check_error_visible, check_comparisons, check_claims_last,
+          check_figures, check_fallback_ellipse, check_html_tables, check_partial_dir,
+          check_truncated_last_line, check_bad_inputs, check_deterministic]
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--keep", type=Path, help="build the sweep here and keep it")
+    args = parser.parse_args()
+    tmp = Path(tempfile.mkdtemp(prefix="rtplan_report_test_"))
+    out = args.keep or tmp / "sweep"
+    if args.keep and out.exists():
+        shutil.rmtree(out)
+    trials = make_trials()
+    summary = make_summary(trials)
+    write_dir(out, trials, summary)
+    (out / "trials.csv").write_text("scenario,planner\n")
+    result = run_report(out)
+    ctx = {"tmp": tmp, "dir": out, "trials": trials, "summary": summary, "result": result,
+           "md": (out / "report.md").read_text() if result.returncode == 0 else "",
+           "html": (out / "report.html").read_text() if result.returncode == 0 else ""}
+    passed = failed = 0
+    for check in CHECKS:
+        try:
+            check(ctx)
+        except Exception as exc:  # noqa: BLE001 - report every failing check
+            failed += 1
+            print(f"FAIL {check.__name__}: {type(exc).__name__}: {exc}")
+        else:
+            passed += 1
+            print(f"ok   {check.__name__}")
+    if failed:
+        print(f"kept the test directory {tmp}")
+    else:
+        shutil.rmtree(tmp)
+    print(f"report: {passed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
