@@ -1,6 +1,6 @@
 # Google Benchmark micro-benchmarks (docs/benchmarks.md). Each program has its own main(),
 # which registers its sweeps with benchmark::RegisterBenchmark and rejects unknown flags.
-set(RTPLAN_MICRO_BENCHMARKS neighbor_index collision planner_step rt_fmt)
+set(RTPLAN_MICRO_BENCHMARKS neighbor_index collision planner_step rt_fmt rt_rrt_star)
 
 foreach(name IN LISTS RTPLAN_MICRO_BENCHMARKS)
   set(target rtplan_${name}_bench)

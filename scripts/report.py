@@ -418,9 +418,9 @@ def header_blocks(data: Dataset, out_dir: Path) -> list:
              "Executed cost and arrival time statistics cover only the trials that reached "
              "the goal; the other metrics cover the trials in which they are defined (planning "
              "time, for one, needs a complete path). The summary's `excluded` counts the rest, "
-             "and a cell shows `(n=k)` when its statistics cover only k of the group's trials. Every status is counted in the "
-             "tables; none is dropped. Cells are mean ± sd [bootstrap 95 % interval of the "
-             "mean]."),
+             "and a cell shows `(n=k)` when its statistics cover only k of the group's "
+             "trials. Every status is counted in the tables; none is dropped. Cells are "
+             "mean ± sd [bootstrap 95 % interval of the mean]."),
     ]
     blocks += error_blocks(data.trials)
     if data.warnings:
@@ -483,12 +483,14 @@ def comparison_blocks(data: Dataset) -> list:
     if not data.comparisons:
         return blocks + [Para("summary.json has no comparisons.")]
     blocks.append(Para("Each row pairs the trials of configurations a and b that share a "
-                       "seed (same scene, experiment, sample count and repetition). "
-                       "W+ and W− are the rank sums of the positive and negative differences "
-                       "a − b; z > 0 and a positive median difference mean a tends to be "
-                       "larger; p is two-sided (normal approximation); r = z/√n."))
-    headers = ["Scene", "Exp", "Samples", "Metric", "a", "b", "Pairs", "W+", "W−", "z", "p",
-               "r", "Rank-biserial", "Median a − b"]
+                       "seed (same scene, experiment, sample count and repetition). Pairs "
+                       "have both values defined; Ranked are those with a non-zero "
+                       "difference. W+ and W− are the rank sums of the positive and negative "
+                       "differences a − b; z > 0 and a positive median difference mean a "
+                       "tends to be larger; p is two-sided (normal approximation); "
+                       "r = z/√n."))
+    headers = ["Scene", "Exp", "Samples", "Metric", "a", "b", "Pairs", "Ranked", "W+", "W−",
+               "z", "p", "r", "Rank-biserial", "Median a − b"]
     rows = []
     for c in data.comparisons:
         metric = METRIC_BY_KEY.get(c.get("metric"))
@@ -497,11 +499,12 @@ def comparison_blocks(data: Dataset) -> list:
                      f"{metric.title} ({metric.unit})" if metric else str(c.get("metric", "–")),
                      data.labels.get(c.get("a"), str(c.get("a"))),
                      data.labels.get(c.get("b"), str(c.get("b"))),
-                     fmt_num(c.get("n_pairs")), fmt_num(c.get("w_plus")),
+                     fmt_num(c.get("pairs", c.get("n_pairs"))), fmt_num(c.get("n_pairs")),
+                     fmt_num(c.get("w_plus")),
                      fmt_num(c.get("w_minus")), fmt_num(c.get("z")), fmt_p(c.get("p")),
                      fmt_num(c.get("effect_r")), fmt_num(c.get("rank_biserial")),
                      fmt_num(c.get("median_difference"))])
-    return blocks + [Table(headers, rows, numeric={1, 2} | set(range(6, 14)))]
+    return blocks + [Table(headers, rows, numeric={1, 2} | set(range(6, 15)))]
 
 
 def claim_blocks(data: Dataset) -> list:
@@ -515,12 +518,13 @@ def claim_blocks(data: Dataset) -> list:
     rows = []
     for c in data.claims:
         holds = c.get("holds")
-        rows.append([str(c.get("id", "")), str(c.get("claim", "")), str(c.get("paper", "")),
+        rows.append([str(c.get("id", "")), str(c.get("scenario") or "–"),
+                     fmt_num(c.get("samples")), str(c.get("claim", "")), str(c.get("paper", "")),
                      str(c.get("measured", "")), str(c.get("interval", "")),
                      Cell(fmt_holds(holds), {True: "ok", False: "bad"}.get(holds, "")),
                      str(c.get("note", ""))])
-    return blocks + [Table(["Id", "Claim", "Paper", "Measured", "Interval", "Holds", "Note"],
-                           rows)]
+    return blocks + [Table(["Id", "Scene", "Samples", "Claim", "Paper", "Measured", "Interval",
+                            "Holds", "Note"], rows, numeric={2})]
 
 
 def scene_blocks(data: Dataset, scenario: str, figures: list[Figure]) -> list:
@@ -837,13 +841,16 @@ def figure_vs_exp1(plt, data: Dataset, scenario: str, experiment: int, path: Pat
     """Figs. 4-7 analogue: (a) executed cost and (b) arrival time vs samples, Exp e vs Exp 1."""
     panels = (("executed_cost", "(a) executed cost (m)"),
               ("arrival_time_s", "(b) arrival time (s, simulated)"))
-    if not any(series(data, scenario, experiment, c, m)[0] for c in data.configs
-               for m, _ in panels):
+    # Exp 1 is the reference of the configurations run in this experiment, not of the others
+    # (batch baselines run only in Exp 1 appear in Fig. 3 and the tables).
+    configs = [c for c in data.configs
+               if any(series(data, scenario, experiment, c, m)[0] for m, _ in panels)]
+    if not configs:
         return False
     colours = config_colours(data)
     fig, axes = plt.subplots(1, 2, figsize=(FIG_WIDTH_IN, FIG_WIDTH_IN * 0.38))
     for ax, (metric, title) in zip(axes, panels):
-        lines = [(c, e) for c in data.configs for e in (1, experiment)
+        lines = [(c, e) for c in configs for e in (1, experiment)
                  if series(data, scenario, e, c, metric)[0]]
         for index, (config, exp) in enumerate(lines):
             xs, ys, lo, hi = series(data, scenario, exp, config, metric)
@@ -888,19 +895,22 @@ def figure_success(plt, data: Dataset, scenario: str, path: Path) -> bool:
     fig, axes = plt.subplots(1, len(experiments), squeeze=False, sharey=True,
                              figsize=(min(FIG_WIDTH_IN, 3.6 * len(experiments) + 1),
                                       FIG_WIDTH_IN * 0.33))
+    handles = {}
     for ax, experiment in zip(axes[0], experiments):
         configs = [c for c in data.configs if success_series(data, scenario, experiment, c)[0]]
         for index, config in enumerate(configs):
             xs, ys, lo, hi = success_series(data, scenario, experiment, config)
-            ax.errorbar(dodge(xs, index, len(configs)), ys, yerr=[lo, hi], capsize=3,
-                        marker="o", markersize=4, color=colours[config],
-                        label=data.labels[config])
+            handles[config] = ax.errorbar(dodge(xs, index, len(configs)), ys, yerr=[lo, hi],
+                                          capsize=3, marker="o", markersize=4,
+                                          color=colours[config], label=data.labels[config])
         samples_axis(ax, data, scenario)
         ax.set_title(f"Exp {experiment}", fontsize=10)
         ax.set_ylim(-3, 103)
         ax.grid(True, alpha=0.3)
     axes[0][0].set_ylabel("success (% reached goal)")
-    axes[0][-1].legend(fontsize=7, loc="lower right")
+    ordered = [c for c in data.configs if c in handles]  # one legend for all panels
+    fig.legend([handles[c] for c in ordered], [data.labels[c] for c in ordered], fontsize=8,
+               loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=min(len(ordered), 6))
     fig.suptitle(f"{scenario}: success rate, Wilson 95 % intervals", fontsize=10)
     save_figure(plt, fig, path)
     return True

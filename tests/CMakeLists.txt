@@ -8,7 +8,11 @@ add_subdirectory(framework)
 add_subdirectory(environments)
 add_subdirectory(planners)
 add_subdirectory(experiments)
+add_subdirectory(metrics)
 add_subdirectory(docs)
 
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rtplan>)
 set_tests_properties(cli.end_to_end PROPERTIES LABELS cli TIMEOUT 120)
+
+add_test(NAME report.render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/run_report_test.sh)
+set_tests_properties(report.render PROPERTIES LABELS report TIMEOUT 180 SKIP_REGULAR_EXPRESSION "SKIPPED:")

@@ -211,9 +211,10 @@ void experiment(const Registries& registries, const std::string& suitePath,
   options.shard = experiments::parseShard(shard);
   options.progress = quiet ? nullptr : &std::cerr;
   const experiments::RunStats stats = experiments::runSuite(suite, registries, outDir, options);
-  fmt::print("suite {}: {} trials in this shard, {} already done, {} run now, {} errors; "
-             "results in {}\n",
-             suite.name, stats.matrix, stats.skipped, stats.ran, stats.errors, outDir);
+  fmt::print(
+      "suite {}: {} trials in this shard, {} already done, {} run now, {} errors; "
+      "results in {}\n",
+      suite.name, stats.matrix, stats.skipped, stats.ran, stats.errors, outDir);
 }
 
 void merge(const Registries& registries, const std::vector<std::string>& dirs,

@@ -71,8 +71,10 @@ int main(int argc, char** argv) {
   std::string shard = "0/1";
   bool quiet = false;
   auto* experimentCmd = app.add_subcommand(
-      "experiment", "run an experiment suite: trials.jsonl, trials.csv, summary.json, OMPL logs, report");
-  experimentCmd->add_option("suite", suitePath, "suite file (docs/experiment-suites.md)")->required();
+      "experiment",
+      "run an experiment suite: trials.jsonl, trials.csv, summary.json, OMPL logs, report");
+  experimentCmd->add_option("suite", suitePath, "suite file (docs/experiment-suites.md)")
+      ->required();
   experimentCmd->add_option("--out", outDir, "output directory (resumed if it exists)")->required();
   experimentCmd->add_option("--jobs", jobs, "parallel trials (default: all cores)")
       ->check(CLI::Range(1, 1024));

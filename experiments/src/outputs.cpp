@@ -64,10 +64,23 @@ std::map<std::string, std::string> flatten(const Json& trial) {
 }  // namespace
 
 void writeTrialsCsv(const std::string& path, const std::vector<Json>& trials) {
-  const std::vector<std::string> leading = {
-      "key",  "suite",        "config",        "label",           "scenario",        "planner",
-      "experiment", "samples", "repetition",    "seed",            "status",          "planned_cost",
-      "executed_cost", "planning_time_s", "planning_cpu_s", "arrival_time_s", "first_motion_s"};
+  const std::vector<std::string> leading = {"key",
+                                            "suite",
+                                            "config",
+                                            "label",
+                                            "scenario",
+                                            "planner",
+                                            "experiment",
+                                            "samples",
+                                            "repetition",
+                                            "seed",
+                                            "status",
+                                            "planned_cost",
+                                            "executed_cost",
+                                            "planning_time_s",
+                                            "planning_cpu_s",
+                                            "arrival_time_s",
+                                            "first_motion_s"};
   std::vector<std::map<std::string, std::string>> rows;
   std::set<std::string> others;
   for (const Json& trial : trials) {
@@ -115,11 +128,14 @@ const std::vector<RunProperty>& runProperties() {
   static const std::vector<RunProperty> properties = {
       {"time REAL", [](const Json& t) { return field(t, "planning_time_s"); }},
       {"solved BOOLEAN",
-       [](const Json& t) { return flag(t.contains("planning_time_s") && !t["planning_time_s"].is_null()); }},
+       [](const Json& t) {
+         return flag(t.contains("planning_time_s") && !t["planning_time_s"].is_null());
+       }},
       {"solution length REAL", [](const Json& t) { return field(t, "planned_cost"); }},
       {"arrival time REAL", [](const Json& t) { return field(t, "arrival_time_s"); }},
       {"executed cost REAL", [](const Json& t) { return field(t, "executed_cost"); }},
-      {"collision BOOLEAN", [](const Json& t) { return flag(t.value("status", "") == "collision"); }},
+      {"collision BOOLEAN",
+       [](const Json& t) { return flag(t.value("status", "") == "collision"); }},
       {"end_reason ENUM",
        [](const Json& t) {
          const auto it = std::find(kEndReasons.begin(), kEndReasons.end(), t.value("status", ""));
@@ -170,8 +186,8 @@ std::vector<std::string> writeOmplLogs(const std::string& dir, const std::vector
         << "scenario VARCHAR(128) = " << scenario << '\n'
         << "Running on rtplan\n"
         << "Starting at unknown\n"
-        << "<<<|\nrtplan experiment suite " << suite << ", scenario " << scenario
-        << ", experiment " << experiment << ", " << samples << " samples; time = simulated time "
+        << "<<<|\nrtplan experiment suite " << suite << ", scenario " << scenario << ", experiment "
+        << experiment << ", " << samples << " samples; time = simulated time "
         << "to the first complete global path [s]\n|>>>\n"
         << "0 is the random seed\n"
         << configs.begin()->second.front()->value("time_limit_s", 0.0) << " seconds per run\n"

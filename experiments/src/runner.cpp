@@ -66,7 +66,8 @@ Json runOne(const Suite& suite, const Registries& registries, const TrialSpec& s
       config.tickBudgetUs = suite.tickBudgetUs;
     }
     config.plannerParams = spec.config->params;
-    record = toJson(runTrial(scenario, registries.planners.get(spec.config->planner), config).record);
+    record =
+        toJson(runTrial(scenario, registries.planners.get(spec.config->planner), config).record);
   } catch (const std::exception& e) {
     record = {{"scenario", fs::path(spec.scenario).stem().string()},
               {"planner", spec.config->planner},
@@ -277,7 +278,8 @@ void writeReports(const std::string& outDir, const std::vector<Json>& trials,
   writeTrialsCsv((dir / "trials.csv").string(), trials);
   std::ofstream(dir / "summary.json") << metrics::summarizeTrials(trials, 1).dump(2) << '\n';
   writeOmplLogs((dir / "ompl").string(), trials);
-  const std::string script = options.reportScript.empty() ? RTPLAN_REPORT_SCRIPT : options.reportScript;
+  const std::string script =
+      options.reportScript.empty() ? RTPLAN_REPORT_SCRIPT : options.reportScript;
   if (!fs::exists(script) || !fs::exists("/usr/bin/python3")) {
     if (options.progress != nullptr) {
       *options.progress << fmt::format("report: {} or /usr/bin/python3 not found; no report.html\n",

@@ -102,8 +102,8 @@ class Reader {
     std::vector<std::size_t> out;
     const Json& list = array(value, pointer, true);
     for (std::size_t i = 0; i < list.size(); ++i) {
-      out.push_back(
-          static_cast<std::size_t>(integer(list[i], fmt::format("{}/{}", pointer, i), 1, 10000000)));
+      out.push_back(static_cast<std::size_t>(
+          integer(list[i], fmt::format("{}/{}", pointer, i), 1, 10000000)));
     }
     return out;
   }
@@ -125,7 +125,8 @@ std::string paramText(const Reader& in, const Json& value, const std::string& po
   if (value.is_number()) {
     return fmt::format("{}", value.get<double>());
   }
-  in.fail(pointer, fmt::format("expected a string, number or boolean, found {}", value.type_name()));
+  in.fail(pointer,
+          fmt::format("expected a string, number or boolean, found {}", value.type_name()));
 }
 
 }  // namespace
@@ -139,8 +140,9 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
   } catch (const Json::parse_error& e) {
     throw ConfigError(fmt::format("{}: malformed JSON: {}", source, e.what()));
   }
-  in.keys(doc, "", {"format", "name", "description", "seed", "scenarios", "experiments", "samples",
-                    "repetitions", "planners", "trial"});
+  in.keys(doc, "",
+          {"format", "name", "description", "seed", "scenarios", "experiments", "samples",
+           "repetitions", "planners", "trial"});
   if (in.string(in.required(doc, "", "format"), "/format") != "rtplan-suite/1") {
     in.fail("/format", "expected \"rtplan-suite/1\"");
   }
@@ -191,8 +193,8 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
       in.fail(pointer + "/planner", fmt::format("unknown planner '{}'; known: {}", config.planner,
                                                 fmt::join(registries.planners.names(), ", ")));
     }
-    config.config = p.contains("config") ? in.string(p["config"], pointer + "/config")
-                                         : config.planner;
+    config.config =
+        p.contains("config") ? in.string(p["config"], pointer + "/config") : config.planner;
     config.label = p.contains("label") ? in.string(p["label"], pointer + "/label") : config.config;
     if (!names.insert(config.config).second) {
       in.fail(pointer + "/config", fmt::format("duplicate configuration name '{}'", config.config));
@@ -202,8 +204,7 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
         in.fail(pointer + "/params", "expected an object of parameter values");
       }
       for (const auto& item : p["params"].items()) {
-        config.params[item.key()] =
-            paramText(in, item.value(), pointer + "/params/" + item.key());
+        config.params[item.key()] = paramText(in, item.value(), pointer + "/params/" + item.key());
       }
     }
     try {  // validate now, so that a typo fails before hours of sweep, not in every trial
@@ -253,7 +254,8 @@ std::vector<TrialSpec> expandMatrix(const Suite& suite) {
     const std::string scenarioKey = std::filesystem::path(scenario).stem().string();
     for (const int experiment : suite.experiments) {
       for (const PlannerConfig& config : suite.planners) {
-        const auto& experiments = config.experiments.empty() ? suite.experiments : config.experiments;
+        const auto& experiments =
+            config.experiments.empty() ? suite.experiments : config.experiments;
         if (std::find(experiments.begin(), experiments.end(), experiment) == experiments.end()) {
           continue;
         }

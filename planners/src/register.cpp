@@ -3,6 +3,7 @@
 #include "fmt_star/fmt_star.hpp"
 #include "rrt_star/rrt_star.hpp"
 #include "rt_fmt/rt_fmt.hpp"
+#include "rt_rrt_star/rt_rrt_star.hpp"
 
 namespace rtplan::planners {
 
@@ -10,6 +11,7 @@ void registerAll(PlannerRegistry& registry) {
   registry.add(FmtStar::entry());
   registry.add(RrtStar::entry());
   registry.add(RtFmt::entry());
+  registry.add(RtRrtStar::entry());
 }
 
 }  // namespace rtplan::planners

@@ -1,10 +1,10 @@
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include "rtplan/experiments/outputs.hpp"
 #include "rtplan/experiments/runner.hpp"
@@ -75,18 +75,23 @@ TEST(Suite, BadSuitesNameTheFieldAndTheProblem) {
               HasSubstr("/extra: unknown key"));
   EXPECT_THAT(suiteError("{" + base + R"(, "planners": [{"planner": "fmt"}]})"),
               HasSubstr("/planners/0/planner: unknown planner 'fmt'"));
-  EXPECT_THAT(suiteError("{" + base + R"(, "planners": [{"planner": "fmt_star", "params": {"gama_s": 1}}]})"),
+  EXPECT_THAT(suiteError("{" + base +
+                         R"(, "planners": [{"planner": "fmt_star", "params": {"gama_s": 1}}]})"),
               HasSubstr("/planners/0/params"));
   EXPECT_THAT(suiteError(R"({"format": "rtplan-suite/1", "name": "x", "scenarios": ["nowhere"],
-      "experiments": [1], "samples": [100], "repetitions": 1, )" + fmtPlanner + "}"),
+      "experiments": [1], "samples": [100], "repetitions": 1, )" +
+                         fmtPlanner + "}"),
               HasSubstr("/scenarios/0: 'nowhere' is neither a registered scenario"));
   EXPECT_THAT(suiteError(R"({"format": "rtplan-suite/1", "name": "x", "scenarios": ["wall"],
-      "experiments": [4], "samples": [100], "repetitions": 1, )" + fmtPlanner + "}"),
+      "experiments": [4], "samples": [100], "repetitions": 1, )" +
+                         fmtPlanner + "}"),
               HasSubstr("/experiments/0: must be in [1, 3]"));
   EXPECT_THAT(suiteError(R"({"format": "rtplan-suite/1", "name": "x", "scenarios": ["wall"],
-      "experiments": [1], "samples": [], "repetitions": 1, )" + fmtPlanner + "}"),
+      "experiments": [1], "samples": [], "repetitions": 1, )" +
+                         fmtPlanner + "}"),
               HasSubstr("/samples: must not be empty"));
-  EXPECT_THAT(suiteError("{" + base + R"(, "planners": [{"planner": "fmt_star"}, {"planner": "fmt_star"}]})"),
+  EXPECT_THAT(suiteError("{" + base +
+                         R"(, "planners": [{"planner": "fmt_star"}, {"planner": "fmt_star"}]})"),
               HasSubstr("duplicate configuration name 'fmt_star'"));
   EXPECT_THAT(suiteError(R"({"format": "rtplan-suite/2"})"), HasSubstr("/format"));
   EXPECT_THROW(parseShard("3/3"), ConfigError);

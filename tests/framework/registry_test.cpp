@@ -15,7 +15,8 @@ using ::testing::HasSubstr;
 // The completeness tests pin the registry keys: result files depend on them, so a forgotten
 // registration or a renamed key must fail here.
 TEST(Registry, BuiltinPlannersAreExactlyThese) {
-  EXPECT_THAT(testing::builtins().planners.names(), ElementsAre("fmt_star", "rrt_star", "rt_fmt"));
+  EXPECT_THAT(testing::builtins().planners.names(),
+              ElementsAre("fmt_star", "rrt_star", "rt_fmt", "rt_rrt_star"));
 }
 
 TEST(Registry, BuiltinEnvironmentsAreExactlyThese) {
@@ -29,7 +30,7 @@ TEST(Registry, UnknownNameListsTheKnownOnes) {
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("unknown planner 'rt_fmtt'"));
-    EXPECT_THAT(e.what(), HasSubstr("fmt_star, rrt_star, rt_fmt"));
+    EXPECT_THAT(e.what(), HasSubstr("fmt_star, rrt_star, rt_fmt, rt_rrt_star"));
   }
 }
 

@@ -286,8 +286,7 @@ def check_claims_last(ctx: dict) -> None:
         assert f"| {mark} |" in row, row
         assert claim["note"] in row
     html = ctx["html"]
-    assert html.rindex("<h2") == html.index("The paper&#x27;s claims") - len('<h2 id="claims">') \
-        or html.rindex("<h2") > html.rindex("Paired comparisons")
+    assert html.rindex("<h2") == html.index('<h2 id="claims">')
     assert '<td class="ok">✓</td>' in html and '<td class="bad">✗</td>' in html
 
 
@@ -334,8 +333,7 @@ def load_report_module():
 
 
 def check_html_tables(ctx: dict) -> None:
-    md_tables = sum(1 for line in ctx["md"].splitlines() if re.match(r"^\|-*-?:?\|", line)
-                    or re.match(r"^\|(---:?\|)+$", line))
+    md_tables = sum(1 for line in ctx["md"].splitlines() if re.match(r"^\|(---:?\|)+$", line))
     assert ctx["html"].count("<table>") == md_tables, (ctx["html"].count("<table>"), md_tables)
     assert ctx["html"].startswith("<!DOCTYPE html>") and ctx["html"].rstrip().endswith("</html>")
 
@@ -354,6 +352,16 @@ def check_partial_dir(ctx: dict) -> None:
     assert names == ["maze_exp1_cost_vs_planning_time.svg", "maze_success.svg"], names
     md = (out / "report.md").read_text()
     assert "summary.json has no claims." in md and "summary.json has no comparisons." in md
+
+
+def check_empty_dir(ctx: dict) -> None:
+    """No trials yet and an empty summary: a report that says so, no figures."""
+    out = write_dir(ctx["tmp"] / "empty", [], {"format": "rtplan-summary/1", "groups": []})
+    result = run_report(out)
+    assert result.returncode == 0, result.stderr
+    md = (out / "report.md").read_text()
+    assert ": 0 trials" in md, md[:300]
+    assert not re.findall(r"!\[", md)
 
 
 def check_truncated_last_line(ctx: dict) -> None:
@@ -421,7 +429,7 @@ def check_deterministic(ctx: dict) -> None:
 CHECKS = [check_full_report, check_header, check_group_rows, check_excluded_visible,
           check_omitted_group, check_error_visible, check_comparisons, check_claims_last,
           check_figures, check_fallback_ellipse, check_html_tables, check_partial_dir,
-          check_truncated_last_line, check_bad_inputs, check_deterministic]
+          check_empty_dir, check_truncated_last_line, check_bad_inputs, check_deterministic]
 
 
 def main() -> int:

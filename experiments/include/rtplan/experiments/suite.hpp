@@ -14,8 +14,8 @@ namespace rtplan::experiments {
 /// One planner configuration of a suite: a registered planner with a parameter set, under a
 /// name of its own (the same planner may appear twice with different parameters).
 struct PlannerConfig {
-  std::string config;  ///< unique name in the suite, e.g. "rt_rrt_star_paper"
-  std::string label;   ///< display name, e.g. "RT-RRT* (paper)"
+  std::string config;   ///< unique name in the suite, e.g. "rt_rrt_star_paper"
+  std::string label;    ///< display name, e.g. "RT-RRT* (paper)"
   std::string planner;  ///< registry key
   ParamOverrides params;
   std::vector<int> experiments;      ///< empty: the suite's
