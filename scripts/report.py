@@ -523,8 +523,33 @@ def claim_blocks(data: Dataset) -> list:
                      str(c.get("measured", "")), str(c.get("interval", "")),
                      Cell(fmt_holds(holds), {True: "ok", False: "bad"}.get(holds, "")),
                      str(c.get("note", ""))])
-    return blocks + [Table(["Id", "Scene", "Samples", "Claim", "Paper", "Measured", "Interval",
-                            "Holds", "Note"], rows, numeric={2})]
+    blocks.append(Table(["Id", "Scene", "Samples", "Claim", "Paper", "Measured", "Interval",
+                         "Holds", "Note"], rows, numeric={2}))
+    return blocks + [Heading(3, "Why our numbers can differ from the paper's", "differences"),
+                     Bullets(list(DIFFERENCES))]
+
+
+# What is known to separate this reproduction from the paper's runs (rt-fmt.md 4.7, 4.9;
+# docs/design.md). Each item is a documented fact, not a fitted explanation.
+DIFFERENCES = (
+    "Time. The paper's planning and arrival times are wall-clock times in the Unity Editor "
+    "with an uncapped frame rate, 32 planner iterations per rendered frame. Here a tick is "
+    "0.02 s of simulated time with N_e = 32 iterations, so simulated planning time counts "
+    "iterations: RT-RRT*'s Exp 1 planning time is k / N_e ticks by definition. The compute "
+    "claim is therefore judged on planning CPU time (exp1_planning_cpu).",
+    "Obstacles. The maze spheres' random walk advanced once per rendered frame (frame-rate "
+    "dependent) and the mine trucks' start rows came from the generator shared with the "
+    "planners; here every obstacle has its own seeded stream, advances once per tick, and "
+    "all planners see the same obstacle motion in repetition r (paired comparisons).",
+    "Geometry. The mine uses one 2-D clearance, 1.5 m, for both planners; the authors' RT-FMT "
+    "scenes gave RT-FMT 1.414 m and 1 m pillars. Distances are 2-D, in double precision.",
+    "Success. The paper does not say how its Exp 3 success rate was derived; here it is "
+    "reaching the goal without collision (status reached_goal), counted over all trials.",
+    "Harness quirks not reproduced: the RT-FMT driver's sample-count off-by-one and its stale "
+    "fields after a collision (rt-fmt.md 4.7).",
+    "Sample size. 50 runs per cell, as in the paper, but with different random streams, so the "
+    "paper's rates are one draw from intervals like ours.",
+)
 
 
 def scene_blocks(data: Dataset, scenario: str, figures: list[Figure]) -> list:

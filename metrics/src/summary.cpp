@@ -50,7 +50,8 @@ constexpr MetricRule kMetrics[] = {
     {"arrival_time_s", true},   {"first_motion_s", false}, {"tick_cpu_p99_us", false},
     {"planned_cost", false},
 };
-constexpr const char* kComparedMetrics[] = {"executed_cost", "arrival_time_s", "planning_time_s"};
+constexpr const char* kComparedMetrics[] = {"executed_cost", "arrival_time_s", "planning_time_s",
+                                            "planning_cpu_s"};
 
 const MetricRule& rule(std::string_view name) {
   for (const MetricRule& m : kMetrics) {
@@ -578,6 +579,14 @@ json claims(const Groups& groups) {
         "exp1_planning_time", s, "planning_time_s", "s",
         "Exp 1: RT-FMT's planning time (simulated time to the first complete path) is lower "
         "than RT-RRT*'s",
+        "Exp 1: RT-FMT has lower planning time than RT-RRT* at equal sample counts"));
+    // The paper's planTime is wall-clock time with an uncapped frame rate, i.e. compute time;
+    // in our fixed-iteration ticks RT-RRT*'s simulated planning time is k / N_e ticks by
+    // definition, so the compute claim is judged on planning CPU time.
+    out.push_back(check.lowerInExp1(
+        "exp1_planning_cpu", s, "planning_cpu_s", "s",
+        "Exp 1: RT-FMT's planning CPU time (to the first complete path; the analogue of the "
+        "paper's wall-clock planTime) is lower than RT-RRT*'s",
         "Exp 1: RT-FMT has lower planning time than RT-RRT* at equal sample counts"));
     out.push_back(check.costMatches(s));
     out.push_back(check.arrivesEarlier(s, kRtFmt));
