@@ -50,9 +50,10 @@ std::string csvCell(const std::string& text) {
 std::map<std::string, std::string> flatten(const Json& trial) {
   std::map<std::string, std::string> row;
   for (const auto& item : trial.items()) {
-    if (item.key() == "params" && item.value().is_object()) {
+    if ((item.key() == "params" || item.key() == "resolved") && item.value().is_object()) {
+      const std::string prefix = item.key() == "params" ? "param." : "resolved.";
       for (const auto& param : item.value().items()) {
-        row["param." + param.key()] = scalarText(param.value());
+        row[prefix + param.key()] = scalarText(param.value());
       }
     } else {
       row[item.key()] = scalarText(item.value());

@@ -19,6 +19,10 @@ nlohmann::json toJson(const TrialRecord& r) {
   for (const auto& [key, value] : r.params) {
     std::visit([&, k = key](const auto& v) { params[k] = v; }, value);
   }
+  nlohmann::json resolved = nlohmann::json::object();
+  for (const auto& [key, value] : r.resolved) {
+    resolved[key] = value;
+  }
   return {
       {"scenario", r.scenario},
       {"planner", r.planner},
@@ -54,6 +58,7 @@ nlohmann::json toJson(const TrialRecord& r) {
       {"tick_budget_us", r.tickBudgetUs},
       {"time_limit_s", r.timeLimitS},
       {"params", params},
+      {"resolved", resolved},
   };
 }
 

@@ -182,6 +182,7 @@ TrialResult runTrial(const Scenario& scenario, const PlannerEntry& entry,
   std::unique_ptr<Planner> planner = entry.factory(problem, params, Rng(record.plannerSeed));
   record.setupCpuS = threadCpuSeconds() - setupStart;
   double plannerCpu = record.setupCpuS;
+  record.resolved = planner->resolvedSettings();
 
   const auto maxTicks = static_cast<std::int64_t>(std::ceil(config.timeLimitS / config.dt - 1e-9));
   std::vector<double> tickCpuUs;

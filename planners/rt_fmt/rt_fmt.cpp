@@ -649,6 +649,23 @@ void RtFmt::setRoot(Id node) {
 // ---------------------------------------------------------------------------------------
 // Views and checks
 
+std::vector<std::pair<std::string, std::string>> RtFmt::resolvedSettings() const {
+  const RtFmtParams& p = params_;
+  return {
+      {"radius_log", p.radiusLog == RadiusLog::kLog10 ? "log10" : "ln"},
+      {"free_measure", p.freeMeasure == FreeMeasureEstimate::kWaldUpper ? "wald_upper" : "point"},
+      {"inner_order", p.innerOrder == InnerOrder::kObstaclesExpandRoot ? "obstacles_expand_root"
+                                                                       : "expand_obstacles_root"},
+      {"local_path",
+       p.localPath == LocalPath::kGreedyDescent ? "greedy_descent" : "argmin_cost_to_go"},
+      {"blocked_path", p.blockedPath == BlockedPath::kFollow ? "follow" : "stop"},
+      {"reopen_rule",
+       p.reopenRule == ReopenRule::kAnyUnvisited ? "any_unvisited" : "while_blocked"},
+      {"r_n", fmt::format("{:.6g}", radius_)},
+      {"free_measure_m2", fmt::format("{:.6g}", freeMeasure_)},
+  };
+}
+
 std::size_t RtFmt::blockedCount() const {
   std::size_t count = 0;
   for (Id x : blockedList_) {

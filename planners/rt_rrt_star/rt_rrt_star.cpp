@@ -767,4 +767,18 @@ std::vector<std::string> RtRrtStar::checkInvariants() const {
   return errors;
 }
 
+std::vector<std::pair<std::string, std::string>> RtRrtStar::resolvedSettings() const {
+  const RtRrtStarParams& p = params_;
+  return {
+      {"preset", p.preset == RtRrtPreset::kPaper ? "paper" : "rtfmt_baseline"},
+      {"spatial_index", p.spatialIndex == RtRrtIndex::kGrid ? "grid" : "kd_tree"},
+      {"density_control", p.densityControl ? "true" : "false"},
+      {"blocking_radius", fmt::format("{:.6g}", blockingRadius_)},
+      {"ellipse_sampler",
+       p.ellipseSampler == EllipseSampler::kUniform ? "uniform" : "centre_biased"},
+      {"mark_leaves", p.markLeaves ? "true" : "false"},
+      {"outward_only_root_rewire", p.outwardOnlyRootRewire ? "true" : "false"},
+  };
+}
+
 }  // namespace rtplan::planners

@@ -70,6 +70,7 @@ class RtRrtStar final : public Planner {
   const Plan& plan() override;
   void handOverRoot(const Vec2& robot) override;
   std::vector<std::string> checkInvariants() const override;
+  std::vector<std::pair<std::string, std::string>> resolvedSettings() const override;
   TreeSnapshot tree() const override;
   std::size_t treeSize() const override { return position_.size(); }
   PlannerCounters counters() const override;

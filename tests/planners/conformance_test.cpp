@@ -1,4 +1,6 @@
 // The contract every registered planner must meet; a new planner gets these tests for free.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "rtplan/framework/record_json.hpp"
@@ -9,12 +11,25 @@ namespace {
 
 class PlannerConformance : public ::testing::TestWithParam<std::string> {
  protected:
-  static TrialConfig wallConfig(std::uint64_t seed) {
+  /// The parameter is a planner name, optionally with one preset: "rt_fmt:preset=paper".
+  const PlannerEntry& entry() const {
+    return testing::builtins().planners.get(GetParam().substr(0, GetParam().find(':')));
+  }
+  ParamOverrides overrides() const {
+    const std::size_t colon = GetParam().find(':');
+    if (colon == std::string::npos) {
+      return {};
+    }
+    return {parseAssignment(GetParam().substr(colon + 1))};
+  }
+
+  TrialConfig wallConfig(std::uint64_t seed) const {
     TrialConfig config;
     config.experiment = Experiment::kWaitForGlobalPath;
     config.samples = 1500;
     config.seed = seed;
     config.timeLimitS = 120.0;
+    config.plannerParams = overrides();
     return config;
   }
 };
@@ -24,10 +39,13 @@ TEST_P(PlannerConformance, SolvesWallWithACollisionFreePathNoShorterThanTheOptim
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     TrialConfig config = wallConfig(seed);
     config.afterTick = [&](const Planner& planner, std::int64_t tick) {
+      if (tick % 10 != 0) {
+        return;  // every tenth tick; the planners' own tests check every tick
+      }
       const std::vector<std::string> errors = planner.checkInvariants();
       ASSERT_TRUE(errors.empty()) << "seed " << seed << " tick " << tick << ": " << errors[0];
     };
-    const TrialResult result = runTrial(wall, testing::builtins().planners.get(GetParam()), config);
+    const TrialResult result = runTrial(wall, entry(), config);
     const TrialRecord& r = result.record;
     EXPECT_EQ(r.status, TrialStatus::kReachedGoal) << "seed " << seed;
     ASSERT_TRUE(r.plannedCost.has_value()) << "seed " << seed;
@@ -45,7 +63,7 @@ TEST_P(PlannerConformance, SolvesWallWithACollisionFreePathNoShorterThanTheOptim
 
 TEST_P(PlannerConformance, SameSeedGivesTheSameRecord) {
   const Scenario wall = testing::scenario("wall");
-  const PlannerEntry& planner = testing::builtins().planners.get(GetParam());
+  const PlannerEntry& planner = entry();
   const nlohmann::json a = withoutCpuFields(toJson(runTrial(wall, planner, wallConfig(9)).record));
   const nlohmann::json b = withoutCpuFields(toJson(runTrial(wall, planner, wallConfig(9)).record));
   EXPECT_EQ(a, b);
@@ -58,7 +76,7 @@ TEST_P(PlannerConformance, WorkDependsOnIterationsNotOnTicks) {
   // iterations needed for the global path must not depend on the split, and no tick may
   // do more than its budget.
   const Scenario wall = testing::scenario("wall");
-  const PlannerEntry& planner = testing::builtins().planners.get(GetParam());
+  const PlannerEntry& planner = entry();
   TrialConfig small = wallConfig(4);
   small.iterationsPerTick = 8;
   TrialConfig large = wallConfig(4);
@@ -73,8 +91,7 @@ TEST_P(PlannerConformance, WorkDependsOnIterationsNotOnTicks) {
 }
 
 TEST_P(PlannerConformance, ReportsATreeRootedAtTheStart) {
-  const TrialResult result = runTrial(testing::scenario("wall"),
-                                      testing::builtins().planners.get(GetParam()), wallConfig(2));
+  const TrialResult result = runTrial(testing::scenario("wall"), entry(), wallConfig(2));
   const TreeSnapshot& tree = result.finalTree;
   ASSERT_GE(tree.root, 0);
   EXPECT_EQ(tree.positions.size(), result.record.treeNodes);
@@ -87,9 +104,22 @@ TEST_P(PlannerConformance, ReportsATreeRootedAtTheStart) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Builtins, PlannerConformance,
-                         ::testing::ValuesIn(testing::builtins().planners.names()),
-                         [](const auto& paramInfo) { return paramInfo.param; });
+/// Every registered planner with its defaults, plus the other presets of the paper planners.
+std::vector<std::string> conformanceCases() {
+  std::vector<std::string> cases = testing::builtins().planners.names();
+  cases.push_back("rt_fmt:preset=paper");
+  cases.push_back("rt_rrt_star:preset=paper");
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Builtins, PlannerConformance, ::testing::ValuesIn(conformanceCases()),
+                         [](const auto& paramInfo) {
+                           std::string name = paramInfo.param;
+                           std::replace_if(
+                               name.begin(), name.end(),
+                               [](char c) { return c == ':' || c == '='; }, '_');
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace rtplan

@@ -1,5 +1,6 @@
 #include "rt_fmt/rt_fmt.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gmock/gmock.h>
@@ -200,6 +201,17 @@ TEST(RtFmt, PresetsChooseTheSwitchesAndExplicitValuesWin) {
   EXPECT_EQ(paper.reopenRule, planners::ReopenRule::kWhileBlocked);
   const planners::RtFmtParams mixed = resolve({{"preset", "paper"}, {"radius_log", "log10"}});
   EXPECT_EQ(mixed.radiusLog, RadiusLog::kLog10);
+}
+
+TEST(RtFmt, TheRecordStatesTheResolvedSwitches) {
+  TrialConfig config;
+  config.samples = 300;
+  config.plannerParams = {{"preset", "paper"}};
+  const TrialRecord r = testing::runBuiltin("wall", "rt_fmt", config).record;
+  EXPECT_EQ(r.params.at("radius_log"), ParamValue(std::string("auto")));
+  const auto resolved = std::find(r.resolved.begin(), r.resolved.end(),
+                                  std::make_pair(std::string("radius_log"), std::string("ln")));
+  EXPECT_NE(resolved, r.resolved.end());
 }
 
 TEST(RtFmt, RadiusIsTheAuthorsLog10RadiusByDefault) {

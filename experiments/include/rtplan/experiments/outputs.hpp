@@ -8,7 +8,7 @@
 namespace rtplan::experiments {
 
 /// One row per trial, one column per scalar record field (tidy data); parameters as
-/// `param.<key>` columns; null as an empty cell.
+/// `param.<key>` columns, resolved settings as `resolved.<key>`; null as an empty cell.
 void writeTrialsCsv(const std::string& path, const std::vector<nlohmann::json>& trials);
 
 /// OMPL benchmark logs (benchmarking-landscape.md 1.2), one file per (scenario, experiment,

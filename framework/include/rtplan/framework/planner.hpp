@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rtplan/framework/geometry.hpp"
@@ -96,6 +97,10 @@ class Planner {
   /// Debug check of the planner's own invariants (tree costs, no cycles, blocked sets, ...);
   /// returns one message per violation. The tests call it after every tick.
   virtual std::vector<std::string> checkInvariants() const { return {}; }
+
+  /// The settings in effect after presets and `auto` values are resolved (e.g. the spatial
+  /// index or the radius actually used), for the trial record's "resolved" object.
+  virtual std::vector<std::pair<std::string, std::string>> resolvedSettings() const { return {}; }
 
   virtual TreeSnapshot tree() const = 0;
   virtual std::size_t treeSize() const = 0;

@@ -83,6 +83,8 @@ struct TrialRecord {
   double tickBudgetUs = 0.0;
   double timeLimitS = 300.0;
   std::map<std::string, ParamValue, std::less<>> params;
+  /// What the planner reports it used once presets and `auto` values were resolved.
+  std::vector<std::pair<std::string, std::string>> resolved;
 };
 
 /// A record plus what is needed to draw the trial.
