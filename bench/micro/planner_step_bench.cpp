@@ -25,20 +25,6 @@
 namespace rtplan {
 namespace {
 
-/// The problem runTrial would set the planner up with.
-PlanningProblem problemFor(const Scenario& scenario, std::size_t samples) {
-  PlanningProblem problem;
-  problem.world = scenario.world;
-  problem.start = scenario.start;
-  problem.goal = scenario.goal;
-  problem.robotRadius = scenario.robot.radius;
-  problem.goalTolerance = scenario.goalTolerance;
-  problem.samples = samples;
-  problem.blockingRadius = scenario.blockingRadius;
-  problem.sensingRange = scenario.sensingRange;
-  return problem;
-}
-
 /// Everything needed to build a fresh planner of one kind for one problem.
 struct PlannerCase {
   PlannerEntry entry;
@@ -116,7 +102,7 @@ void registerBenchmarks(const Registries& registries) {
     for (const std::string envName : {"maze", "mine"}) {
       const Scenario scenario = environments::resolveScenario(registries.environments, envName);
       const PlannerCase planner{entry, ParamSet::resolve(entry.schema, {}, plannerName),
-                                problemFor(scenario, kStepSamples)};
+                                planningProblem(scenario, kStepSamples)};
       benchmark::RegisterBenchmark(
           fmt::format("planner_step/{}/env={}/samples={}", plannerName, envName, kStepSamples)
               .c_str(),

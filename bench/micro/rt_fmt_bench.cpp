@@ -15,29 +15,17 @@
 #include "rt_fmt/rt_fmt.hpp"
 #include "rtplan/builtin.hpp"
 #include "rtplan/environments/scenario_io.hpp"
+#include "rtplan/framework/trial.hpp"
 
 namespace rtplan {
 namespace {
-
-PlanningProblem problemFor(const Scenario& scenario, std::size_t samples) {
-  PlanningProblem problem;
-  problem.world = scenario.world;
-  problem.start = scenario.start;
-  problem.goal = scenario.goal;
-  problem.robotRadius = scenario.robot.radius;
-  problem.goalTolerance = scenario.goalTolerance;
-  problem.samples = samples;
-  problem.blockingRadius = scenario.blockingRadius;
-  problem.sensingRange = scenario.sensingRange;
-  return problem;
-}
 
 /// The robot, the circling obstacle and the planner, advanced one tick at a time.
 class Simulation {
  public:
   Simulation(const Scenario& scenario, std::size_t samples)
       : scenario_(scenario),
-        planner_(problemFor(scenario, samples), planners::RtFmtParams{}, Rng(1)),
+        planner_(planningProblem(scenario, samples), planners::RtFmtParams{}, Rng(1)),
         robot_(scenario.start) {}
 
   PlannerContext context() const {

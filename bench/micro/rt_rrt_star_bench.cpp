@@ -21,6 +21,7 @@
 #include "rtplan/framework/registry.hpp"
 #include "rtplan/framework/rng.hpp"
 #include "rtplan/framework/scenario.hpp"
+#include "rtplan/framework/trial.hpp"
 
 namespace rtplan {
 namespace {
@@ -28,24 +29,12 @@ namespace {
 constexpr std::size_t kSamples = 4500;
 constexpr int kIterationsPerTick = 32;
 
-PlanningProblem problemFor(const Scenario& scenario, std::size_t samples) {
-  PlanningProblem problem;
-  problem.world = scenario.world;
-  problem.start = scenario.start;
-  problem.goal = scenario.goal;
-  problem.robotRadius = scenario.robot.radius;
-  problem.goalTolerance = scenario.goalTolerance;
-  problem.samples = samples;
-  problem.blockingRadius = scenario.blockingRadius;
-  problem.sensingRange = scenario.sensingRange;
-  return problem;
-}
-
 /// A planner whose k = 4500 attempts are spent, the robot still at the start.
 std::unique_ptr<Planner> grownPlanner(const Scenario& scenario, const std::string& preset) {
   const PlannerEntry entry = planners::RtRrtStar::entry();
   const ParamSet params = ParamSet::resolve(entry.schema, {{"preset", preset}}, entry.name);
-  std::unique_ptr<Planner> planner = entry.factory(problemFor(scenario, kSamples), params, Rng(1));
+  std::unique_ptr<Planner> planner =
+      entry.factory(planningProblem(scenario, kSamples), params, Rng(1));
   PlannerContext context;
   context.robot = scenario.start;
   context.goal = scenario.goal;

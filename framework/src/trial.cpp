@@ -130,6 +130,19 @@ double planOneTick(Planner& planner, const PlannerContext& context, const TrialC
 
 }  // namespace
 
+PlanningProblem planningProblem(const Scenario& scenario, std::size_t samples) {
+  PlanningProblem problem;
+  problem.world = scenario.world;
+  problem.start = scenario.start;
+  problem.goal = scenario.goal;
+  problem.robotRadius = scenario.robot.radius;
+  problem.goalTolerance = scenario.goalTolerance;
+  problem.samples = samples;
+  problem.blockingRadius = scenario.blockingRadius;
+  problem.sensingRange = scenario.sensingRange;
+  return problem;
+}
+
 TrialResult runTrial(const Scenario& scenario, const PlannerEntry& entry,
                      const TrialConfig& config) {
   validate(config);
@@ -168,15 +181,7 @@ TrialResult runTrial(const Scenario& scenario, const PlannerEntry& entry,
     result.obstacleTracks.resize(obstacles.size());
   }
 
-  PlanningProblem problem;
-  problem.world = scenario.world;
-  problem.start = scenario.start;
-  problem.goal = scenario.goal;
-  problem.robotRadius = scenario.robot.radius;
-  problem.goalTolerance = scenario.goalTolerance;
-  problem.samples = config.samples;
-  problem.blockingRadius = scenario.blockingRadius;
-  problem.sensingRange = scenario.sensingRange;
+  const PlanningProblem problem = planningProblem(scenario, config.samples);
 
   const double setupStart = threadCpuSeconds();
   std::unique_ptr<Planner> planner = entry.factory(problem, params, Rng(record.plannerSeed));

@@ -31,12 +31,7 @@ TEST(FmtStar, MazeAt4500SamplesIsWithinEightPercentOfTheOptimum) {
 
 TEST(FmtStar, RadiusFollowsEquationOneWithTheEstimatedFreeMeasure) {
   const Scenario maze = testing::scenario("maze");
-  PlanningProblem problem;
-  problem.world = maze.world;
-  problem.start = maze.start;
-  problem.goal = maze.goal;
-  problem.robotRadius = maze.robot.radius;
-  problem.samples = 4500;
+  const PlanningProblem problem = planningProblem(maze, 4500);
   planners::FmtStarParams params;
   params.radiusLog = RadiusLog::kLog10;
   const planners::FmtStar planner(problem, params, Rng(1));

@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "rtplan/framework/trial.hpp"
 #include "test_support.hpp"
 
 namespace rtplan {
@@ -13,19 +14,6 @@ namespace {
 
 using ::testing::HasSubstr;
 using ::testing::IsEmpty;
-
-PlanningProblem problemFor(const Scenario& s, std::size_t samples) {
-  PlanningProblem problem;
-  problem.world = s.world;
-  problem.start = s.start;
-  problem.goal = s.goal;
-  problem.robotRadius = s.robot.radius;
-  problem.goalTolerance = s.goalTolerance;
-  problem.samples = samples;
-  problem.blockingRadius = s.blockingRadius;
-  problem.sensingRange = s.sensingRange;
-  return problem;
-}
 
 /// Ticks the planner by hand (no robot motion) until the goal is in the tree.
 void planUntilGlobalPath(planners::RtFmt& planner, const PlannerContext& context) {
@@ -57,7 +45,7 @@ TEST(RtFmt, InvariantsHoldAfterEveryTickWithMovingObstacles) {
 
 TEST(RtFmt, BlockingAndUnblockingANodeRestoresItsCost) {
   const Scenario maze = testing::scenario("maze");
-  planners::RtFmt planner(problemFor(maze, 1500), planners::RtFmtParams{}, Rng(4));
+  planners::RtFmt planner(planningProblem(maze, 1500), planners::RtFmtParams{}, Rng(4));
   PlannerContext context;
   context.robot = maze.start;
   context.goal = maze.goal;
@@ -88,7 +76,7 @@ TEST(RtFmt, BlockingAndUnblockingANodeRestoresItsCost) {
 
 TEST(RtFmt, RewiringRoutesAroundABlockedNode) {
   const Scenario maze = testing::scenario("maze");
-  planners::RtFmt planner(problemFor(maze, 1500), planners::RtFmtParams{}, Rng(5));
+  planners::RtFmt planner(planningProblem(maze, 1500), planners::RtFmtParams{}, Rng(5));
   PlannerContext context;
   context.robot = maze.start;
   context.goal = maze.goal;
@@ -139,7 +127,7 @@ int driveTo(planners::RtFmt& planner, Vec2& robot, const Vec2& goal, const Scena
 
 TEST(RtFmt, ANewGoalIsReachedWithTheSameTree) {
   const Scenario maze = testing::scenario("maze");
-  planners::RtFmt planner(problemFor(maze, 1500), planners::RtFmtParams{}, Rng(6));
+  planners::RtFmt planner(planningProblem(maze, 1500), planners::RtFmtParams{}, Rng(6));
   Vec2 robot = maze.start;
   ASSERT_GE(driveTo(planner, robot, maze.goal, maze), 0);
   const std::size_t nodes = planner.nodeCount();
@@ -216,7 +204,7 @@ TEST(RtFmt, TheRecordStatesTheResolvedSwitches) {
 
 TEST(RtFmt, RadiusIsTheAuthorsLog10RadiusByDefault) {
   const Scenario maze = testing::scenario("maze");
-  const planners::RtFmt planner(problemFor(maze, 4500), planners::RtFmtParams{}, Rng(1));
+  const planners::RtFmt planner(planningProblem(maze, 4500), planners::RtFmtParams{}, Rng(1));
   EXPECT_NEAR(planner.radius(), 1.16, 0.02);  // rt-fmt.md 3.2
 }
 

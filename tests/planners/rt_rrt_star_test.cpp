@@ -35,15 +35,7 @@ TrialConfig trialConfig(Experiment experiment, std::size_t samples, std::uint64_
 /// A planner built as runTrial would build it, for driving it tick by tick.
 std::unique_ptr<RtRrtStar> makePlanner(const Scenario& scenario, std::size_t samples,
                                        ParamOverrides overrides, std::uint64_t seed = 1) {
-  PlanningProblem problem;
-  problem.world = scenario.world;
-  problem.start = scenario.start;
-  problem.goal = scenario.goal;
-  problem.robotRadius = scenario.robot.radius;
-  problem.goalTolerance = scenario.goalTolerance;
-  problem.samples = samples;
-  problem.blockingRadius = scenario.blockingRadius;
-  problem.sensingRange = scenario.sensingRange;
+  const PlanningProblem problem = planningProblem(scenario, samples);
   const PlannerEntry entry = RtRrtStar::entry();
   const ParamSet params = ParamSet::resolve(entry.schema, overrides, "rt_rrt_star");
   std::unique_ptr<Planner> planner = entry.factory(problem, params, Rng(seed));

@@ -96,6 +96,10 @@ struct TrialResult {
   std::vector<std::vector<Vec2>> obstacleTracks;
 };
 
+/// The problem runTrial sets a planner up with: the scenario's world, task and radii, and
+/// the sample budget (benchmarks and tests that drive a planner by hand use it too).
+PlanningProblem planningProblem(const Scenario& scenario, std::size_t samples);
+
 /// Runs one trial of `plannerName` on `scenario`: the tick scheduler and simulator.
 /// Throws ConfigError for bad configuration; every other outcome is in the record.
 TrialResult runTrial(const Scenario& scenario, const PlannerEntry& planner,
