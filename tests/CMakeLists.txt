@@ -11,7 +11,8 @@ add_subdirectory(experiments)
 add_subdirectory(metrics)
 add_subdirectory(docs)
 
-add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rtplan>)
+add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rtplan>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.end_to_end PROPERTIES LABELS cli TIMEOUT 120)
 
 add_test(NAME report.render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/run_report_test.sh)

@@ -36,6 +36,11 @@ expect_error "" frobnicate
 expect_error "unknown planner or scenario" describe nothing
 printf '{"format": "rtplan-scenario/1", "name": ' >"$tmp/broken.json"
 expect_error "broken.json" run --scenario "$tmp/broken.json" --planner fmt_star
+expect_error "cannot read the suite file" experiment "$tmp/none.json" --out "$tmp/out"
+expect_error "expected I/N" experiment bench/suites/quick.json --out "$tmp/out" --shard 5/2
+printf '{"format": "rtplan-suite/1", "name": "x"}' >"$tmp/suite.json"
+expect_error "suite.json: /scenarios: missing" experiment "$tmp/suite.json" --out "$tmp/out"
+expect_error "merge: " merge --out "$tmp/merged" "$tmp/nothing-here"
 expect_error "cannot write" run --scenario wall --planner fmt_star --samples 200 --svg /nonexistent/dir/x.svg
 
 # A good run prints one JSON record; two runs agree but for the CPU-time fields.
