@@ -106,8 +106,13 @@ StepResult steer(const Vec2& robot, const Vec2& target, const RobotSpec& spec, d
   return {robot + lo * step, true};
 }
 
-/// Runs the planner's share of one tick and returns its CPU time.
-double planOneTick(Planner& planner, const PlannerContext& context, const TrialConfig& config) {
+/// The planner's share of one tick: the plan it made and the CPU time it took.
+struct TickWork {
+  const Plan* plan;
+  double cpuS;
+};
+
+TickWork planOneTick(Planner& planner, const PlannerContext& context, const TrialConfig& config) {
   const double start = threadCpuSeconds();
   planner.updateContext(context);
   if (config.budgetMode == BudgetMode::kIterations) {
@@ -124,8 +129,8 @@ double planOneTick(Planner& planner, const PlannerContext& context, const TrialC
       }
     } while (wallSeconds() < deadline);
   }
-  planner.plan();
-  return threadCpuSeconds() - start;
+  const Plan& plan = planner.plan();  // GeneratePath runs exactly once per tick
+  return {&plan, threadCpuSeconds() - start};
 }
 
 }  // namespace
@@ -213,8 +218,9 @@ TrialResult runTrial(const Scenario& scenario, const PlannerEntry& entry,
       }
     }
 
-    double tickCpu = planOneTick(*planner, context, config);
-    const Plan& plan = planner->plan();
+    const TickWork work = planOneTick(*planner, context, config);
+    const Plan& plan = *work.plan;
+    double tickCpu = work.cpuS;
     record.ticks = tick + 1;
     if (!record.planningTimeS && plan.complete && plan.reachesGoal) {
       record.planningTimeS = endTime;

@@ -21,6 +21,7 @@ class ScriptedPlanner final : public Planner {
   struct Log {
     std::vector<int> iterationsPerTick;
     std::vector<std::size_t> obstaclesSeen;
+    std::int64_t planCalls = 0;
   };
 
   ScriptedPlanner(const PlanningProblem& problem, std::int64_t workIterations, bool fail,
@@ -41,6 +42,7 @@ class ScriptedPlanner final : public Planner {
     return IterationResult::kWorked;
   }
   const Plan& plan() override {
+    ++log_->planCalls;
     if (workLeft_ == 0) {
       plan_.failed = fail_;
       plan_.failureReason = fail_ ? "scripted failure" : "";
@@ -103,6 +105,8 @@ TEST(Trial, IterationBudgetIsExactlyNePerTick) {
   EXPECT_EQ(log->iterationsPerTick[14], 3);  // 2 of work, then the idle one
   EXPECT_DOUBLE_EQ(*r.planningTimeS, 15 * 0.02);
   EXPECT_EQ(*r.planningIterations, 101U);  // the idle call counts too
+  // GeneratePath runs once per tick: local-path rules (e.g. RT-FMT's checked leaves) depend on it.
+  EXPECT_EQ(log->planCalls, r.ticks);
 }
 
 TEST(Trial, ExperimentOneWaitsForTheGlobalPathAndExperimentTwoDoesNot) {
