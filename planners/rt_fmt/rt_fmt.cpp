@@ -220,6 +220,9 @@ void RtFmt::setBlocked(Id x, bool blocked) {
       blockedList_.push_back(x);
     }
   }
+  if (blocked != node.blocked) {
+    blocked ? ++blockedCount_ : --blockedCount_;
+  }
   node.blocked = blocked;
 }
 
@@ -666,16 +669,6 @@ std::vector<std::pair<std::string, std::string>> RtFmt::resolvedSettings() const
   };
 }
 
-std::size_t RtFmt::blockedCount() const {
-  std::size_t count = 0;
-  for (Id x : blockedList_) {
-    if (nodes_[x].blocked) {
-      ++count;
-    }
-  }
-  return count;
-}
-
 double RtFmt::costNear(const Vec2& p) const {
   const auto nearest = index_->nearest(p);
   return nearest ? nodes_[nearest->id].cost : kInf;
@@ -766,6 +759,11 @@ std::vector<std::string> RtFmt::checkInvariants() const {
     if (!problem_.world->isSegmentFree(parent.position, node.position, problem_.robotRadius)) {
       fail(fmt::format("tree edge {} -> {} collides with a static obstacle", p, i));
     }
+  }
+  const auto blocked = static_cast<std::size_t>(
+      std::count_if(nodes_.begin(), nodes_.end(), [](const Node& n) { return n.blocked; }));
+  if (blocked != blockedCount_) {
+    fail(fmt::format("{} nodes are blocked but the count says {}", blocked, blockedCount_));
   }
   if (inTree != treeSize_) {
     fail(fmt::format("tree size {} but {} nodes are in the tree", treeSize_, inTree));

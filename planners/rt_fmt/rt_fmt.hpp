@@ -43,7 +43,7 @@ class RtFmt final : public Planner {
 
   double radius() const { return radius_; }
   std::size_t nodeCount() const { return nodes_.size(); }
-  std::size_t blockedCount() const;
+  std::size_t blockedCount() const { return blockedCount_; }
   std::uint64_t reopenPasses() const { return reopenPasses_; }
   /// Cost-to-come of the node nearest to p (tests).
   double costNear(const Vec2& p) const;
@@ -131,7 +131,9 @@ class RtFmt final : public Planner {
   std::uint32_t sweep_ = 1;
   std::vector<std::uint32_t> refilled_;
   std::uint32_t refillStamp_ = 0;
-  std::vector<Id> blockedList_;  ///< blockedNodes in blocking order (may hold stale ids)
+  std::vector<Id> blockedList_;
+  std::size_t blockedCount_ = 0;  ///< nodes with infinite cost, kept by setBlocked  ///<
+                                  ///< blockedNodes in blocking order (may hold stale ids)
 
   // Context and path.
   std::vector<Vec2> obstacleCenters_;
