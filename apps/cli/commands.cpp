@@ -217,11 +217,10 @@ void experiment(const Registries& registries, const std::string& suitePath,
       suite.name, stats.matrix, stats.skipped, stats.ran, stats.errors, outDir);
 }
 
-void merge(const Registries& registries, const std::vector<std::string>& dirs,
-           const std::string& outDir) {
+void merge(const std::vector<std::string>& dirs, const std::string& outDir) {
   experiments::RunOptions options;
   options.progress = &std::cerr;
-  const std::size_t n = experiments::mergeShards(dirs, outDir, registries, options);
+  const std::size_t n = experiments::mergeShards(dirs, outDir, options);
   fmt::print("merged {} trials from {} directories into {}\n", n, dirs.size(), outDir);
 }
 

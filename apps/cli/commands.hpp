@@ -39,7 +39,6 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
 void compare(const Registries& registries, const CompareOptions& options, std::ostream& out);
 void experiment(const Registries& registries, const std::string& suitePath,
                 const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet);
-void merge(const Registries& registries, const std::vector<std::string>& dirs,
-           const std::string& outDir);
+void merge(const std::vector<std::string>& dirs, const std::string& outDir);
 
 }  // namespace rtplan::cli

@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
     } else if (experimentCmd->parsed()) {
       rtplan::cli::experiment(registries, suitePath, outDir, jobs, shard, quiet);
     } else if (mergeCmd->parsed()) {
-      rtplan::cli::merge(registries, mergeInputs, mergeOut);
+      rtplan::cli::merge(mergeInputs, mergeOut);
     }
   } catch (const std::exception& e) {
     return fail(e.what());

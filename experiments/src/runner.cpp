@@ -235,8 +235,6 @@ RunStats runSuite(const Suite& suite, const Registries& registries, const std::s
   out.close();
   stats.ran = finished;
 
-  // A copy of the suite for provenance and for `rtplan merge`.
-  std::ofstream(fs::path(outDir) / "suite.name") << suite.name << '\n';
   if (options.writeReports) {
     writeReports(outDir, readTrials(trialsPath), options);
   }
@@ -244,7 +242,7 @@ RunStats runSuite(const Suite& suite, const Registries& registries, const std::s
 }
 
 std::size_t mergeShards(const std::vector<std::string>& shardDirs, const std::string& outDir,
-                        const Registries& /*registries*/, const RunOptions& options) {
+                        const RunOptions& options) {
   std::map<std::string, Json> byKey;
   for (const std::string& dir : shardDirs) {
     const std::string path = (fs::path(dir) / "trials.jsonl").string();

@@ -175,7 +175,7 @@ TEST(Runner, ShardsMergedEqualASingleRun) {
   }
   EXPECT_EQ(total, 12U);
   const fs::path merged = freshDir("merged");
-  EXPECT_EQ(mergeShards(shardDirs, merged.string(), testing::builtins(), quietOptions(1)), 12U);
+  EXPECT_EQ(mergeShards(shardDirs, merged.string(), quietOptions(1)), 12U);
   EXPECT_EQ(comparable(merged), comparable(single));
 }
 

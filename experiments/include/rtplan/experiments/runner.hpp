@@ -48,9 +48,10 @@ nlohmann::json runOne(const Suite& suite, const Registries& registries, const Tr
 std::vector<nlohmann::json> readTrials(const std::string& path);
 
 /// Combines the trials of shard directories into `outDir` (sorted by key, duplicates of a key
-/// dropped), then writes the reports from the suite copy found in the first directory.
+/// dropped), then writes the reports. Every record carries its suite name, key and
+/// configuration, so the trials alone are enough.
 std::size_t mergeShards(const std::vector<std::string>& shardDirs, const std::string& outDir,
-                        const Registries& registries, const RunOptions& options);
+                        const RunOptions& options);
 
 /// trials.csv, summary.json, the OMPL logs and the report, from trials.jsonl.
 void writeReports(const std::string& outDir, const std::vector<nlohmann::json>& trials,
