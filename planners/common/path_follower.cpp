@@ -30,4 +30,13 @@ double pathLength(const std::vector<Vec2>& path) {
   return length;
 }
 
+std::vector<Vec2> rootToNode(const std::vector<Vec2>& positions,
+                             const std::vector<std::int32_t>& parents, std::size_t node) {
+  std::vector<Vec2> path;
+  for (auto n = static_cast<std::int32_t>(node); n >= 0; n = parents[static_cast<std::size_t>(n)]) {
+    path.push_back(positions[static_cast<std::size_t>(n)]);
+  }
+  return {path.rbegin(), path.rend()};
+}
+
 }  // namespace rtplan::planners

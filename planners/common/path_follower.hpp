@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "rtplan/framework/geometry.hpp"
@@ -27,5 +28,10 @@ class PathFollower {
 
 /// Sum of segment lengths.
 double pathLength(const std::vector<Vec2>& path);
+
+/// The positions from the root (the node without a parent, -1) down to `node`, for trees
+/// stored as parallel position and parent arrays.
+std::vector<Vec2> rootToNode(const std::vector<Vec2>& positions,
+                             const std::vector<std::int32_t>& parents, std::size_t node);
 
 }  // namespace rtplan::planners

@@ -184,17 +184,8 @@ void FmtStar::closeZ() {
   if (z_ == goal_) {  // z is in the goal region: done
     plan_.complete = true;
     plan_.reachesGoal = true;
-    follower_.setPath(treePath(goal_));
+    follower_.setPath(rootToNode(positions_, parent_, goal_));
   }
-}
-
-std::vector<Vec2> FmtStar::treePath(Id node) const {
-  std::vector<Vec2> path;
-  for (std::int32_t n = static_cast<std::int32_t>(node); n != TreeSnapshot::kNoParent;
-       n = parent_[static_cast<std::size_t>(n)]) {
-    path.push_back(positions_[static_cast<std::size_t>(n)]);
-  }
-  return {path.rbegin(), path.rend()};
 }
 
 const Plan& FmtStar::plan() {

@@ -65,7 +65,6 @@ class FmtStar final : public Planner {
   bool collisionFree(Id from, Id to);
   void expand(Id x);
   void closeZ();
-  std::vector<Vec2> treePath(Id node) const;
 
   PlanningProblem problem_;
   FmtStarParams params_;

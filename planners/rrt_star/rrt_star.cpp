@@ -168,15 +168,6 @@ std::int32_t RrtStar::bestGoalNode() const {
   return best;
 }
 
-std::vector<Vec2> RrtStar::treePath(Id node) const {
-  std::vector<Vec2> path;
-  for (std::int32_t n = static_cast<std::int32_t>(node); n != TreeSnapshot::kNoParent;
-       n = parent_[static_cast<std::size_t>(n)]) {
-    path.push_back(positions_[static_cast<std::size_t>(n)]);
-  }
-  return {path.rbegin(), path.rend()};
-}
-
 const Plan& RrtStar::plan() {
   if (!plan_.complete && attempts_ >= problem_.samples) {
     // The budget is spent: freeze the best path found, or fail.
@@ -187,7 +178,7 @@ const Plan& RrtStar::plan() {
       plan_.failureReason = "sample budget spent without reaching the goal";
     } else {
       plan_.reachesGoal = true;
-      follower_.setPath(treePath(static_cast<Id>(goal)));
+      follower_.setPath(rootToNode(positions_, parent_, static_cast<std::size_t>(goal)));
     }
   }
   if (plan_.reachesGoal) {

@@ -52,7 +52,6 @@ class RrtStar final : public Planner {
   Id addNode(const Vec2& x, Id parent, double cost);
   void reparent(Id node, Id newParent, double newCost);
   std::int32_t bestGoalNode() const;
-  std::vector<Vec2> treePath(Id node) const;
 
   PlanningProblem problem_;
   RrtStarParams params_;

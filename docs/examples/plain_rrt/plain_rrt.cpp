@@ -50,12 +50,7 @@ IterationResult PlainRrt::iterate() {
   positions_.push_back(x);
   parents_.push_back(static_cast<std::int32_t>(nearest.id));
   if (x == problem_.goal) {  // reached by a goal-biased sample
-    std::vector<Vec2> path;
-    for (auto n = static_cast<std::int32_t>(positions_.size() - 1); n != TreeSnapshot::kNoParent;
-         n = parents_[static_cast<std::size_t>(n)]) {
-      path.insert(path.begin(), positions_[static_cast<std::size_t>(n)]);
-    }
-    follower_.setPath(std::move(path));
+    follower_.setPath(planners::rootToNode(positions_, parents_, positions_.size() - 1));
     plan_.complete = true;
     plan_.reachesGoal = true;
   }
