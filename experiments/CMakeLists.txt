@@ -10,7 +10,7 @@ rtplan_target_defaults(rtplan_experiments)
 target_include_directories(rtplan_experiments PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(rtplan_experiments
-  PUBLIC rtplan::builtin rtplan::metrics
+  PUBLIC rtplan::environments rtplan::metrics
   PRIVATE Threads::Threads)
 target_compile_definitions(rtplan_experiments PRIVATE
   RTPLAN_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/report.py")
