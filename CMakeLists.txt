@@ -18,6 +18,7 @@ endif()
 
 add_subdirectory(framework)
 add_subdirectory(environments)
+add_subdirectory(planner_kit)
 add_subdirectory(planners)
 add_subdirectory(metrics)
 add_subdirectory(experiments)

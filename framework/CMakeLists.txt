@@ -7,6 +7,9 @@ add_library(rtplan_framework STATIC
   src/free_space.cpp
   src/obstacles.cpp
   src/kd_tree_index.cpp
+  src/planner.cpp
+  src/robot_motion.cpp
+  src/trial_simulation.cpp
   src/brute_force_index.cpp
   src/cpu_clock.cpp
   src/stats.cpp

@@ -1,13 +1,12 @@
-# Each planner lives in its own folder (<name>/<name>.hpp and .cpp); common/ holds what the
-# planners share. Headers are included as "<name>/<name>.hpp".
+# Each planner lives in its own folder (<name>/<name>.hpp and .cpp), built on the framework's
+# interfaces and the planner kit. Headers are included as "<name>/<name>.hpp".
 add_library(rtplan_planners STATIC
-  common/path_follower.cpp
-  common/sampling.cpp
   fmt_star/fmt_star.cpp
   rrt_star/rrt_star.cpp
   rt_fmt/rt_fmt.cpp
   rt_fmt/rt_fmt_params.cpp
   rt_rrt_star/rt_rrt_star.cpp
+  rt_rrt_star/rt_rrt_star_params.cpp
   rt_rrt_star/tree_index.cpp
   src/register.cpp
 )
@@ -16,4 +15,4 @@ rtplan_target_defaults(rtplan_planners)
 target_include_directories(rtplan_planners PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(rtplan_planners PUBLIC rtplan::framework)
+target_link_libraries(rtplan_planners PUBLIC rtplan::planner_kit)

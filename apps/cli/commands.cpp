@@ -67,12 +67,30 @@ std::string formatOptional(const std::optional<double>& value, std::string_view 
 
 }  // namespace
 
+/// "real-time, anytime, bounded" and the like.
+std::string capabilityText(const PlannerCapabilities& c) {
+  std::vector<std::string> words{c.realTime ? "real-time" : "batch"};
+  if (c.anytime) {
+    words.emplace_back("anytime");
+  }
+  if (c.boundedIteration) {
+    words.emplace_back("bounded");
+  }
+  if (c.supportsGoalChange) {
+    words.emplace_back("goal-changes");
+  }
+  if (!c.deterministic) {
+    words.emplace_back("non-deterministic");
+  }
+  return fmt::format("{}", fmt::join(words, ", "));
+}
+
 void listPlugins(const Registries& registries, std::ostream& out) {
   out << "planners:\n";
   for (const std::string& name : registries.planners.names()) {
     const PlannerEntry& entry = registries.planners.get(name);
-    fmt::print(out, "  {:<16} {:<9} {}\n", name, entry.realTime ? "real-time" : "batch",
-               entry.summary);
+    fmt::print(out, "  {:<16} {}\n  {:<16} ({})\n", name, entry.summary, "",
+               capabilityText(entry.capabilities));
   }
   out << "scenarios:\n";
   for (const std::string& name : registries.environments.names()) {
@@ -84,7 +102,7 @@ void describe(const Registries& registries, const std::string& name, std::ostrea
   if (registries.planners.contains(name)) {
     const PlannerEntry& entry = registries.planners.get(name);
     fmt::print(out, "planner {} ({})\n  {}\nparameters (--set key=value):\n", name,
-               entry.realTime ? "real-time" : "batch", entry.summary);
+               capabilityText(entry.capabilities), entry.summary);
     printSchema(entry.schema, out);
   } else if (registries.environments.contains(name)) {
     const EnvironmentEntry& entry = registries.environments.get(name);

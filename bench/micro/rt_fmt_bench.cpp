@@ -1,10 +1,9 @@
-// RT-FMT's unit of work on the built-in maze and mine at 500, 4500 and 45000 samples, with
-// a dynamic obstacle circling near the robot so that blocking, unblocking and rewiring from
-// obstacles are part of the measured work:
-//   rt_fmt/iteration/...: one iterate() (one step each of Q_o, ExpandFMT and Q_r);
-//   rt_fmt/tick/...: one whole tick as the scheduler runs it (updateContext, N_e = 32
-//   iterations, plan, robot step, handOverRoot), including the root changes and their
-//   O(|T|) cost recomputation.
+// RT-FMT's unit of work on the built-in maze and mine at 500, 4500 and 45000 samples:
+//   rt_fmt/iteration/...: one iterate() (one step each of Q_o, ExpandFMT and Q_r), with an
+//   obstacle circling the start so that blocking and rewiring from obstacles are measured;
+//   rt_fmt/tick/...: one whole tick of Experiment 3 as TrialSimulation runs it (obstacles,
+//   updateContext, N_e = 32 iterations, generatePath, robot step, handOverRoot), including the
+//   root changes and their O(|T|) cost recomputation.
 #include <cmath>
 #include <memory>
 #include <string>
@@ -16,66 +15,49 @@
 #include "rtplan/builtin.hpp"
 #include "rtplan/environments/scenario_io.hpp"
 #include "rtplan/framework/trial.hpp"
+#include "rtplan/framework/trial_simulation.hpp"
 
 namespace rtplan {
 namespace {
 
-/// The robot, the circling obstacle and the planner, advanced one tick at a time.
-class Simulation {
+/// The planner alone, with an obstacle circling the robot at 1.5 r_b (one turn every 10 s) so
+/// that blocking, unblocking and rewiring from obstacles are part of the measured work.
+class CirclingObstacle {
  public:
-  Simulation(const Scenario& scenario, std::size_t samples)
+  CirclingObstacle(const Scenario& scenario, std::size_t samples)
       : scenario_(scenario),
-        planner_(planningProblem(scenario, samples), planners::RtFmtParams{}, Rng(1)),
-        robot_(scenario.start) {}
+        planner_(makePlanner(planners::RtFmt::entry(), scenario, samples, 1)) {}
 
   PlannerContext context() const {
     PlannerContext c;
-    c.robot = robot_;
     c.goal = scenario_.goal;
-    // Circles the robot at 1.5 r_b, one turn every 10 s.
     const double angle = 2.0 * 3.14159265358979 * static_cast<double>(tick_) * 0.02 / 10.0;
     const double radius = 1.5 * scenario_.blockingRadius;
-    c.obstacles.push_back(ObstacleObservation{
-        robot_ + radius * Vec2(std::cos(angle), std::sin(angle)), Vec2::Zero(), DiscShape{}});
+    c.obstacles.push_back(
+        ObstacleObservation{scenario_.start + radius * Vec2(std::cos(angle), std::sin(angle)),
+                            Vec2::Zero(), DiscShape{}});
     return c;
   }
-
-  void tick() {
-    planner_.updateContext(context());
-    for (int i = 0; i < 32; ++i) {
-      planner_.iterate();
-    }
-    const Plan& plan = planner_.plan();
-    if (!plan.waypoints.empty()) {
-      const Vec2 offset = plan.waypoints.front() - robot_;
-      const double d = offset.norm();
-      if (d > 0.5 * scenario_.robot.radius) {
-        robot_ += offset * std::min(1.0, scenario_.robot.speed * 0.02 / d);
-      }
-    }
-    planner_.handOverRoot(robot_);
-    if ((robot_ - scenario_.goal).norm() < scenario_.goalTolerance) {
-      robot_ = scenario_.start;  // keep going: the benchmark may outlast one trip
-    }
+  void nextContext() {
     ++tick_;
+    planner_->updateContext(context());
   }
-
-  planners::RtFmt& planner() { return planner_; }
+  Planner& planner() { return *planner_; }
 
  private:
   const Scenario& scenario_;
-  planners::RtFmt planner_;
-  Vec2 robot_;
+  std::unique_ptr<Planner> planner_;
   std::int64_t tick_ = 0;
 };
 
 void iterationBench(benchmark::State& state, const Scenario& scenario, std::size_t samples) {
-  Simulation sim(scenario, samples);
+  CirclingObstacle sim(scenario, samples);
+  sim.nextContext();
   int sinceContext = 0;
   for (auto _ : state) {
     if (++sinceContext == 32) {  // a new context every N_e iterations, outside the timing
       state.PauseTiming();
-      sim.planner().updateContext(sim.context());
+      sim.nextContext();
       sinceContext = 0;
       state.ResumeTiming();
     }
@@ -84,13 +66,26 @@ void iterationBench(benchmark::State& state, const Scenario& scenario, std::size
   state.counters["tree_nodes"] = static_cast<double>(sim.planner().treeSize());
 }
 
+/// Whole ticks of Experiment 3 as a trial runs them (TrialSimulation): obstacles, context,
+/// N_e = 32 iterations, GeneratePath, the robot's step and the root hand-over. A trial that
+/// ends is replaced by the next seed's, outside the timing.
 void tickBench(benchmark::State& state, const Scenario& scenario, std::size_t samples) {
-  Simulation sim(scenario, samples);
+  TrialConfig config;
+  config.experiment = Experiment::kDynamic;
+  config.samples = samples;
+  const PlannerEntry entry = planners::RtFmt::entry();
+  auto simulation = std::make_unique<TrialSimulation>(scenario, entry, config);
   for (auto _ : state) {
-    sim.tick();
+    if (simulation->finished()) {
+      state.PauseTiming();
+      ++config.seed;
+      simulation = std::make_unique<TrialSimulation>(scenario, entry, config);
+      state.ResumeTiming();
+    }
+    simulation->step();
   }
-  state.counters["tree_nodes"] = static_cast<double>(sim.planner().treeSize());
-  state.counters["blocked"] = static_cast<double>(sim.planner().blockedCount());
+  state.counters["tree_nodes"] = static_cast<double>(simulation->planner().treeSize());
+  state.counters["trials"] = static_cast<double>(config.seed);
 }
 
 }  // namespace

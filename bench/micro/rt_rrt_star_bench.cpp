@@ -1,8 +1,8 @@
 // Micro-benchmarks of RT-RRT* (planners/rt_rrt_star): one iterate() call once the sample
 // budget is spent (the steady state: a sample that only seeds Q_r, a Q_r slice and a Q_s slice
-// over the full tree), and one whole tick (updateContext with an obstacle circling the robot,
-// N_e = 32 iterations, plan(), handOverRoot()) on the maze and the mine at 4500 samples, for
-// both presets.
+// over the full tree), and one whole tick of Experiment 3 (TrialSimulation: obstacles,
+// updateContext, N_e = 32 iterations, generatePath(), robot step, handOverRoot()) on the maze
+// and the mine at 4500 samples, for both presets.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -22,6 +22,7 @@
 #include "rtplan/framework/rng.hpp"
 #include "rtplan/framework/scenario.hpp"
 #include "rtplan/framework/trial.hpp"
+#include "rtplan/framework/trial_simulation.hpp"
 
 namespace rtplan {
 namespace {
@@ -31,12 +32,9 @@ constexpr int kIterationsPerTick = 32;
 
 /// A planner whose k = 4500 attempts are spent, the robot still at the start.
 std::unique_ptr<Planner> grownPlanner(const Scenario& scenario, const std::string& preset) {
-  const PlannerEntry entry = planners::RtRrtStar::entry();
-  const ParamSet params = ParamSet::resolve(entry.schema, {{"preset", preset}}, entry.name);
   std::unique_ptr<Planner> planner =
-      entry.factory(planningProblem(scenario, kSamples), params, Rng(1));
+      makePlanner(planners::RtRrtStar::entry(), scenario, kSamples, 1, {{"preset", preset}});
   PlannerContext context;
-  context.robot = scenario.start;
   context.goal = scenario.goal;
   const auto ticks = static_cast<int>(kSamples / kIterationsPerTick) + 2;
   for (int t = 0; t < ticks; ++t) {
@@ -44,7 +42,7 @@ std::unique_ptr<Planner> grownPlanner(const Scenario& scenario, const std::strin
     for (int i = 0; i < kIterationsPerTick; ++i) {
       planner->iterate();
     }
-    planner->plan();
+    planner->generatePath();
   }
   return planner;
 }
@@ -65,38 +63,30 @@ void iterationBench(benchmark::State& state, const Scenario& scenario, const std
                          benchmark::Counter::kAvgIterations);
 }
 
+/// Whole ticks of Experiment 3 as a trial runs them (TrialSimulation): obstacles, context,
+/// N_e = 32 iterations, GeneratePath, the robot's step and the root hand-over. A trial that
+/// ends is replaced by the next seed's, outside the timing.
 void tickBench(benchmark::State& state, const Scenario& scenario, const std::string& preset) {
-  std::unique_ptr<Planner> planner = grownPlanner(scenario, preset);
-  // A disc obstacle circling the start at a distance inside r_b + a few metres, so that nodes
-  // are blocked and unblocked every tick; the robot stays at the start (no hand-over), which
-  // keeps every benchmark iteration comparable.
-  const double orbit = 0.5 * scenario.blockingRadius + 2.0 * scenario.robot.radius;
-  const double angularSpeed = 1.0 / orbit;  // 1 m/s along the orbit
-  double time = 0.0;
-  PlannerContext context;
-  context.robot = scenario.start;
-  context.goal = scenario.goal;
-  std::size_t blockedTicks = 0;
+  TrialConfig config;
+  config.experiment = Experiment::kDynamic;
+  config.samples = kSamples;
+  config.iterationsPerTick = kIterationsPerTick;
+  config.plannerParams = {{"preset", preset}};
+  const PlannerEntry entry = planners::RtRrtStar::entry();
+  auto simulation = std::make_unique<TrialSimulation>(scenario, entry, config);
+  std::size_t ticksWithoutGoalPath = 0;
   for (auto _ : state) {
-    state.PauseTiming();
-    const double angle = angularSpeed * time;
-    context.obstacles = {
-        ObstacleObservation{scenario.start + orbit * Vec2(std::cos(angle), std::sin(angle)),
-                            Vec2(-std::sin(angle), std::cos(angle)), DiscShape{0.5}}};
-    context.time = time;
-    time += 0.02;
-    state.ResumeTiming();
-    planner->updateContext(context);
-    for (int i = 0; i < kIterationsPerTick; ++i) {
-      planner->iterate();
+    if (simulation->finished()) {
+      state.PauseTiming();
+      ++config.seed;
+      simulation = std::make_unique<TrialSimulation>(scenario, entry, config);
+      state.ResumeTiming();
     }
-    const Plan& plan = planner->plan();
-    benchmark::DoNotOptimize(plan.waypoints.data());
-    planner->handOverRoot(scenario.start + Vec2(100.0, 100.0));  // far away: no hand-over
-    blockedTicks += plan.reachesGoal ? 0 : 1;
+    simulation->step();
+    ticksWithoutGoalPath += reachesGoal(simulation->planner().currentPlan().status) ? 0U : 1U;
   }
-  state.counters["ticks_without_goal_path"] = static_cast<double>(blockedTicks);
-  state.counters["tree_nodes"] = static_cast<double>(planner->treeSize());
+  state.counters["ticks_without_goal_path"] = static_cast<double>(ticksWithoutGoalPath);
+  state.counters["tree_nodes"] = static_cast<double>(simulation->planner().treeSize());
 }
 
 void registerBenchmarks(const Registries& registries) {

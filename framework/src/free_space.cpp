@@ -10,17 +10,6 @@
 
 namespace rtplan {
 
-FreeMeasureEstimate parseFreeMeasureEstimate(std::string_view text) {
-  if (text == "wald_upper") {
-    return FreeMeasureEstimate::kWaldUpper;
-  }
-  if (text == "point") {
-    return FreeMeasureEstimate::kPoint;
-  }
-  throw ConfigError(
-      fmt::format("unknown free-measure estimate '{}'; known: wald_upper, point", text));
-}
-
 double estimateFreeMeasure(std::uint64_t trials, std::uint64_t successes, double area,
                            FreeMeasureEstimate method) {
   if (trials == 0) {
@@ -32,16 +21,6 @@ double estimateFreeMeasure(std::uint64_t trials, std::uint64_t successes, double
   }
   const double halfWidth = 1.96 * std::sqrt(p * (1.0 - p) / static_cast<double>(trials));
   return (p + halfWidth) * area;
-}
-
-RadiusLog parseRadiusLog(std::string_view text) {
-  if (text == "ln") {
-    return RadiusLog::kNatural;
-  }
-  if (text == "log10") {
-    return RadiusLog::kLog10;
-  }
-  throw ConfigError(fmt::format("unknown radius logarithm '{}'; known: ln, log10", text));
 }
 
 double prmStarRadius(std::uint64_t n, double freeMeasure, double gammaS, RadiusLog log) {

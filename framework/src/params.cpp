@@ -129,7 +129,7 @@ ParamValue parseValue(const ParamSpec& spec, const std::string& text, std::strin
 }  // namespace
 
 ParamSet ParamSet::resolve(const ParamSchema& schema, const ParamOverrides& overrides,
-                           std::string_view owner) {
+                           std::string_view owner, const ParamOverrides& sceneDefaults) {
   for (const auto& [key, value] : overrides) {
     if (schema.find(key) == nullptr) {
       const std::vector<std::string> known = schema.keys();
@@ -140,9 +140,20 @@ ParamSet ParamSet::resolve(const ParamSchema& schema, const ParamOverrides& over
   }
   ParamSet set;
   for (const ParamSpec& spec : schema.specs()) {
-    auto it = overrides.find(spec.key);
-    const std::string& text = it == overrides.end() ? spec.defaultValue : it->second;
-    set.values_.emplace(spec.key, parseValue(spec, text, owner));
+    ParamSource source = ParamSource::kDefault;
+    const std::string* text = &spec.defaultValue;
+    if (auto it = overrides.find(spec.key); it != overrides.end()) {
+      source = ParamSource::kUser;
+      text = &it->second;
+    } else if (auto scene = sceneDefaults.find(spec.key); scene != sceneDefaults.end()) {
+      source = ParamSource::kScene;
+      text = &scene->second;
+    }
+    const std::string where = source == ParamSource::kScene
+                                  ? fmt::format("{} (the scene's default)", owner)
+                                  : std::string(owner);
+    set.values_.emplace(spec.key, parseValue(spec, *text, where));
+    set.sources_.emplace(spec.key, source);
   }
   return set;
 }
@@ -153,6 +164,11 @@ const ParamValue& ParamSet::at(std::string_view key) const {
     throw ConfigError(fmt::format("parameter '{}' is not declared", key));
   }
   return it->second;
+}
+
+ParamSource ParamSet::source(std::string_view key) const {
+  at(key);  // the same error for an undeclared key
+  return sources_.find(key)->second;
 }
 
 bool ParamSet::flag(std::string_view key) const { return std::get<bool>(at(key)); }

@@ -5,17 +5,17 @@
 
 #include <fmt/format.h>
 
-#include "common/sampling.hpp"
+#include "rtplan/planner_kit/sampling.hpp"
 
 namespace rtplan::planners {
 
 ParamSchema FmtStarParams::schema() {
   ParamSchema schema;
   schema.addReal("gamma_s", 1.1, 0.1, 50.0, "radius multiplier gamma_s of eq. (1)")
-      .addChoice("radius_log", "ln", {"ln", "log10"},
-                 "logarithm in eq. (1): ln (PRM*/FMT* analysis) or log10 (RT-FMT authors' code)")
-      .addChoice("free_measure", "wald_upper", {"wald_upper", "point"},
-                 "mu(X_free) estimate from rejection sampling: 95% Wald upper bound or point")
+      .addEnum("radius_log", kRadiusLogNames, RadiusLog::kNatural,
+               "logarithm in eq. (1): ln (PRM*/FMT* analysis) or log10 (RT-FMT authors' code)")
+      .addEnum("free_measure", kFreeMeasureEstimateNames, FreeMeasureEstimate::kWaldUpper,
+               "mu(X_free) estimate from rejection sampling: 95% Wald upper bound or point")
       .addBool("cache_collision_checks", true, "remember failed y_min -> x checks (OMPL cache_cc)")
       .addInt("max_trials_per_sample", 1000, 1, 1000000,
               "rejection-sampling cap: give up after n * this many candidates");
@@ -25,8 +25,8 @@ ParamSchema FmtStarParams::schema() {
 FmtStarParams FmtStarParams::fromParamSet(const ParamSet& set) {
   FmtStarParams p;
   p.gammaS = set.real("gamma_s");
-  p.radiusLog = parseRadiusLog(set.choice("radius_log"));
-  p.freeMeasure = parseFreeMeasureEstimate(set.choice("free_measure"));
+  p.radiusLog = set.enumeration("radius_log", kRadiusLogNames);
+  p.freeMeasure = set.enumeration("free_measure", kFreeMeasureEstimateNames);
   p.cacheCollisionChecks = set.flag("cache_collision_checks");
   p.maxTrialsPerSample = set.integer("max_trials_per_sample");
   return p;
@@ -36,7 +36,7 @@ PlannerEntry FmtStar::entry() {
   PlannerEntry e;
   e.name = kName;
   e.summary = "FMT* (Janson et al. 2015): batch lazy fast marching tree, one x per iteration";
-  e.realTime = false;
+  e.capabilities.boundedIteration = true;  // one cached query and at most one check
   e.schema = FmtStarParams::schema();
   e.factory = [](const PlanningProblem& problem, const ParamSet& set, Rng rng) {
     return std::make_unique<FmtStar>(problem, FmtStarParams::fromParamSet(set), std::move(rng));
@@ -45,12 +45,15 @@ PlannerEntry FmtStar::entry() {
 }
 
 FmtStar::FmtStar(const PlanningProblem& problem, const FmtStarParams& params, Rng rng)
-    : problem_(problem), params_(params), index_(makeKdTreeIndex()) {
+    : BatchPlanner(problem.robotRadius),
+      problem_(problem),
+      params_(params),
+      index_(makeKdTreeIndex()) {
   // V <- {x_init} ∪ SampleFree(n) ∪ {x_goal}; ids: samples in draw order, then start, goal.
   const auto maxTrials = static_cast<std::uint64_t>(problem.samples) *
                          static_cast<std::uint64_t>(params.maxTrialsPerSample);
-  FreeSamples samples =
-      sampleFree(*problem.world, problem.robotRadius, problem.samples, maxTrials, rng);
+  planner_kit::FreeSamples samples =
+      planner_kit::sampleFree(*problem.world, problem.robotRadius, problem.samples, maxTrials, rng);
   freeMeasure_ = estimateFreeMeasure(samples.trials, samples.points.size(),
                                      problem.world->bounds().area(), params.freeMeasure);
   radius_ = prmStarRadius(samples.points.size(), freeMeasure_, params.gammaS, params.radiusLog);
@@ -71,14 +74,9 @@ FmtStar::FmtStar(const PlanningProblem& problem, const FmtStarParams& params, Rn
   cost_[start_] = 0.0;
   z_ = start_;
   if (!samples.complete) {
-    plan_.failed = true;
-    plan_.failureReason = fmt::format("drew only {} free samples of {} in {} trials",
-                                      positions_.size() - 2, problem.samples, samples.trials);
+    fail(fmt::format("drew only {} free samples of {} in {} trials", positions_.size() - 2,
+                     problem.samples, samples.trials));
   }
-}
-
-void FmtStar::updateContext(const PlannerContext& /*context*/) {
-  // A batch planner for static worlds: dynamic obstacles are not its business.
 }
 
 const std::vector<FmtStar::Id>& FmtStar::near(Id node) {
@@ -112,7 +110,7 @@ bool FmtStar::collisionFree(Id from, Id to) {
 }
 
 IterationResult FmtStar::iterate() {
-  if (plan_.complete || plan_.failed) {
+  if (finished()) {
     return IterationResult::kIdle;
   }
   ++counters_.iterations;
@@ -175,28 +173,64 @@ void FmtStar::closeZ() {
     open_.pop();
   }
   if (open_.empty()) {
-    plan_.failed = true;
-    plan_.failureReason = "V_open is empty: the goal is not reachable with these samples";
+    fail("V_open is empty: the goal is not reachable with these samples");
     return;
   }
   z_ = open_.top().id;
   open_.pop();
   if (z_ == goal_) {  // z is in the goal region: done
-    plan_.complete = true;
-    plan_.reachesGoal = true;
-    follower_.setPath(rootToNode(positions_, parent_, goal_));
+    solve(planner_kit::rootToNode(positions_, parent_, goal_));
   }
 }
 
-const Plan& FmtStar::plan() {
-  if (plan_.complete) {
-    plan_.waypoints = follower_.remaining();
-    plan_.cost = follower_.remainingCost();
+std::vector<std::string> FmtStar::checkInvariants() const {
+  std::vector<std::string> errors;
+  const auto report = [&](std::string message) {
+    if (errors.size() < 5) {
+      errors.push_back(std::move(message));
+    }
+  };
+  std::size_t inTree = 0;
+  for (std::size_t i = 0; i < positions_.size(); ++i) {
+    const bool visited = state_[i] != State::kUnvisited;
+    inTree += visited ? 1 : 0;
+    if (!visited) {
+      if (std::isfinite(cost_[i]) || parent_[i] != TreeSnapshot::kNoParent) {
+        report(fmt::format("unvisited node {} has cost {} and parent {}", i, cost_[i], parent_[i]));
+      }
+      continue;
+    }
+    if (i == start_) {
+      if (cost_[i] != 0.0 || parent_[i] != TreeSnapshot::kNoParent) {
+        report(fmt::format("the start has cost {} and parent {}", cost_[i], parent_[i]));
+      }
+      continue;
+    }
+    const std::int32_t p = parent_[i];
+    if (p < 0 || state_[static_cast<std::size_t>(p)] == State::kUnvisited) {
+      report(fmt::format("tree node {} has parent {} outside the tree", i, p));
+      continue;
+    }
+    // A node joins V_open,new from an open y_min, and y_min closes only after x joined.
+    const double expected = cost_[static_cast<std::size_t>(p)] +
+                            (positions_[i] - positions_[static_cast<std::size_t>(p)]).norm();
+    if (std::abs(cost_[i] - expected) > 1e-9 * (1.0 + expected)) {
+      report(fmt::format("node {} costs {}, its parent {} gives {}", i, cost_[i], p, expected));
+    }
+    if (state_[static_cast<std::size_t>(p)] == State::kOpenNew) {
+      report(fmt::format("node {} has a parent {} in V_open,new", i, p));
+    }
   }
-  return plan_;
+  if (inTree != treeSize_) {
+    report(fmt::format("{} nodes are in the tree but treeSize() says {}", inTree, treeSize_));
+  }
+  for (Id x : openNew_) {
+    if (state_[x] != State::kOpenNew) {
+      report(fmt::format("node {} is listed in V_open,new but is not in it", x));
+    }
+  }
+  return errors;
 }
-
-void FmtStar::handOverRoot(const Vec2& robot) { follower_.handOver(robot, problem_.robotRadius); }
 
 TreeSnapshot FmtStar::tree() const {
   TreeSnapshot snapshot;

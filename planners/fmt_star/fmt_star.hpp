@@ -11,13 +11,13 @@
 #include <unordered_set>
 #include <vector>
 
-#include "common/path_follower.hpp"
 #include "rtplan/framework/free_space.hpp"
 #include "rtplan/framework/neighbor_index.hpp"
 #include "rtplan/framework/params.hpp"
 #include "rtplan/framework/planner.hpp"
 #include "rtplan/framework/registry.hpp"
 #include "rtplan/framework/rng.hpp"
+#include "rtplan/planner_kit/batch_planner.hpp"
 
 namespace rtplan::planners {
 
@@ -32,17 +32,15 @@ struct FmtStarParams {
   static FmtStarParams fromParamSet(const ParamSet& set);
 };
 
-class FmtStar final : public Planner {
+class FmtStar final : public planner_kit::BatchPlanner {
  public:
   static constexpr const char* kName = "fmt_star";
   static PlannerEntry entry();
 
   FmtStar(const PlanningProblem& problem, const FmtStarParams& params, Rng rng);
 
-  void updateContext(const PlannerContext& context) override;
   IterationResult iterate() override;
-  const Plan& plan() override;
-  void handOverRoot(const Vec2& robot) override;
+  std::vector<std::string> checkInvariants() const override;
   TreeSnapshot tree() const override;
   std::size_t treeSize() const override { return treeSize_; }
   PlannerCounters counters() const override { return counters_; }
@@ -87,8 +85,6 @@ class FmtStar final : public Planner {
   double freeMeasure_ = 0.0;
   std::size_t treeSize_ = 1;
   PlannerCounters counters_;
-  PathFollower follower_;
-  Plan plan_;
 };
 
 }  // namespace rtplan::planners

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 namespace rtplan::planners {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -36,7 +38,8 @@ PlannerEntry RrtStar::entry() {
   PlannerEntry e;
   e.name = kName;
   e.summary = "RRT* (Karaman & Frazzoli 2011): one sampling iteration per step, sample budget";
-  e.realTime = false;
+  // Rewiring propagates a cost change through the whole rewired subtree: not bounded.
+  e.capabilities.boundedIteration = false;
   e.schema = RrtStarParams::schema();
   e.factory = [](const PlanningProblem& problem, const ParamSet& set, Rng rng) {
     return std::make_unique<RrtStar>(problem, RrtStarParams::fromParamSet(set), std::move(rng));
@@ -45,7 +48,11 @@ PlannerEntry RrtStar::entry() {
 }
 
 RrtStar::RrtStar(const PlanningProblem& problem, const RrtStarParams& params, Rng rng)
-    : problem_(problem), params_(params), rng_(std::move(rng)), index_(makeKdTreeIndex()) {
+    : BatchPlanner(problem.robotRadius),
+      problem_(problem),
+      params_(params),
+      rng_(std::move(rng)),
+      index_(makeKdTreeIndex()) {
   const Box& bounds = problem.world->bounds();
   range_ = params.range > 0.0 ? params.range : 0.2 * bounds.size().norm();
   // OMPL's lower bounds on the constants, with mu = the measure of the whole space.
@@ -56,8 +63,6 @@ RrtStar::RrtStar(const PlanningProblem& problem, const RrtStarParams& params, Rn
   addNode(problem.start, 0, 0.0);
   parent_[0] = TreeSnapshot::kNoParent;
 }
-
-void RrtStar::updateContext(const PlannerContext& /*context*/) {}
 
 RrtStar::Id RrtStar::addNode(const Vec2& x, Id parent, double cost) {
   const Id id = index_->add(x);
@@ -103,12 +108,19 @@ void RrtStar::reparent(Id node, Id newParent, double newCost) {
     const Id n = stack.back();
     stack.pop_back();
     cost_[n] += delta;
+    ++counters_.nodeUpdates;
     stack.insert(stack.end(), children_[n].begin(), children_[n].end());
   }
 }
 
 IterationResult RrtStar::iterate() {
-  if (attempts_ >= problem_.samples) {
+  const IterationResult result = sampleOnce();
+  finishWhenBudgetSpent();
+  return result;
+}
+
+IterationResult RrtStar::sampleOnce() {
+  if (finished()) {
     return IterationResult::kIdle;
   }
   ++attempts_;
@@ -168,27 +180,38 @@ std::int32_t RrtStar::bestGoalNode() const {
   return best;
 }
 
-const Plan& RrtStar::plan() {
-  if (!plan_.complete && attempts_ >= problem_.samples) {
-    // The budget is spent: freeze the best path found, or fail.
-    plan_.complete = true;
-    const std::int32_t goal = bestGoalNode();
-    if (goal == TreeSnapshot::kNoParent) {
-      plan_.failed = true;
-      plan_.failureReason = "sample budget spent without reaching the goal";
-    } else {
-      plan_.reachesGoal = true;
-      follower_.setPath(rootToNode(positions_, parent_, static_cast<std::size_t>(goal)));
-    }
+void RrtStar::finishWhenBudgetSpent() {
+  if (finished() || attempts_ < problem_.samples) {
+    return;
   }
-  if (plan_.reachesGoal) {
-    plan_.waypoints = follower_.remaining();
-    plan_.cost = follower_.remainingCost();
+  // The budget is spent: freeze the best path found, or fail.
+  const std::int32_t goal = bestGoalNode();
+  if (goal == TreeSnapshot::kNoParent) {
+    fail("sample budget spent without reaching the goal");
+  } else {
+    solve(planner_kit::rootToNode(positions_, parent_, static_cast<std::size_t>(goal)));
   }
-  return plan_;
 }
 
-void RrtStar::handOverRoot(const Vec2& robot) { follower_.handOver(robot, problem_.robotRadius); }
+std::vector<std::string> RrtStar::checkInvariants() const {
+  std::vector<std::string> errors = checkTreeSnapshot(tree());
+  for (std::size_t i = 0; i < children_.size() && errors.size() < 5; ++i) {
+    for (Id child : children_[i]) {
+      if (parent_[child] != static_cast<std::int32_t>(i)) {
+        errors.push_back(
+            fmt::format("node {} lists child {} whose parent is {}", i, child, parent_[child]));
+      }
+    }
+  }
+  std::size_t links = 0;
+  for (const auto& list : children_) {
+    links += list.size();
+  }
+  if (links + 1 != positions_.size() && errors.size() < 5) {
+    errors.push_back(fmt::format("{} child links for {} nodes", links, positions_.size()));
+  }
+  return errors;
+}
 
 TreeSnapshot RrtStar::tree() const {
   TreeSnapshot snapshot;

@@ -9,12 +9,12 @@
 #include <memory>
 #include <vector>
 
-#include "common/path_follower.hpp"
 #include "rtplan/framework/neighbor_index.hpp"
 #include "rtplan/framework/params.hpp"
 #include "rtplan/framework/planner.hpp"
 #include "rtplan/framework/registry.hpp"
 #include "rtplan/framework/rng.hpp"
+#include "rtplan/planner_kit/batch_planner.hpp"
 
 namespace rtplan::planners {
 
@@ -29,17 +29,15 @@ struct RrtStarParams {
   static RrtStarParams fromParamSet(const ParamSet& set);
 };
 
-class RrtStar final : public Planner {
+class RrtStar final : public planner_kit::BatchPlanner {
  public:
   static constexpr const char* kName = "rrt_star";
   static PlannerEntry entry();
 
   RrtStar(const PlanningProblem& problem, const RrtStarParams& params, Rng rng);
 
-  void updateContext(const PlannerContext& context) override;
   IterationResult iterate() override;
-  const Plan& plan() override;
-  void handOverRoot(const Vec2& robot) override;
+  std::vector<std::string> checkInvariants() const override;
   TreeSnapshot tree() const override;
   std::size_t treeSize() const override { return positions_.size(); }
   PlannerCounters counters() const override { return counters_; }
@@ -47,11 +45,13 @@ class RrtStar final : public Planner {
  private:
   using Id = NeighborIndex::Id;
 
+  IterationResult sampleOnce();
   void nearSet(const Vec2& x, std::vector<NeighborIndex::Neighbor>& out) const;
   bool collisionFree(const Vec2& a, const Vec2& b);
   Id addNode(const Vec2& x, Id parent, double cost);
   void reparent(Id node, Id newParent, double newCost);
   std::int32_t bestGoalNode() const;
+  void finishWhenBudgetSpent();
 
   PlanningProblem problem_;
   RrtStarParams params_;
@@ -67,8 +67,6 @@ class RrtStar final : public Planner {
   double kRrt_ = 0.0;
   std::uint64_t attempts_ = 0;
   PlannerCounters counters_;
-  PathFollower follower_;
-  Plan plan_;
 };
 
 }  // namespace rtplan::planners

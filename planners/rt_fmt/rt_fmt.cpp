@@ -6,7 +6,10 @@
 
 #include <fmt/format.h>
 
-#include "common/sampling.hpp"
+#include "rtplan/planner_kit/sampling.hpp"
+
+using rtplan::planner_kit::FreeSamples;
+using rtplan::planner_kit::sampleFree;
 
 namespace rtplan::planners {
 namespace {
@@ -17,7 +20,12 @@ PlannerEntry RtFmt::entry() {
   PlannerEntry e;
   e.name = kName;
   e.summary = "RT-FMT (Silveira et al. 2023): real-time FMT* with rewiring, root at the robot";
-  e.realTime = true;
+  e.capabilities.realTime = true;
+  e.capabilities.anytime = true;
+  e.capabilities.supportsGoalChange = true;
+  // Not yet: a root change recomputes every cost (recomputeAllCosts, O(|T|)) and a re-parent
+  // re-costs the whole subtree (docs/rt-fmt.md).
+  e.capabilities.boundedIteration = false;
   e.schema = RtFmtParams::schema();
   e.factory = [](const PlanningProblem& problem, const ParamSet& set, Rng rng) {
     return std::make_unique<RtFmt>(problem, RtFmtParams::fromParamSet(set), std::move(rng));
@@ -164,7 +172,7 @@ void RtFmt::updateContext(const PlannerContext& context) {
   std::vector<NeighborIndex::Neighbor> found;
   for (const ObstacleObservation& obstacle : context.obstacles) {
     obstacleCenters_.push_back(obstacle.center);
-    index_->withinRadius(obstacle.center, problem_.blockingRadius, found);
+    index_->withinRadius(obstacle.center, params_.blockingRadius, found);
     for (const auto& neighbor : found) {
       if (nodes_[neighbor.id].inTree) {
         now.push_back(neighbor.id);
@@ -240,6 +248,7 @@ void RtFmt::recalculateChildrenCost(Id x) {
       }
       child.cost = nodes_[n].cost + edge(n, c);  // inf + d = inf
       setBlocked(c, !std::isfinite(child.cost));
+      ++counters_.nodeUpdates;
       queue.push_back(c);
     }
   }
@@ -257,6 +266,7 @@ void RtFmt::recomputeAllCosts() {
       Node& child = nodes_[c];
       child.cost = child.obstructed ? kInf : nodes_[n].cost + edge(n, c);
       setBlocked(c, !std::isfinite(child.cost));
+      ++counters_.nodeUpdates;
       queue.push_back(c);
     }
   }
@@ -394,7 +404,7 @@ void RtFmt::reopen() {
   if (params_.reopenGuardPasses > 0 && fruitlessReopens_ >= params_.reopenGuardPasses) {
     if (!nodes_[goal_].inTree) {
       finished_ = true;
-      plan_.failureReason =
+      failureReason_ =
           fmt::format("reopen cycle: {} reopen passes changed nothing", fruitlessReopens_);
     } else {
       expansionSuspended_ = true;  // harmless once the goal is in the tree: stop wasting time
@@ -477,6 +487,7 @@ void RtFmt::reparent(Id x, Id newParent) {
   nodes_[newParent].children.push_back(x);
   node.cost = nodes_[newParent].cost + edge(newParent, x);
   setBlocked(x, !std::isfinite(node.cost));
+  ++counters_.nodeUpdates;
   recalculateChildrenCost(x);
   noteChange();
 }
@@ -568,15 +579,17 @@ std::vector<RtFmt::Id> RtFmt::argminCostToGo() const {
   return pathToRoot(static_cast<Id>(best));
 }
 
-const Plan& RtFmt::plan() {
+void RtFmt::generatePath() {
   if (!setupFailure_.empty() || finished_) {
-    plan_.failed = true;
+    plan_.status = PlanStatus::kFailed;
     if (!setupFailure_.empty()) {
       plan_.failureReason = setupFailure_;
-    } else if (plan_.failureReason.empty()) {
+    } else if (!failureReason_.empty()) {
+      plan_.failureReason = failureReason_;
+    } else {
       plan_.failureReason = "V_open and V_toOpen are empty and the goal is not in the tree";
     }
-    return plan_;
+    return;
   }
   const bool global = nodes_[goal_].inTree;
   bool reachesGoal = global;
@@ -603,8 +616,9 @@ const Plan& RtFmt::plan() {
       path_ = candidate;
     }
   }
-  plan_.reachesGoal = reachesGoal;
-  plan_.complete = plan_.complete || global;
+  // The goal joining the tree completes RT-FMT's planning (the authors' drivers start the
+  // robot of Experiment 1 then); a global path cut before a blocked node is a local one.
+  plan_.status = reachesGoal ? PlanStatus::kSolved : PlanStatus::kLocalPath;
   plan_.waypoints.clear();
   plan_.cost = 0.0;
   for (std::size_t i = 0; i < path_.size(); ++i) {
@@ -613,7 +627,6 @@ const Plan& RtFmt::plan() {
       plan_.cost += edge(path_[i - 1], path_[i]);
     }
   }
-  return plan_;
 }
 
 void RtFmt::handOverRoot(const Vec2& robot) {
@@ -655,15 +668,12 @@ void RtFmt::setRoot(Id node) {
 std::vector<std::pair<std::string, std::string>> RtFmt::resolvedSettings() const {
   const RtFmtParams& p = params_;
   return {
-      {"radius_log", p.radiusLog == RadiusLog::kLog10 ? "log10" : "ln"},
-      {"free_measure", p.freeMeasure == FreeMeasureEstimate::kWaldUpper ? "wald_upper" : "point"},
-      {"inner_order", p.innerOrder == InnerOrder::kObstaclesExpandRoot ? "obstacles_expand_root"
-                                                                       : "expand_obstacles_root"},
-      {"local_path",
-       p.localPath == LocalPath::kGreedyDescent ? "greedy_descent" : "argmin_cost_to_go"},
-      {"blocked_path", p.blockedPath == BlockedPath::kFollow ? "follow" : "stop"},
-      {"reopen_rule",
-       p.reopenRule == ReopenRule::kAnyUnvisited ? "any_unvisited" : "while_blocked"},
+      {"radius_log", std::string(enumName(kRadiusLogNames, p.radiusLog))},
+      {"free_measure", std::string(enumName(kFreeMeasureEstimateNames, p.freeMeasure))},
+      {"inner_order", std::string(enumName(kInnerOrderNames, p.innerOrder))},
+      {"local_path", std::string(enumName(kLocalPathNames, p.localPath))},
+      {"blocked_path", std::string(enumName(kBlockedPathNames, p.blockedPath))},
+      {"reopen_rule", std::string(enumName(kReopenRuleNames, p.reopenRule))},
       {"r_n", fmt::format("{:.6g}", radius_)},
       {"free_measure_m2", fmt::format("{:.6g}", freeMeasure_)},
   };
@@ -777,7 +787,7 @@ std::vector<std::string> RtFmt::checkInvariants() const {
     }
     bool within = false;
     for (const Vec2& c : obstacleCenters_) {
-      within = within || (node.position - c).norm() < problem_.blockingRadius;
+      within = within || (node.position - c).norm() < params_.blockingRadius;
     }
     if (within != node.obstructed) {
       fail(fmt::format("node {}: obstructed {} but within r_b of an obstacle {}", i,

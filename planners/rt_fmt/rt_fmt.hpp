@@ -6,7 +6,7 @@
 //
 // Per tick the scheduler calls updateContext (UpdateContext: block and unblock nodes), then
 // iterate() N_e times (one step each of RewireFromObstacles, ExpandFMT, RewireFromRoot), then
-// plan() (GeneratePath) and handOverRoot() (UpdateRoot).
+// generatePath() (GeneratePath) and handOverRoot() (UpdateRoot).
 
 #include <cstdint>
 #include <deque>
@@ -33,7 +33,8 @@ class RtFmt final : public Planner {
 
   void updateContext(const PlannerContext& context) override;
   IterationResult iterate() override;
-  const Plan& plan() override;
+  void generatePath() override;
+  const Plan& currentPlan() const override { return plan_; }
   void handOverRoot(const Vec2& robot) override;
   std::vector<std::string> checkInvariants() const override;
   std::vector<std::pair<std::string, std::string>> resolvedSettings() const override;
@@ -145,6 +146,7 @@ class RtFmt final : public Planner {
   PlannerCounters counters_;
   Plan plan_;
   std::string setupFailure_;
+  std::string failureReason_;  ///< why expansion finished without the goal
 };
 
 }  // namespace rtplan::planners

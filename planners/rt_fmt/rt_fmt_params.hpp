@@ -12,18 +12,26 @@ enum class InnerOrder {
   kObstaclesExpandRoot,  ///< authors' code: Q_o, ExpandFMT, Q_r
   kExpandObstaclesRoot,  ///< paper, Algorithm 1 lines 9-11: ExpandFMT, Q_o, Q_r
 };
+inline constexpr EnumTable<InnerOrder, 2> kInnerOrderNames{
+    {{InnerOrder::kObstaclesExpandRoot, "obstacles_expand_root"},
+     {InnerOrder::kExpandObstaclesRoot, "expand_obstacles_root"}}};
 
 /// How the path is built while the goal is not in the tree (rt-fmt.md 3.12 vs 2.8).
 enum class LocalPath {
   kGreedyDescent,   ///< authors' code: one greedy descent per tick with checked-leaf marking
   kArgminCostToGo,  ///< paper eq. (4): argmin over the tree of c(x) + ||x - x_goal||
 };
+inline constexpr EnumTable<LocalPath, 2> kLocalPathNames{
+    {{LocalPath::kGreedyDescent, "greedy_descent"},
+     {LocalPath::kArgminCostToGo, "argmin_cost_to_go"}}};
 
 /// What the robot does when the global path runs through blocked nodes (rt-fmt.md 3.11).
 enum class BlockedPath {
   kFollow,  ///< authors' code: follow it anyway
   kStop,    ///< stop before the first blocked node and wait (as RT-RRT* does)
 };
+inline constexpr EnumTable<BlockedPath, 2> kBlockedPathNames{
+    {{BlockedPath::kFollow, "follow"}, {BlockedPath::kStop, "stop"}}};
 
 /// When a closing z is recorded in V_toOpen (rt-fmt.md 3.7).
 enum class ReopenRule {
@@ -31,9 +39,18 @@ enum class ReopenRule {
   kWhileBlocked,  ///< the paper's stated intent ("in case a dynamic obstacle moves"): as
                   ///< above, but only while some tree node is blocked
 };
+inline constexpr EnumTable<ReopenRule, 2> kReopenRuleNames{
+    {{ReopenRule::kAnyUnvisited, "any_unvisited"}, {ReopenRule::kWhileBlocked, "while_blocked"}}};
+
+/// Which text the `auto` switches follow.
+enum class RtFmtPreset { kReferenceCode, kPaper };
+inline constexpr EnumTable<RtFmtPreset, 2> kRtFmtPresetNames{
+    {{RtFmtPreset::kReferenceCode, "reference_code"}, {RtFmtPreset::kPaper, "paper"}}};
 
 struct RtFmtParams {
+  RtFmtPreset preset = RtFmtPreset::kReferenceCode;
   double gammaS = 1.1;
+  double blockingRadius = 2.0;  ///< r_b: tree nodes this close to a sensed obstacle are blocked
   RadiusLog radiusLog = RadiusLog::kLog10;
   FreeMeasureEstimate freeMeasure = FreeMeasureEstimate::kWaldUpper;
   double radiusOverride = 0.0;  ///< > 0: use this r_n instead of eq. (1)

@@ -17,11 +17,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSamePoint = 1e-9;
 
-/// `auto` resolves to the preset's value; `on`/`off` (or a named variant) override it.
-bool onOff(const std::string& value, bool presetValue) {
-  return value == "auto" ? presetValue : value == "on";
-}
-
 /// ||a - b|| without Eigen expression templates, which dominate Debug-build profiles.
 double dist(const Vec2& a, const Vec2& b) {
   const double dx = a.x() - b.x();
@@ -37,96 +32,18 @@ bool sameCost(double a, double b) {
 }
 }  // namespace
 
-ParamSchema RtRrtStarParams::schema() {
-  ParamSchema s;
-  s.addChoice("preset", "rtfmt_baseline", {"paper", "rtfmt_baseline"},
-              "paper: the published RT-RRT*; rtfmt_baseline: the RT-FMT authors' modified copy. "
-              "Keys set to auto (or 0 for radii) take the preset's value")
-      .addChoice("spatial_index", "auto", {"auto", "grid", "kd_tree"},
-                 "X_SI: the original's grid with its 3x3-window truncation of neighbourhoods and "
-                 "blocking, or the exact shared kd-tree (auto: paper kd_tree, rtfmt_baseline grid)")
-      .addReal("grid_cell_size", 2.0, 0.1, 1000.0, "grid cell side [m] (2 m in [N], [A], [F])")
-      .addChoice("density_control", "auto", {"auto", "on", "off"},
-                 "Algorithm 2's rule: insert only if |X_near| < k_max or ||x_closest - x_rand|| > "
-                 "r_s (auto: paper on, rtfmt_baseline off)")
-      .addInt("k_max", 5, 1, 1000, "k_max: neighbours per epsilon-ball, eq. (2)")
-      .addReal("density_distance", 0.0, 0.0, 1e6,
-               "r_s of the density rule [m]; 0 = the robot radius ([N]: 0.5 m with r = 0.5)")
-      .addReal("search_ball_floor", 0.0, 0.0, 1e6,
-               "lower bound on epsilon [m]; 0 = the robot radius ([N], [A], [F])")
-      .addReal("blocking_radius", 0.0, 0.0, 1e6,
-               "r_b [m]; 0 = as the preset says (paper: 3 x robot radius = 1.5 m in [N]; "
-               "rtfmt_baseline: the scene's r_b)")
-      .addReal("goal_region", 0.0, 0.0, 1e6,
-               "a node inserted this close to the goal gets the goal node [m]; 0 = robot radius")
-      .addReal("goal_bias", 0.1, 0.0, 1.0, "alpha: probability of a LineTo(x_goal) sample")
-      .addChoice("ellipse_split", "auto", {"auto", "paper", "author_code"},
-                 "ellipse share once a path exists: paper 45 % (beta = 2), author_code 40 % "
-                 "([A], [F]); auto: as the preset")
-      .addChoice("ellipse_sampler", "auto", {"auto", "uniform", "centre_biased"},
-                 "uniform in the ellipse, or [A]/[F]'s radius ~ U(0, 1) without the square "
-                 "root (auto: paper uniform, rtfmt_baseline centre_biased)")
-      .addChoice("mark_leaves", "auto", {"auto", "on", "off"},
-                 "Algorithm 6 marks the leaf a descent ends at as a dead end ([N]); [A] and [F] "
-                 "mark only nodes whose children are all dead or blocked (auto: paper on)")
-      .addChoice("root_rewire_push", "auto", {"auto", "all", "outward"},
-                 "Q_s pushes every neighbour once per restart ([N]) or only those with "
-                 "c(x_s) < c(x_near) ([A], [F]); auto: paper all, rtfmt_baseline outward")
-      .addBool("exempt_root", true, "the root is never blocked ([N], [A], [F])")
-      .addBool("connect_new_goal", true,
-               "on a goal change, connect the goal to its closest node when the edge is free "
-               "([A]; never fires in [F], whose goal is fixed)")
-      .addInt("path_horizon", 100, 1, 100000, "k of Algorithm 6: steps of a local path")
-      .addInt("rewire_random_steps", 8, 0, 100000,
-              "Q_r pops per iteration: our virtual-time stand-in for [A]'s 1 ms slice")
-      .addInt("rewire_root_steps", 8, 0, 100000,
-              "Q_s pops per iteration: our virtual-time stand-in for [A]'s 1 ms slice");
-  return s;
-}
-
-RtRrtStarParams RtRrtStarParams::fromParamSet(const ParamSet& set) {
-  RtRrtStarParams p;
-  const bool paper = set.choice("preset") == "paper";
-  p.preset = paper ? RtRrtPreset::kPaper : RtRrtPreset::kRtfmtBaseline;
-  const std::string& index = set.choice("spatial_index");
-  p.spatialIndex = index == "auto" ? (paper ? RtRrtIndex::kKdTree : RtRrtIndex::kGrid)
-                                   : (index == "grid" ? RtRrtIndex::kGrid : RtRrtIndex::kKdTree);
-  p.gridCellSize = set.real("grid_cell_size");
-  p.densityControl = onOff(set.choice("density_control"), paper);
-  p.kMax = set.integer("k_max");
-  p.densityDistance = set.real("density_distance");
-  p.searchBallFloor = set.real("search_ball_floor");
-  p.blockingRadius = set.real("blocking_radius");
-  p.goalRegion = set.real("goal_region");
-  p.goalBias = set.real("goal_bias");
-  const std::string& split = set.choice("ellipse_split");
-  const bool paperSplit = split == "auto" ? paper : split == "paper";
-  p.ellipseProbability = paperSplit ? 0.45 : 0.40;
-  const std::string& sampler = set.choice("ellipse_sampler");
-  const bool uniform = sampler == "auto" ? paper : sampler == "uniform";
-  p.ellipseSampler = uniform ? EllipseSampler::kUniform : EllipseSampler::kCentreBiased;
-  p.markLeaves = onOff(set.choice("mark_leaves"), paper);
-  const std::string& push = set.choice("root_rewire_push");
-  p.outwardOnlyRootRewire = push == "auto" ? !paper : push == "outward";
-  p.exemptRoot = set.flag("exempt_root");
-  p.connectNewGoal = set.flag("connect_new_goal");
-  p.pathHorizon = set.integer("path_horizon");
-  p.rewireRandomSteps = set.integer("rewire_random_steps");
-  p.rewireRootSteps = set.integer("rewire_root_steps");
-  if (p.goalBias + p.ellipseProbability > 1.0) {
-    throw ConfigError(fmt::format("planner 'rt_rrt_star': goal_bias {} + ellipse share {} > 1",
-                                  p.goalBias, p.ellipseProbability));
-  }
-  return p;
-}
-
 PlannerEntry RtRrtStar::entry() {
   PlannerEntry e;
   e.name = kName;
   e.summary =
       "RT-RRT* (Naderi et al. 2015): retained tree at the robot, interleaved expansion and "
       "Q_r/Q_s rewiring, k-step paths; presets paper | rtfmt_baseline";
-  e.realTime = true;
+  e.capabilities.realTime = true;
+  e.capabilities.anytime = true;
+  e.capabilities.supportsGoalChange = true;
+  // Not yet: a root change invalidates every cached cost, and the lazy refill walks chains
+  // of the tree's depth (docs/rt-rrt-star.md).
+  e.capabilities.boundedIteration = false;
   e.schema = RtRrtStarParams::schema();
   e.factory = [](const PlanningProblem& problem, const ParamSet& set, Rng rng) {
     return std::make_unique<RtRrtStar>(problem, RtRrtStarParams::fromParamSet(set), std::move(rng));
@@ -143,9 +60,11 @@ RtRrtStar::RtRrtStar(const PlanningProblem& problem, const RtRrtStarParams& para
   }
   robotRadius_ = problem.robotRadius;
   area_ = problem.world->bounds().area();
-  const double presetBlocking =
-      params.preset == RtRrtPreset::kPaper ? 3.0 * robotRadius_ : problem.blockingRadius;
-  blockingRadius_ = params.blockingRadius > 0.0 ? params.blockingRadius : presetBlocking;
+  // The paper's r_b is 3 r ([N]); the RT-FMT authors' copy takes the scene's, which is this
+  // parameter's default. An explicit value always wins.
+  blockingRadius_ = params.preset == RtRrtPreset::kPaper && !params.blockingRadiusExplicit
+                        ? 3.0 * robotRadius_
+                        : params.blockingRadius;
   densityDistance_ = params.densityDistance > 0.0 ? params.densityDistance : robotRadius_;
   searchBallFloor_ = params.searchBallFloor > 0.0 ? params.searchBallFloor : robotRadius_;
   goalRegion_ = params.goalRegion > 0.0 ? params.goalRegion : robotRadius_;
@@ -222,6 +141,7 @@ double RtRrtStar::cost(Id node) {
     RTPLAN_ASSERT(y != kNone, "a non-root node without parent");
   }
   double c = y == root_ ? rootCost() : cost_[y];
+  counters_.nodeUpdates += chain_.size();
   for (auto it = chain_.rbegin(); it != chain_.rend(); ++it) {
     c = blocked_[*it] ? kInf : c + edge_[*it];
     cost_[*it] = c;
@@ -240,6 +160,7 @@ void RtRrtStar::reparent(Id node, Id newParent) {
     const double c = blocked_[node] ? kInf : cost(newParent) + edge_[node];
     cost_[node] = c;
     nodeStamp_[node] = costStamp_;
+    ++counters_.nodeUpdates;
   } else {
     invalidateCosts();  // the subtree's costs changed: recomputed lazily
   }
@@ -589,7 +510,7 @@ void RtRrtStar::planPathForKSteps() {
   planNodes_ = std::move(path);
 }
 
-const Plan& RtRrtStar::plan() {
+void RtRrtStar::generatePath() {
   if (!growthFinishedChecked_ && attempts_ >= problem_.samples) {
     // rt-fmt.md 4.4 rule 2 as the RT-RRT* harness applies it: evaluated once, when the k
     // attempts are done; a path found by then means success for the rest of the run.
@@ -597,6 +518,7 @@ const Plan& RtRrtStar::plan() {
     failed_ = goalNode_ == kNone;
   }
   plan_ = Plan{};
+  bool reachesGoal = false;
   planNodes_.clear();
   if (goalNode_ != kNone) {
     // The goal is in the tree: the tree path, cut at the last unblocked node when blocked (the
@@ -604,7 +526,7 @@ const Plan& RtRrtStar::plan() {
     planNodes_ = treePath(goalNode_);
     const auto firstBlocked = std::find_if(planNodes_.begin(), planNodes_.end(),
                                            [this](Id y) { return std::isinf(cost(y)); });
-    plan_.reachesGoal = firstBlocked == planNodes_.end();
+    reachesGoal = firstBlocked == planNodes_.end();
     planNodes_.erase(firstBlocked, planNodes_.end());
     if (planNodes_.empty()) {
       planNodes_.push_back(root_);  // a blocked root (exempt_root=false): stay
@@ -618,12 +540,16 @@ const Plan& RtRrtStar::plan() {
   }
   const double end = cost(planNodes_.back());
   plan_.cost = std::isinf(end) ? 0.0 : end - (std::isinf(rootCost()) ? 0.0 : rootCost());
-  plan_.complete = attempts_ >= problem_.samples && plan_.reachesGoal;
-  plan_.failed = failed_;
+  // Planning is complete when the k attempts are spent with the goal in reach (the RT-FMT
+  // authors' harness, rt-fmt.md 4.4); a goal path before that is still being improved.
   if (failed_) {
+    plan_.status = PlanStatus::kFailed;
     plan_.failureReason = "sample budget spent without a path to the goal";
+  } else if (reachesGoal) {
+    plan_.status = attempts_ >= problem_.samples ? PlanStatus::kSolved : PlanStatus::kGlobalPath;
+  } else {
+    plan_.status = PlanStatus::kLocalPath;
   }
-  return plan_;
 }
 
 void RtRrtStar::handOverRoot(const Vec2& robot) {
@@ -770,12 +696,11 @@ std::vector<std::string> RtRrtStar::checkInvariants() const {
 std::vector<std::pair<std::string, std::string>> RtRrtStar::resolvedSettings() const {
   const RtRrtStarParams& p = params_;
   return {
-      {"preset", p.preset == RtRrtPreset::kPaper ? "paper" : "rtfmt_baseline"},
-      {"spatial_index", p.spatialIndex == RtRrtIndex::kGrid ? "grid" : "kd_tree"},
+      {"preset", std::string(enumName(kRtRrtPresetNames, p.preset))},
+      {"spatial_index", std::string(enumName(kRtRrtIndexNames, p.spatialIndex))},
       {"density_control", p.densityControl ? "true" : "false"},
       {"blocking_radius", fmt::format("{:.6g}", blockingRadius_)},
-      {"ellipse_sampler",
-       p.ellipseSampler == EllipseSampler::kUniform ? "uniform" : "centre_biased"},
+      {"ellipse_sampler", std::string(enumName(kEllipseSamplerNames, p.ellipseSampler))},
       {"mark_leaves", p.markLeaves ? "true" : "false"},
       {"outward_only_root_rewire", p.outwardOnlyRootRewire ? "true" : "false"},
   };

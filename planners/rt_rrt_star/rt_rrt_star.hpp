@@ -4,8 +4,8 @@
 // on RRT*", MIG 2015): one tree kept for the whole trial and rooted at the robot, grown and
 // rewired a bounded step at a time. Each iterate() is one pass of the paper's Algorithm 2:
 // one sample and expansion (Algorithm 3), then a bounded slice of RewireRandomNode (Algorithm 4,
-// queue Q_r) and of RewireFromRoot (Algorithm 5, queue Q_s). plan() is Algorithm 6 (the goal
-// path, or a k-step local path by greedy c + h descent with dead-end marking); handOverRoot()
+// queue Q_r) and of RewireFromRoot (Algorithm 5, queue Q_s). generatePath() is Algorithm 6 (the
+// goal path, or a k-step local path by greedy c + h descent with dead-end marking); handOverRoot()
 // moves the root to the next path node. Costs-to-reach are lazy, as in the paper (section 4.4).
 //
 // Two presets: `paper` (the published algorithm) and `rtfmt_baseline` (the copy the RT-FMT
@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "rt_rrt_star/rt_rrt_star_params.hpp"
 #include "rt_rrt_star/tree_index.hpp"
 #include "rtplan/framework/params.hpp"
 #include "rtplan/framework/planner.hpp"
@@ -26,37 +27,6 @@
 #include "rtplan/framework/rng.hpp"
 
 namespace rtplan::planners {
-
-enum class RtRrtPreset { kPaper, kRtfmtBaseline };
-enum class RtRrtIndex { kGrid, kKdTree };
-enum class EllipseSampler { kUniform, kCentreBiased };
-
-/// Every value resolved: the `auto` choices replaced by what the preset says. Radii left at 0
-/// in the schema are resolved by the planner against the problem (robot radius, scene r_b).
-struct RtRrtStarParams {
-  RtRrtPreset preset = RtRrtPreset::kRtfmtBaseline;
-  RtRrtIndex spatialIndex = RtRrtIndex::kGrid;
-  double gridCellSize = 2.0;
-  bool densityControl = false;
-  std::int64_t kMax = 5;
-  double densityDistance = 0.0;  ///< r_s of the density rule; 0 = the robot radius
-  double searchBallFloor = 0.0;  ///< lower bound on epsilon; 0 = the robot radius
-  double blockingRadius = 0.0;   ///< r_b; 0 = preset (paper 3 r, rtfmt_baseline the scene's)
-  double goalRegion = 0.0;       ///< r_g; 0 = the robot radius
-  double goalBias = 0.1;         ///< alpha
-  double ellipseProbability = 0.4;
-  EllipseSampler ellipseSampler = EllipseSampler::kCentreBiased;
-  bool markLeaves = false;
-  bool outwardOnlyRootRewire = true;
-  bool exemptRoot = true;
-  bool connectNewGoal = true;
-  std::int64_t pathHorizon = 100;
-  std::int64_t rewireRandomSteps = 8;
-  std::int64_t rewireRootSteps = 8;
-
-  static ParamSchema schema();
-  static RtRrtStarParams fromParamSet(const ParamSet& set);
-};
 
 class RtRrtStar final : public Planner {
  public:
@@ -67,7 +37,8 @@ class RtRrtStar final : public Planner {
 
   void updateContext(const PlannerContext& context) override;
   IterationResult iterate() override;
-  const Plan& plan() override;
+  void generatePath() override;
+  const Plan& currentPlan() const override { return plan_; }
   void handOverRoot(const Vec2& robot) override;
   std::vector<std::string> checkInvariants() const override;
   std::vector<std::pair<std::string, std::string>> resolvedSettings() const override;

@@ -9,6 +9,7 @@
 
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/record_json.hpp"
+#include "rtplan/framework/trial_simulation.hpp"
 
 namespace rtplan {
 namespace {
@@ -41,19 +42,18 @@ class ScriptedPlanner final : public Planner {
     --workLeft_;
     return IterationResult::kWorked;
   }
-  const Plan& plan() override {
+  void generatePath() override {
     ++log_->planCalls;
     if (workLeft_ == 0) {
-      plan_.failed = fail_;
+      plan_.status = fail_ ? PlanStatus::kFailed : PlanStatus::kSolved;
       plan_.failureReason = fail_ ? "scripted failure" : "";
-      plan_.complete = !fail_;
-      plan_.reachesGoal = !fail_;
       plan_.waypoints = {problem_.goal};
       plan_.cost = 1.0;
     }
-    return plan_;
   }
+  const Plan& currentPlan() const override { return plan_; }
   void handOverRoot(const Vec2& /*robot*/) override {}
+  std::vector<std::string> checkInvariants() const override { return {}; }
   TreeSnapshot tree() const override { return {}; }
   std::size_t treeSize() const override { return 1; }
   PlannerCounters counters() const override { return counters_; }
@@ -107,6 +107,51 @@ TEST(Trial, IterationBudgetIsExactlyNePerTick) {
   EXPECT_EQ(*r.planningIterations, 101U);  // the idle call counts too
   // GeneratePath runs once per tick: local-path rules (e.g. RT-FMT's checked leaves) depend on it.
   EXPECT_EQ(log->planCalls, r.ticks);
+}
+
+TEST(Trial, WallClockBudgetStopsIteratingAtTheDeadline) {
+  // A fake clock that advances 1 us per reading: a 10.5 us budget then allows exactly 11
+  // iterations per tick (the deadline is read once, then once after every iteration; the half
+  // microsecond keeps rounding away from the comparison).
+  auto log = std::make_shared<ScriptedPlanner::Log>();
+  auto now = std::make_shared<double>(0.0);
+  TrialConfig config;
+  config.budgetMode = BudgetMode::kWallClock;
+  config.tickBudgetUs = 10.5;
+  config.wallClock = [now] { return *now += 1e-6; };
+  const TrialRecord r = runTrial(openRoom(), scriptedEntry(104, false, log), config).record;
+  ASSERT_GE(log->iterationsPerTick.size(), 10U);
+  for (std::size_t t = 0; t < 9; ++t) {
+    EXPECT_EQ(log->iterationsPerTick[t], 11) << "tick " << t;
+  }
+  EXPECT_EQ(log->iterationsPerTick[9], 6);  // 5 of work, then the idle one
+  EXPECT_EQ(r.budgetMode, "wall_clock");
+  EXPECT_DOUBLE_EQ(r.tickBudgetUs, 10.5);
+  EXPECT_DOUBLE_EQ(*r.planningTimeS, 10 * 0.02);
+  EXPECT_EQ(r.status, TrialStatus::kReachedGoal);
+}
+
+TEST(Trial, SteppingTheSimulationGivesTheSameTrialAsRunTrial) {
+  auto log = std::make_shared<ScriptedPlanner::Log>();
+  TrialConfig config;
+  config.experiment = Experiment::kMoveAtOnce;
+  TrialSimulation simulation(openRoom(), scriptedEntry(40, false, log), config);
+  std::int64_t steps = 0;
+  Vec2 previous = simulation.robot();
+  while (simulation.step()) {
+    ++steps;
+    EXPECT_EQ(simulation.ticks(), steps);
+    EXPECT_LE((simulation.robot() - previous).norm(), 2.0 * 0.02 + 1e-12);  // speed x dt
+    previous = simulation.robot();
+  }
+  EXPECT_TRUE(simulation.finished());
+  EXPECT_FALSE(simulation.step());  // a finished trial stays finished
+  const TrialResult stepped = simulation.result();
+  EXPECT_EQ(stepped.record.ticks, steps + 1);  // the last step ends the trial
+  auto log2 = std::make_shared<ScriptedPlanner::Log>();
+  const TrialResult whole = runTrial(openRoom(), scriptedEntry(40, false, log2), config);
+  EXPECT_EQ(withoutCpuFields(toJson(stepped.record)), withoutCpuFields(toJson(whole.record)));
+  EXPECT_EQ(stepped.executedPath.size(), whole.executedPath.size());
 }
 
 TEST(Trial, ExperimentOneWaitsForTheGlobalPathAndExperimentTwoDoesNot) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "rtplan/framework/record_json.hpp"
+#include "rtplan/framework/trial_simulation.hpp"
 #include "test_support.hpp"
 
 namespace rtplan {
@@ -37,15 +38,15 @@ class PlannerConformance : public ::testing::TestWithParam<std::string> {
 TEST_P(PlannerConformance, SolvesWallWithACollisionFreePathNoShorterThanTheOptimum) {
   const Scenario wall = testing::scenario("wall");
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    TrialConfig config = wallConfig(seed);
-    config.afterTick = [&](const Planner& planner, std::int64_t tick) {
-      if (tick % 10 != 0) {
-        return;  // every tenth tick; the planners' own tests check every tick
+    TrialSimulation simulation(wall, entry(), wallConfig(seed));
+    while (simulation.step()) {
+      if (simulation.ticks() % 10 == 0) {  // the planners' own tests check every tick
+        const std::vector<std::string> errors = simulation.planner().checkInvariants();
+        ASSERT_TRUE(errors.empty())
+            << "seed " << seed << " tick " << simulation.ticks() << ": " << errors[0];
       }
-      const std::vector<std::string> errors = planner.checkInvariants();
-      ASSERT_TRUE(errors.empty()) << "seed " << seed << " tick " << tick << ": " << errors[0];
-    };
-    const TrialResult result = runTrial(wall, entry(), config);
+    }
+    const TrialResult result = simulation.result();
     const TrialRecord& r = result.record;
     EXPECT_EQ(r.status, TrialStatus::kReachedGoal) << "seed " << seed;
     ASSERT_TRUE(r.plannedCost.has_value()) << "seed " << seed;

@@ -17,13 +17,13 @@ using ::testing::IsEmpty;
 
 /// Ticks the planner by hand (no robot motion) until the goal is in the tree.
 void planUntilGlobalPath(planners::RtFmt& planner, const PlannerContext& context) {
-  for (int tick = 0; tick < 5000 && !planner.plan().reachesGoal; ++tick) {
+  for (int tick = 0; tick < 5000 && !reachesGoal(testing::generate(planner).status); ++tick) {
     planner.updateContext(context);
     for (int i = 0; i < 32; ++i) {
       planner.iterate();
     }
   }
-  ASSERT_TRUE(planner.plan().reachesGoal);
+  ASSERT_TRUE(reachesGoal(planner.currentPlan().status));
 }
 
 TEST(RtFmt, InvariantsHoldAfterEveryTickWithMovingObstacles) {
@@ -33,11 +33,14 @@ TEST(RtFmt, InvariantsHoldAfterEveryTickWithMovingObstacles) {
     config.samples = 800;
     config.seed = 2;
     std::int64_t checked = 0;
-    config.afterTick = [&](const Planner& planner, std::int64_t tick) {
-      ++checked;
-      ASSERT_THAT(planner.checkInvariants(), IsEmpty()) << scene << " tick " << tick;
-    };
-    const TrialRecord r = testing::runBuiltin(scene, "rt_fmt", config).record;
+    const TrialRecord r = testing::runTicked(testing::scenario(scene),
+                                             testing::builtins().planners.get("rt_fmt"), config,
+                                             [&](const Planner& planner, std::int64_t tick) {
+                                               ++checked;
+                                               ASSERT_THAT(planner.checkInvariants(), IsEmpty())
+                                                   << scene << " tick " << tick;
+                                             })
+                              .record;
     EXPECT_EQ(checked, r.ticks);
     EXPECT_GT(r.ticks, 100);
   }
@@ -47,7 +50,6 @@ TEST(RtFmt, BlockingAndUnblockingANodeRestoresItsCost) {
   const Scenario maze = testing::scenario("maze");
   planners::RtFmt planner(planningProblem(maze, 1500), planners::RtFmtParams{}, Rng(4));
   PlannerContext context;
-  context.robot = maze.start;
   context.goal = maze.goal;
   planUntilGlobalPath(planner, context);
   const TreeSnapshot before = planner.tree();
@@ -55,7 +57,7 @@ TEST(RtFmt, BlockingAndUnblockingANodeRestoresItsCost) {
   ASSERT_TRUE(std::isfinite(goalCost));
 
   // An obstacle on the global path, two thirds of the way: the goal's branch is blocked.
-  const std::vector<Vec2> path = planner.plan().waypoints;
+  const std::vector<Vec2> path = planner.currentPlan().waypoints;
   context.obstacles = {ObstacleObservation{path[2 * path.size() / 3], Vec2::Zero(), DiscShape{}}};
   planner.updateContext(context);
   EXPECT_THAT(planner.checkInvariants(), IsEmpty());
@@ -78,11 +80,10 @@ TEST(RtFmt, RewiringRoutesAroundABlockedNode) {
   const Scenario maze = testing::scenario("maze");
   planners::RtFmt planner(planningProblem(maze, 1500), planners::RtFmtParams{}, Rng(5));
   PlannerContext context;
-  context.robot = maze.start;
   context.goal = maze.goal;
   planUntilGlobalPath(planner, context);
   // Block a node in the middle of a wide corridor: the tree routes around it in Q_o steps.
-  const std::vector<Vec2> path = planner.plan().waypoints;
+  const std::vector<Vec2> path = planner.currentPlan().waypoints;
   const Vec2 obstacle = path[path.size() / 2];
   context.obstacles = {ObstacleObservation{obstacle, Vec2::Zero(), DiscShape{}}};
   for (int tick = 0; tick < 200; ++tick) {
@@ -94,7 +95,7 @@ TEST(RtFmt, RewiringRoutesAroundABlockedNode) {
   EXPECT_THAT(planner.checkInvariants(), IsEmpty());
   EXPECT_TRUE(std::isfinite(planner.costNear(maze.goal)));
   // The repaired global path keeps r_b away from the obstacle.
-  for (const Vec2& p : planner.plan().waypoints) {
+  for (const Vec2& p : testing::generate(planner).waypoints) {
     EXPECT_GE((p - obstacle).norm(), maze.blockingRadius);
   }
 }
@@ -103,13 +104,12 @@ TEST(RtFmt, RewiringRoutesAroundABlockedNode) {
 int driveTo(planners::RtFmt& planner, Vec2& robot, const Vec2& goal, const Scenario& s) {
   for (int tick = 0; tick < 20000; ++tick) {
     PlannerContext context;
-    context.robot = robot;
     context.goal = goal;
     planner.updateContext(context);
     for (int i = 0; i < 32; ++i) {
       planner.iterate();
     }
-    const Plan& plan = planner.plan();
+    const Plan& plan = testing::generate(planner);
     if (!plan.waypoints.empty()) {
       const Vec2 offset = plan.waypoints.front() - robot;
       const double d = offset.norm();
@@ -214,12 +214,15 @@ TEST(RtFmt, PaperPresetAlsoReachesTheGoal) {
   config.samples = 1500;
   config.seed = 3;
   config.plannerParams = {{"preset", "paper"}};
-  config.afterTick = [](const Planner& planner, std::int64_t tick) {
-    if (tick % 25 == 0) {
-      ASSERT_THAT(planner.checkInvariants(), IsEmpty()) << "tick " << tick;
-    }
-  };
-  const TrialRecord r = testing::runBuiltin("maze", "rt_fmt", config).record;
+  const TrialRecord r = testing::runTicked(testing::scenario("maze"),
+                                           testing::builtins().planners.get("rt_fmt"), config,
+                                           [](const Planner& planner, std::int64_t tick) {
+                                             if (tick % 25 == 0) {
+                                               ASSERT_THAT(planner.checkInvariants(), IsEmpty())
+                                                   << "tick " << tick;
+                                             }
+                                           })
+                            .record;
   EXPECT_EQ(r.status, TrialStatus::kReachedGoal);
 }
 

@@ -37,7 +37,7 @@ std::unique_ptr<RtRrtStar> makePlanner(const Scenario& scenario, std::size_t sam
                                        ParamOverrides overrides, std::uint64_t seed = 1) {
   const PlanningProblem problem = planningProblem(scenario, samples);
   const PlannerEntry entry = RtRrtStar::entry();
-  const ParamSet params = ParamSet::resolve(entry.schema, overrides, "rt_rrt_star");
+  const ParamSet params = resolvePlannerParams(entry, scenario, overrides);
   std::unique_ptr<Planner> planner = entry.factory(problem, params, Rng(seed));
   return std::unique_ptr<RtRrtStar>(static_cast<RtRrtStar*>(planner.release()));
 }
@@ -65,14 +65,13 @@ struct FakeRobot {
 const Plan& tick(RtRrtStar& planner, FakeRobot& robot, const Vec2& goal,
                  std::vector<ObstacleObservation> obstacles = {}) {
   PlannerContext context;
-  context.robot = robot.position;
   context.goal = goal;
   context.obstacles = std::move(obstacles);
   planner.updateContext(context);
   for (int i = 0; i < 32; ++i) {
     planner.iterate();
   }
-  const Plan& plan = planner.plan();
+  const Plan& plan = testing::generate(planner);
   robot.step(plan, 0.02);
   planner.handOverRoot(robot.position);
   return plan;
@@ -102,11 +101,13 @@ TEST_P(RtRrtStarPresets, InvariantsHoldAfterEveryTickInExperimentThree) {
     TrialConfig config = trialConfig(Experiment::kDynamic, 1000, seed, GetParam());
     config.timeLimitS = 15.0;
     std::int64_t checked = 0;
-    config.afterTick = [&checked, seed](const Planner& p, std::int64_t t) {
-      ++checked;
-      ASSERT_THAT(p.checkInvariants(), IsEmpty()) << "seed " << seed << ", tick " << t;
-    };
-    const TrialRecord r = runTrial(maze, RtRrtStar::entry(), config).record;
+    const TrialRecord r = testing::runTicked(maze, RtRrtStar::entry(), config,
+                                             [&checked, seed](const Planner& p, std::int64_t t) {
+                                               ++checked;
+                                               ASSERT_THAT(p.checkInvariants(), IsEmpty())
+                                                   << "seed " << seed << ", tick " << t;
+                                             })
+                              .record;
     EXPECT_EQ(checked, r.ticks);
     EXPECT_GT(r.ticks, 100);
   }
@@ -185,7 +186,7 @@ TEST(RtRrtStar, NewGoalReusesTheTree) {
       const Plan& plan = tick(*planner, robot, goal);
       ASSERT_GE(planner->treeSize(), lastSize) << "the tree shrank";
       lastSize = planner->treeSize();
-      ASSERT_FALSE(plan.failed) << plan.failureReason;
+      ASSERT_NE(plan.status, PlanStatus::kFailed) << plan.failureReason;
       reached = (robot.position - goal).norm() < maze.goalTolerance;
     }
     EXPECT_TRUE(reached) << "goal (" << goal.x() << ", " << goal.y() << ")";
@@ -240,7 +241,6 @@ TEST(RtRrtStar, RewiringRoutesAroundABlockedRegion) {
   }
   const std::vector<ObstacleObservation> obstacle{discAt(Vec2(9.0, -12.0))};
   PlannerContext context;
-  context.robot = robot.position;
   context.goal = maze.goal;
   context.obstacles = obstacle;
   planner->updateContext(context);  // blocked, before any rewiring
@@ -283,13 +283,12 @@ TEST(RtRrtStar, PlanStartsAtTheRootAndHandsOverToTheNextNode) {
   for (int t = 0; t < 400; ++t) {
     const std::size_t rootBefore = planner->root();
     PlannerContext context;
-    context.robot = robot.position;
     context.goal = maze.goal;
     planner->updateContext(context);
     for (int i = 0; i < 32; ++i) {
       planner->iterate();
     }
-    const Plan plan = planner->plan();
+    const Plan plan = testing::generate(*planner);
     const TreeSnapshot tree = planner->tree();
     ASSERT_FALSE(plan.waypoints.empty());
     ASSERT_TRUE(plan.waypoints.front().isApprox(tree.positions[rootBefore]));
@@ -306,7 +305,7 @@ TEST(RtRrtStar, PlanStartsAtTheRootAndHandsOverToTheNextNode) {
   EXPECT_GT(handOvers, 3);
 }
 
-TEST(RtRrtStar, CompleteOnlyOnceTheBudgetIsSpentAndAPathExists) {
+TEST(RtRrtStar, SolvedOnlyOnceTheBudgetIsSpentAndAPathExists) {
   const Scenario maze = testing::scenario("maze");
   auto planner = makePlanner(maze, 1500, {});
   FakeRobot robot{maze.start};
@@ -314,12 +313,13 @@ TEST(RtRrtStar, CompleteOnlyOnceTheBudgetIsSpentAndAPathExists) {
   bool sawComplete = false;
   for (int t = 0; t < 80; ++t) {
     const Plan& plan = tick(*planner, robot, maze.goal);
+    const bool solved = plan.status == PlanStatus::kSolved;
     if (planner->attempts() < 1500) {
-      EXPECT_FALSE(plan.complete) << "tick " << t;
+      EXPECT_FALSE(solved) << "tick " << t;
     }
-    EXPECT_EQ(plan.complete, planner->attempts() >= 1500 && plan.reachesGoal);
-    sawComplete = sawComplete || plan.complete;
-    EXPECT_FALSE(plan.failed);
+    EXPECT_EQ(solved, planner->attempts() >= 1500 && reachesGoal(plan.status));
+    sawComplete = sawComplete || solved;
+    EXPECT_NE(plan.status, PlanStatus::kFailed);
   }
   EXPECT_TRUE(sawComplete);
 }
@@ -332,17 +332,16 @@ TEST(RtRrtStar, ExperimentOneStyleWaitThenFollowStartsAtTheStart) {
   auto planner = makePlanner(wall, 1500, {});
   FakeRobot robot{wall.start};
   PlannerContext context;
-  context.robot = robot.position;
   context.goal = wall.goal;
   Plan first;
-  for (int t = 0; t < 200 && !first.complete; ++t) {
+  for (int t = 0; t < 200 && first.status != PlanStatus::kSolved; ++t) {
     planner->updateContext(context);
     for (int i = 0; i < 32; ++i) {
       planner->iterate();
     }
-    first = planner->plan();
+    first = testing::generate(*planner);
   }
-  ASSERT_TRUE(first.complete && first.reachesGoal);
+  ASSERT_EQ(first.status, PlanStatus::kSolved);
   EXPECT_TRUE(first.waypoints.front().isApprox(wall.start));
   EXPECT_TRUE(first.waypoints.back().isApprox(wall.goal));
   EXPECT_GE(first.cost, *wall.optimalCost - 1e-6);

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <string>
 
 #include "rtplan/builtin.hpp"
@@ -17,5 +19,14 @@ Scenario scenario(const std::string& name);
 /// Runs one trial of a built-in planner on a built-in scenario.
 TrialResult runBuiltin(const std::string& scenarioName, const std::string& plannerName,
                        const TrialConfig& config);
+
+/// Runs one trial tick by tick (TrialSimulation), calling `afterTick(planner, tick)` after
+/// every tick (tick = ticks run so far).
+TrialResult runTicked(const Scenario& scenario, const PlannerEntry& planner,
+                      const TrialConfig& config,
+                      const std::function<void(const Planner&, std::int64_t)>& afterTick);
+
+/// generatePath(), then the plan: for tests that drive a planner by hand.
+const Plan& generate(Planner& planner);
 
 }  // namespace rtplan::testing

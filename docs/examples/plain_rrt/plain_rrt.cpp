@@ -16,17 +16,19 @@ PlannerEntry PlainRrt::entry() {
 }
 
 PlainRrt::PlainRrt(const PlanningProblem& problem, const PlainRrtParams& params, Rng rng)
-    : problem_(problem), params_(params), rng_(std::move(rng)) {
+    : BatchPlanner(problem.robotRadius), problem_(problem), params_(params), rng_(std::move(rng)) {
   positions_.push_back(problem.start);
   parents_.push_back(TreeSnapshot::kNoParent);
   index_->add(problem.start);
 }
 
-void PlainRrt::updateContext(const PlannerContext& /*context*/) {}  // static worlds only
-
 IterationResult PlainRrt::iterate() {
-  if (plan_.complete || attempts_ >= problem_.samples) {
+  if (finished()) {
     return IterationResult::kIdle;  // nothing left to do: the scheduler stops calling
+  }
+  if (attempts_ >= problem_.samples) {
+    fail("sample budget spent without reaching the goal");
+    return IterationResult::kIdle;
   }
   ++attempts_;
   ++counters_.iterations;
@@ -50,31 +52,25 @@ IterationResult PlainRrt::iterate() {
   positions_.push_back(x);
   parents_.push_back(static_cast<std::int32_t>(nearest.id));
   if (x == problem_.goal) {  // reached by a goal-biased sample
-    follower_.setPath(planners::rootToNode(positions_, parents_, positions_.size() - 1));
-    plan_.complete = true;
-    plan_.reachesGoal = true;
+    solve(planner_kit::rootToNode(positions_, parents_, positions_.size() - 1));
   }
   return IterationResult::kWorked;
 }
 
-const Plan& PlainRrt::plan() {
-  if (plan_.complete) {
-    plan_.waypoints = follower_.remaining();
-    plan_.cost = follower_.remainingCost();
-  } else if (attempts_ >= problem_.samples) {
-    plan_.failed = true;
-    plan_.failureReason = "sample budget spent without reaching the goal";
-  }
-  return plan_;
+std::vector<std::string> PlainRrt::checkInvariants() const {
+  // The generic checks of the snapshot: one root, valid parents, no cycles, consistent costs.
+  return checkTreeSnapshot(tree());
 }
-
-void PlainRrt::handOverRoot(const Vec2& robot) { follower_.handOver(robot, problem_.robotRadius); }
 
 TreeSnapshot PlainRrt::tree() const {
   TreeSnapshot snapshot;
   snapshot.positions = positions_;
   snapshot.parents = parents_;
-  snapshot.costs.assign(positions_.size(), 0.0);  // plain RRT does not track costs
+  snapshot.costs.assign(positions_.size(), 0.0);
+  for (std::size_t i = 1; i < positions_.size(); ++i) {  // parents come before children
+    const auto p = static_cast<std::size_t>(parents_[i]);
+    snapshot.costs[i] = snapshot.costs[p] + (positions_[i] - positions_[p]).norm();
+  }
   snapshot.root = 0;
   return snapshot;
 }

@@ -8,10 +8,10 @@
 #include <memory>
 #include <vector>
 
-#include "common/path_follower.hpp"
 #include "rtplan/framework/neighbor_index.hpp"
 #include "rtplan/framework/planner.hpp"
 #include "rtplan/framework/registry.hpp"
+#include "rtplan/planner_kit/batch_planner.hpp"
 
 namespace rtplan::examples {
 
@@ -20,17 +20,15 @@ struct PlainRrtParams {
   double goalBias = 0.05;
 };
 
-class PlainRrt final : public Planner {
+class PlainRrt final : public planner_kit::BatchPlanner {
  public:
   /// The registry entry: name, one-line summary, declared parameters and the factory.
   static PlannerEntry entry();
 
   PlainRrt(const PlanningProblem& problem, const PlainRrtParams& params, Rng rng);
 
-  void updateContext(const PlannerContext& context) override;
   IterationResult iterate() override;
-  const Plan& plan() override;
-  void handOverRoot(const Vec2& robot) override;
+  std::vector<std::string> checkInvariants() const override;
   TreeSnapshot tree() const override;
   std::size_t treeSize() const override { return positions_.size(); }
   PlannerCounters counters() const override { return counters_; }
@@ -44,8 +42,6 @@ class PlainRrt final : public Planner {
   std::vector<std::int32_t> parents_;
   std::uint64_t attempts_ = 0;
   PlannerCounters counters_;
-  planners::PathFollower follower_;
-  Plan plan_;
 };
 
 }  // namespace rtplan::examples

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "rtplan/framework/params.hpp"
+
 namespace rtplan {
 
 /// How the measure of the free space, mu(X_free), is estimated from rejection sampling.
@@ -11,14 +13,16 @@ enum class FreeMeasureEstimate {
   kPoint,      ///< p * area
 };
 
-FreeMeasureEstimate parseFreeMeasureEstimate(std::string_view text);
+inline constexpr EnumTable<FreeMeasureEstimate, 2> kFreeMeasureEstimateNames{
+    {{FreeMeasureEstimate::kWaldUpper, "wald_upper"}, {FreeMeasureEstimate::kPoint, "point"}}};
 
 /// mu(X_free) from `successes` accepted out of `trials` samples drawn in a region of `area`.
 double estimateFreeMeasure(std::uint64_t trials, std::uint64_t successes, double area,
                            FreeMeasureEstimate method);
 
 enum class RadiusLog { kNatural, kLog10 };
-RadiusLog parseRadiusLog(std::string_view text);
+inline constexpr EnumTable<RadiusLog, 2> kRadiusLogNames{
+    {{RadiusLog::kNatural, "ln"}, {RadiusLog::kLog10, "log10"}}};
 
 /// The RT-FMT paper's eq. (1) in 2-D with the PRM* constant:
 ///   r_n = gamma_s * 2 (1 + 1/d)^(1/d) (mu / zeta_d)^(1/d) (log(n) / n)^(1/d), d = 2.

@@ -63,10 +63,28 @@ class Registry {
 using PlannerFactory =
     std::function<std::unique_ptr<Planner>(const PlanningProblem&, const ParamSet&, Rng)>;
 
+/// What a planner declares it can do. The conformance suite adapts its checks to these, and
+/// `rtplan list` shows them; a wrong declaration fails the suite.
+struct PlannerCapabilities {
+  /// Keeps its tree rooted at the robot across ticks and gives local paths before a global
+  /// one exists (RT-FMT, RT-RRT*); otherwise a batch planner that plans once, then is followed.
+  bool realTime = false;
+  /// Keeps improving its solution after the first one: in a static world with the robot
+  /// waiting, the cost of its path to the goal never increases.
+  bool anytime = false;
+  /// Every iterate() and every tick does an amount of work bounded independently of the tree
+  /// size (its counters grow like log n per tick, not like n).
+  bool boundedIteration = false;
+  /// The same seed gives the same record in iteration-budget mode.
+  bool deterministic = true;
+  /// A new goal in updateContext is served from the kept tree.
+  bool supportsGoalChange = false;
+};
+
 struct PlannerEntry {
-  std::string name;       ///< registry key, e.g. "fmt_star"
-  std::string summary;    ///< one line: what it is and its paper
-  bool realTime = false;  ///< keeps its tree across ticks and moves the root with the robot
+  std::string name;     ///< registry key, e.g. "fmt_star"
+  std::string summary;  ///< one line: what it is and its paper
+  PlannerCapabilities capabilities;
   ParamSchema schema;
   PlannerFactory factory;
 };

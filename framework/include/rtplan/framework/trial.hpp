@@ -41,8 +41,9 @@ struct TrialConfig {
   double tickBudgetUs = 1000.0;         ///< wall-clock budget per tick in kWallClock mode
   double timeLimitS = 300.0;            ///< simulated time after which the trial times out
   ParamOverrides plannerParams;
-  /// Called after every tick with the planner (tests use it for invariant checks).
-  std::function<void(const Planner&, std::int64_t tick)> afterTick;
+  /// The clock of wall-clock mode [s]; empty = the monotonic wall clock. Tests inject a fake
+  /// clock to check the budget logic deterministically.
+  std::function<double()> wallClock;
 };
 
 /// One trial, as written to JSON. Fields ending in `_cpu_s` or `_cpu_*_us` are measured CPU
@@ -96,14 +97,32 @@ struct TrialResult {
   std::vector<std::vector<Vec2>> obstacleTracks;
 };
 
-/// The problem runTrial sets a planner up with: the scenario's world, task and radii, and
-/// the sample budget (benchmarks and tests that drive a planner by hand use it too).
+/// The problem a trial sets a planner up with: the scenario's world, task and robot radius,
+/// and the sample budget (benchmarks and tests that drive a planner by hand use it too).
 PlanningProblem planningProblem(const Scenario& scenario, std::size_t samples);
 
-/// Runs one trial of `plannerName` on `scenario`: the tick scheduler and simulator.
-/// Throws ConfigError for bad configuration; every other outcome is in the record.
+/// The parameter defaults a scene suggests to every planner that declares the key: today
+/// `blocking_radius` = the scene's r_b (ParamSet::resolve applies them under the overrides).
+ParamOverrides sceneParameterDefaults(const Scenario& scenario);
+
+/// The planner's validated parameters for a trial on `scenario`: schema defaults, the
+/// scene's suggestions, then `overrides`.
+ParamSet resolvePlannerParams(const PlannerEntry& planner, const Scenario& scenario,
+                              const ParamOverrides& overrides);
+
+/// A planner set up for `scenario` exactly as a trial with this seed sets it up (its own
+/// random stream included); for tests and benchmarks that drive a planner by hand.
+std::unique_ptr<Planner> makePlanner(const PlannerEntry& planner, const Scenario& scenario,
+                                     std::size_t samples, std::uint64_t trialSeed,
+                                     const ParamOverrides& overrides = {});
+
+/// Runs one trial of `planner` on `scenario` to its end: TrialSimulation stepped until it
+/// finishes. Throws ConfigError for bad configuration; every other outcome is in the record.
 TrialResult runTrial(const Scenario& scenario, const PlannerEntry& planner,
                      const TrialConfig& config);
+
+/// Checks a trial configuration; throws ConfigError naming the field.
+void validate(const TrialConfig& config);
 
 /// Seeds of a trial's streams, all derived from the trial seed.
 std::uint64_t plannerStreamSeed(std::uint64_t trialSeed);

@@ -6,7 +6,7 @@
 #include "rtplan/framework/rng.hpp"
 #include "rtplan/framework/world.hpp"
 
-namespace rtplan::planners {
+namespace rtplan::planner_kit {
 
 /// The outcome of SampleFree(n): rejection sampling of disc positions in the world bounds,
 /// x drawn before y, with the counts that estimate mu(X_free) (rt-fmt.md 3.3-3.4).
@@ -20,4 +20,4 @@ struct FreeSamples {
 FreeSamples sampleFree(const StaticWorld& world, double robotRadius, std::size_t n,
                        std::uint64_t maxTrials, Rng& rng);
 
-}  // namespace rtplan::planners
+}  // namespace rtplan::planner_kit

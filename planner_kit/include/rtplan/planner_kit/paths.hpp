@@ -6,7 +6,7 @@
 
 #include "rtplan/framework/geometry.hpp"
 
-namespace rtplan::planners {
+namespace rtplan::planner_kit {
 
 /// Hands a fixed path over waypoint by waypoint, for the batch planners that have no tree
 /// root to move: the robot steers to the first remaining waypoint, and the waypoint is
@@ -34,4 +34,4 @@ double pathLength(const std::vector<Vec2>& path);
 std::vector<Vec2> rootToNode(const std::vector<Vec2>& positions,
                              const std::vector<std::int32_t>& parents, std::size_t node);
 
-}  // namespace rtplan::planners
+}  // namespace rtplan::planner_kit

@@ -1,6 +1,6 @@
-#include "common/sampling.hpp"
+#include "rtplan/planner_kit/sampling.hpp"
 
-namespace rtplan::planners {
+namespace rtplan::planner_kit {
 
 FreeSamples sampleFree(const StaticWorld& world, double robotRadius, std::size_t n,
                        std::uint64_t maxTrials, Rng& rng) {
@@ -20,4 +20,4 @@ FreeSamples sampleFree(const StaticWorld& world, double robotRadius, std::size_t
   return out;
 }
 
-}  // namespace rtplan::planners
+}  // namespace rtplan::planner_kit

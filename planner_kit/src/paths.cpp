@@ -1,8 +1,8 @@
-#include "common/path_follower.hpp"
+#include "rtplan/planner_kit/paths.hpp"
 
 #include <utility>
 
-namespace rtplan::planners {
+namespace rtplan::planner_kit {
 
 void PathFollower::setPath(std::vector<Vec2> path) {
   path_ = std::move(path);
@@ -39,4 +39,4 @@ std::vector<Vec2> rootToNode(const std::vector<Vec2>& positions,
   return {path.rbegin(), path.rend()};
 }
 
-}  // namespace rtplan::planners
+}  // namespace rtplan::planner_kit

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "rtplan/framework/obstacles.hpp"
+#include "rtplan/framework/planner.hpp"
+#include "rtplan/framework/registry.hpp"
+#include "rtplan/framework/scenario.hpp"
+#include "rtplan/framework/trial.hpp"
+
+namespace rtplan {
+
+/// The tick scheduler and simulator of one trial, steppable: runTrial() steps it to the end,
+/// and tests and benchmarks drive it tick by tick. Each tick of dt (docs/design.md):
+///   1. the dynamic obstacles advance (Experiment 3 only);
+///   2. the planner's context: the goal and the obstacles within the sensing range r_o;
+///   3. updateContext, then N_e iterate() calls (or a wall-clock budget), then generatePath();
+///   4. the robot steers toward the plan's first waypoint (steerRobot), unless Experiment 1 is
+///      still waiting for the complete global path;
+///   5. handOverRoot(robot), only while the robot may move;
+///   6. end checks: planner failure (after 3), collision, arrival; the time limit.
+class TrialSimulation {
+ public:
+  /// Validates the configuration and sets the planner up (its set-up CPU time is recorded).
+  /// Throws ConfigError for bad configuration.
+  TrialSimulation(const Scenario& scenario, const PlannerEntry& planner, const TrialConfig& config);
+  ~TrialSimulation();
+  TrialSimulation(const TrialSimulation&) = delete;
+  TrialSimulation& operator=(const TrialSimulation&) = delete;
+
+  /// Runs one tick. Returns false once the trial has ended (and then does nothing).
+  bool step();
+  bool finished() const { return finished_; }
+
+  /// Ticks run so far.
+  std::int64_t ticks() const { return result_.record.ticks; }
+  double time() const { return static_cast<double>(ticks()) * config_.dt; }
+  const Vec2& robot() const { return robot_; }
+  const Planner& planner() const { return *planner_; }
+  const std::vector<DynamicObstacle>& obstacles() const { return obstacles_; }
+  /// CPU time of the planner in the last tick [s].
+  double lastTickCpuS() const { return lastTickCpuS_; }
+  /// The record so far; complete once finished() (the summary fields are filled by result()).
+  const TrialRecord& record() const { return result_.record; }
+
+  /// The whole result: finishes the record (counters, CPU percentiles, final tree). If the
+  /// trial has not ended it is reported as it stands (status timeout).
+  TrialResult result() const;
+
+ private:
+  double wallNow() const;
+
+  Scenario scenario_;  // a copy: the world itself is shared
+  TrialConfig config_;
+  std::int64_t maxTicks_ = 0;
+  std::unique_ptr<Planner> planner_;
+  std::vector<DynamicObstacle> obstacles_;
+  TrialResult result_;
+  Vec2 robot_;
+  double plannerCpuS_ = 0.0;
+  double lastTickCpuS_ = 0.0;
+  double minClearance_;
+  std::vector<double> tickCpuUs_;
+  bool finished_ = false;
+};
+
+}  // namespace rtplan

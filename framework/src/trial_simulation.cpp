@@ -1,0 +1,206 @@
+#include "rtplan/framework/trial_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "rtplan/framework/cpu_clock.hpp"
+#include "rtplan/framework/errors.hpp"
+#include "rtplan/framework/robot_motion.hpp"
+#include "rtplan/framework/stats.hpp"
+
+namespace rtplan {
+
+TrialSimulation::TrialSimulation(const Scenario& scenario, const PlannerEntry& planner,
+                                 const TrialConfig& config)
+    : scenario_(scenario),
+      config_(config),
+      robot_(scenario.start),
+      minClearance_(std::numeric_limits<double>::infinity()) {
+  validate(config_);
+  if (!scenario_.world) {
+    throw ConfigError(fmt::format("scenario '{}' has no world", scenario_.name));
+  }
+  const ParamSet params = resolvePlannerParams(planner, scenario_, config_.plannerParams);
+
+  TrialRecord& record = result_.record;
+  record.scenario = scenario_.name;
+  record.planner = planner.name;
+  record.experiment = static_cast<int>(config_.experiment);
+  record.samples = config_.samples;
+  record.seed = config_.seed;
+  record.plannerSeed = plannerStreamSeed(config_.seed);
+  record.dt = config_.dt;
+  record.budgetMode = std::string(toString(config_.budgetMode));
+  record.iterationsPerTick = config_.iterationsPerTick;
+  record.tickBudgetUs = config_.budgetMode == BudgetMode::kWallClock ? config_.tickBudgetUs : 0.0;
+  record.timeLimitS = config_.timeLimitS;
+  record.params = params.values();
+
+  // Experiments 1 and 2 park the obstacles outside the arena (scenes.md 7): they have no
+  // effect, so they are simply not simulated.
+  if (config_.experiment == Experiment::kDynamic) {
+    for (std::size_t i = 0; i < scenario_.dynamicObstacles.size(); ++i) {
+      const DynamicObstacleSpec& spec = scenario_.dynamicObstacles[i];
+      const std::uint64_t seed = obstacleStreamSeed(config_.seed, i, spec.seed);
+      record.obstacleSeeds.push_back(seed);
+      obstacles_.emplace_back(spec, seed, *scenario_.world);
+    }
+    result_.obstacleTracks.resize(obstacles_.size());
+  }
+
+  const PlanningProblem problem = planningProblem(scenario_, config_.samples);
+  const double setupStart = threadCpuSeconds();
+  planner_ = planner.factory(problem, params, Rng(record.plannerSeed));
+  record.setupCpuS = threadCpuSeconds() - setupStart;
+  plannerCpuS_ = record.setupCpuS;
+  record.resolved = planner_->resolvedSettings();
+
+  maxTicks_ = static_cast<std::int64_t>(std::ceil(config_.timeLimitS / config_.dt - 1e-9));
+  tickCpuUs_.reserve(static_cast<std::size_t>(std::min<std::int64_t>(maxTicks_, 1 << 16)));
+  result_.executedPath.push_back(robot_);
+  record.status = TrialStatus::kTimeout;
+  finished_ = maxTicks_ <= 0;
+}
+
+TrialSimulation::~TrialSimulation() = default;
+
+double TrialSimulation::wallNow() const {
+  return config_.wallClock ? config_.wallClock() : wallSeconds();
+}
+
+bool TrialSimulation::step() {
+  if (finished_) {
+    return false;
+  }
+  TrialRecord& record = result_.record;
+  const StaticWorld& world = *scenario_.world;
+  const std::int64_t tick = record.ticks;
+  const double endTime = static_cast<double>(tick + 1) * config_.dt;
+
+  PlannerContext context;
+  context.goal = scenario_.goal;
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    obstacles_[i].advance(config_.dt, world);
+    if ((obstacles_[i].position() - robot_).norm() < scenario_.sensingRange) {
+      context.obstacles.push_back(obstacles_[i].observe());
+    }
+    if (tick % 5 == 0) {
+      result_.obstacleTracks[i].push_back(obstacles_[i].position());
+    }
+  }
+
+  // The planner's share of the tick: UpdateContext, the iterations, GeneratePath.
+  const double planStart = threadCpuSeconds();
+  planner_->updateContext(context);
+  if (config_.budgetMode == BudgetMode::kIterations) {
+    for (std::int64_t i = 0; i < config_.iterationsPerTick; ++i) {
+      if (planner_->iterate() == IterationResult::kIdle) {
+        break;
+      }
+    }
+  } else {
+    const double deadline = wallNow() + 1e-6 * config_.tickBudgetUs;
+    do {
+      if (planner_->iterate() == IterationResult::kIdle) {
+        break;
+      }
+    } while (wallNow() < deadline);
+  }
+  planner_->generatePath();  // GeneratePath runs exactly once per tick
+  const Plan& plan = planner_->currentPlan();
+  double tickCpu = threadCpuSeconds() - planStart;
+
+  record.ticks = tick + 1;
+  if (!record.planningTimeS && plan.status == PlanStatus::kSolved) {
+    record.planningTimeS = endTime;
+    record.planningCpuS = plannerCpuS_ + tickCpu;
+    record.planningIterations = planner_->counters().iterations;
+    record.plannedCost = plan.cost;
+    result_.plannedPath = plan.waypoints;
+  }
+  if (plan.status == PlanStatus::kFailed) {
+    plannerCpuS_ += tickCpu;
+    lastTickCpuS_ = tickCpu;
+    tickCpuUs_.push_back(1e6 * tickCpu);
+    record.status = TrialStatus::kPlannerFailed;
+    record.failureReason = plan.failureReason;
+    finished_ = true;
+    return false;
+  }
+
+  const bool mayMove =
+      config_.experiment != Experiment::kWaitForGlobalPath || record.planningTimeS.has_value();
+  if (mayMove && !plan.waypoints.empty()) {
+    const RobotStep step =
+        steerRobot(robot_, plan.waypoints.front(), scenario_.robot, config_.dt, world);
+    const double moved = (step.position - robot_).norm();
+    record.staticContacts += step.blocked ? 1 : 0;
+    if (moved > 0.0) {
+      record.executedCost += moved;
+      robot_ = step.position;
+      result_.executedPath.push_back(robot_);
+      if (!record.firstMotionS) {
+        record.firstMotionS = endTime;
+      }
+    }
+  }
+  if (mayMove) {  // the root follows the robot only while the robot may move
+    const double handOverStart = threadCpuSeconds();
+    planner_->handOverRoot(robot_);
+    tickCpu += threadCpuSeconds() - handOverStart;
+  }
+  plannerCpuS_ += tickCpu;
+  lastTickCpuS_ = tickCpu;
+  tickCpuUs_.push_back(1e6 * tickCpu);
+
+  bool collided = false;
+  for (const DynamicObstacle& obstacle : obstacles_) {
+    const double clearance = obstacle.surfaceDistance(robot_) - scenario_.robot.radius;
+    minClearance_ = std::min(minClearance_, clearance);
+    collided = collided || clearance <= 0.0;
+  }
+  if (collided) {
+    record.status = TrialStatus::kCollision;
+    finished_ = true;
+  } else if ((robot_ - scenario_.goal).norm() < scenario_.goalTolerance) {
+    record.status = TrialStatus::kReachedGoal;
+    record.arrivalTimeS = endTime;
+    finished_ = true;
+  } else if (record.ticks >= maxTicks_) {
+    finished_ = true;  // status stays timeout
+  }
+  return !finished_;
+}
+
+TrialResult TrialSimulation::result() const {
+  TrialResult result = result_;
+  TrialRecord& record = result.record;
+  record.durationS = static_cast<double>(record.ticks) * config_.dt;
+  const PlannerCounters counters = planner_->counters();
+  record.iterations = counters.iterations;
+  record.collisionChecks = counters.collisionChecks;
+  record.treeNodes = planner_->treeSize();
+  record.totalCpuS = plannerCpuS_;
+  record.tickCpuP50Us = quantile(tickCpuUs_, 0.50);
+  record.tickCpuP99Us = quantile(tickCpuUs_, 0.99);
+  record.tickCpuMaxUs =
+      tickCpuUs_.empty() ? 0.0 : *std::max_element(tickCpuUs_.begin(), tickCpuUs_.end());
+  if (!obstacles_.empty()) {
+    record.minClearance = minClearance_;
+  }
+  result.finalTree = planner_->tree();
+  return result;
+}
+
+TrialResult runTrial(const Scenario& scenario, const PlannerEntry& planner,
+                     const TrialConfig& config) {
+  TrialSimulation simulation(scenario, planner, config);
+  while (simulation.step()) {
+  }
+  return simulation.result();
+}
+
+}  // namespace rtplan
