@@ -22,6 +22,7 @@ add_subdirectory(planner_kit)
 add_subdirectory(planners)
 add_subdirectory(metrics)
 add_subdirectory(experiments)
+add_subdirectory(conformance)
 add_subdirectory(builtin)
 add_subdirectory(apps)
 

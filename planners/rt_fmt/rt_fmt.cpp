@@ -21,6 +21,7 @@ PlannerEntry RtFmt::entry() {
   e.name = kName;
   e.summary = "RT-FMT (Silveira et al. 2023): real-time FMT* with rewiring, root at the robot";
   e.capabilities.realTime = true;
+  e.capabilities.movesBeforeGlobalPath = true;
   e.capabilities.anytime = true;
   e.capabilities.supportsGoalChange = true;
   // Not yet: a root change recomputes every cost (recomputeAllCosts, O(|T|)) and a re-parent

@@ -39,6 +39,7 @@ PlannerEntry RtRrtStar::entry() {
       "RT-RRT* (Naderi et al. 2015): retained tree at the robot, interleaved expansion and "
       "Q_r/Q_s rewiring, k-step paths; presets paper | rtfmt_baseline";
   e.capabilities.realTime = true;
+  e.capabilities.movesBeforeGlobalPath = true;
   e.capabilities.anytime = true;
   e.capabilities.supportsGoalChange = true;
   // Not yet: a root change invalidates every cached cost, and the lazy refill walks chains

@@ -1,4 +1,4 @@
-rtplan_add_test(rtplan_planners_test SOURCES
+rtplan_add_test(rtplan_planners_test LIBS rtplan::conformance SOURCES
   conformance_test.cpp
   fmt_star_test.cpp
   rrt_star_test.cpp

@@ -69,6 +69,10 @@ struct PlannerCapabilities {
   /// Keeps its tree rooted at the robot across ticks and gives local paths before a global
   /// one exists (RT-FMT, RT-RRT*); otherwise a batch planner that plans once, then is followed.
   bool realTime = false;
+  /// A real-time planner whose local paths lead the robot away from the root before a global
+  /// path exists (the paper's promise). RT-FMT's paper preset does not: eq. (4) is always
+  /// minimised by the root itself (docs/rt-fmt.md).
+  bool movesBeforeGlobalPath = false;
   /// Keeps improving its solution after the first one: in a static world with the robot
   /// waiting, the cost of its path to the goal never increases.
   bool anytime = false;
