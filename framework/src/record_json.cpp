@@ -1,9 +1,16 @@
 #include "rtplan/framework/record_json.hpp"
 
+#include <cstdint>
 #include <string_view>
+
+#include <fmt/format.h>
+
+#include "rtplan/framework/errors.hpp"
 
 namespace rtplan {
 namespace {
+
+using nlohmann::json;
 
 template <typename T>
 nlohmann::json orNull(const std::optional<T>& value) {
@@ -11,6 +18,155 @@ nlohmann::json orNull(const std::optional<T>& value) {
 }
 
 bool isCpuField(std::string_view key) { return key.find("_cpu_") != std::string_view::npos; }
+
+/// Typed access to the fields of one record object, with errors that name the source and the
+/// field ("<source>: /<field>: <problem>").
+class RecordReader {
+ public:
+  RecordReader(const json& object, std::string_view source) : object_(object), source_(source) {}
+
+  [[noreturn]] void fail(std::string_view field, std::string_view problem) const {
+    throw ConfigError(fmt::format("{}: /{}: {}", source_, field, problem));
+  }
+
+  const json* find(std::string_view field) const {
+    const auto it = object_.find(field);
+    return it == object_.end() ? nullptr : &*it;
+  }
+
+  const json& required(std::string_view field) const {
+    const json* v = find(field);
+    if (v == nullptr) {
+      fail(field, "missing");
+    }
+    return *v;
+  }
+
+  std::string string(std::string_view field) const { return stringValue(field, required(field)); }
+
+  std::string optionalString(std::string_view field, std::string fallback) const {
+    const json* v = find(field);
+    return v == nullptr ? fallback : stringValue(field, *v);
+  }
+
+  double number(std::string_view field) const { return numberValue(field, required(field)); }
+
+  std::optional<double> numberOrNull(std::string_view field) const {
+    const json& v = required(field);
+    if (v.is_null()) {
+      return std::nullopt;
+    }
+    if (!v.is_number()) {
+      fail(field, fmt::format("expected a number or null, found {}", v.type_name()));
+    }
+    return v.get<double>();
+  }
+
+  std::int64_t integer(std::string_view field, std::int64_t min, std::int64_t max) const {
+    const json& v = required(field);
+    if (!v.is_number_integer() ||
+        (v.is_number_unsigned() &&
+         v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))) {
+      fail(field, fmt::format("expected an integer, found {}", v.dump()));
+    }
+    const auto x = v.get<std::int64_t>();
+    if (x < min || x > max) {
+      fail(field, fmt::format("must be in [{}, {}], got {}", min, max, x));
+    }
+    return x;
+  }
+
+  std::uint64_t unsignedInteger(std::string_view field) const {
+    return unsignedValue(field, required(field));
+  }
+
+  std::optional<std::uint64_t> unsignedOrNull(std::string_view field) const {
+    const json& v = required(field);
+    return v.is_null() ? std::nullopt : std::optional<std::uint64_t>(unsignedValue(field, v));
+  }
+
+  std::vector<std::uint64_t> unsignedArray(std::string_view field) const {
+    const json& v = required(field);
+    if (!v.is_array()) {
+      fail(field,
+           fmt::format("expected an array of non-negative integers, found {}", v.type_name()));
+    }
+    std::vector<std::uint64_t> out;
+    for (const json& item : v) {
+      out.push_back(unsignedValue(field, item));
+    }
+    return out;
+  }
+
+  const json& object(std::string_view field) const {
+    const json& v = required(field);
+    if (!v.is_object()) {
+      fail(field, fmt::format("expected an object, found {}", v.type_name()));
+    }
+    return v;
+  }
+
+ private:
+  std::string stringValue(std::string_view field, const json& v) const {
+    if (!v.is_string()) {
+      fail(field, fmt::format("expected a string, found {}", v.type_name()));
+    }
+    return v.get<std::string>();
+  }
+
+  double numberValue(std::string_view field, const json& v) const {
+    if (!v.is_number()) {
+      fail(field, fmt::format("expected a number, found {}", v.type_name()));
+    }
+    return v.get<double>();
+  }
+
+  std::uint64_t unsignedValue(std::string_view field, const json& v) const {
+    // A parsed non-negative integer is unsigned; one built in memory from an int is not.
+    if (!v.is_number_integer() || (!v.is_number_unsigned() && v.get<std::int64_t>() < 0)) {
+      fail(field, fmt::format("expected a non-negative integer, found {}", v.dump()));
+    }
+    return v.get<std::uint64_t>();
+  }
+
+  const json& object_;
+  std::string_view source_;
+};
+
+TrialStatus parseStatus(const RecordReader& in) {
+  const std::string text = in.string("status");
+  for (const TrialStatus s : {TrialStatus::kReachedGoal, TrialStatus::kCollision,
+                              TrialStatus::kPlannerFailed, TrialStatus::kTimeout}) {
+    if (text == toString(s)) {
+      return s;
+    }
+  }
+  in.fail("status", fmt::format("unknown status '{}'; expected reached_goal, collision, "
+                                "planner_failed or timeout",
+                                text));
+}
+
+/// A parameter value keeps its JSON type: boolean, integer, number (a real, even when it is
+/// integral: toJson writes 2.0 as "2.0") or string.
+ParamValue paramValue(const RecordReader& in, const std::string& key, const json& v) {
+  const std::string field = "params/" + key;
+  if (v.is_boolean()) {
+    return v.get<bool>();
+  }
+  if (v.is_number_integer()) {
+    if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)) {
+      in.fail(field, fmt::format("integer {} does not fit a 64-bit signed integer", v.dump()));
+    }
+    return v.get<std::int64_t>();
+  }
+  if (v.is_number_float()) {
+    return v.get<double>();
+  }
+  if (v.is_string()) {
+    return v.get<std::string>();
+  }
+  in.fail(field, fmt::format("expected a boolean, number or string, found {}", v.type_name()));
+}
 
 }  // namespace
 
@@ -26,6 +182,8 @@ nlohmann::json toJson(const TrialRecord& r) {
   return {
       {"scenario", r.scenario},
       {"planner", r.planner},
+      {"planner_origin", r.plannerOrigin},
+      {"planner_version", r.plannerVersion},
       {"experiment", r.experiment},
       {"samples", r.samples},
       {"seed", r.seed},
@@ -60,6 +218,60 @@ nlohmann::json toJson(const TrialRecord& r) {
       {"params", params},
       {"resolved", resolved},
   };
+}
+
+TrialRecord fromJson(const json& object, std::string_view source) {
+  if (!object.is_object()) {
+    throw ConfigError(
+        fmt::format("{}: expected a trial record object, found {}", source, object.type_name()));
+  }
+  const RecordReader in(object, source);
+  TrialRecord r;
+  r.scenario = in.string("scenario");
+  r.planner = in.string("planner");
+  r.plannerOrigin = in.optionalString("planner_origin", "builtin");
+  r.plannerVersion = in.optionalString("planner_version", "");
+  r.experiment = static_cast<int>(in.integer("experiment", 1, 3));
+  r.samples = static_cast<std::size_t>(in.unsignedInteger("samples"));
+  r.seed = in.unsignedInteger("seed");
+  r.plannerSeed = in.unsignedInteger("planner_seed");
+  r.obstacleSeeds = in.unsignedArray("obstacle_seeds");
+  r.status = parseStatus(in);
+  r.failureReason = in.string("failure_reason");
+  r.plannedCost = in.numberOrNull("planned_cost");
+  r.executedCost = in.number("executed_cost");
+  r.planningTimeS = in.numberOrNull("planning_time_s");
+  r.planningCpuS = in.numberOrNull("planning_cpu_s");
+  r.planningIterations = in.unsignedOrNull("planning_iterations");
+  r.arrivalTimeS = in.numberOrNull("arrival_time_s");
+  r.firstMotionS = in.numberOrNull("first_motion_s");
+  r.durationS = in.number("duration_s");
+  r.treeNodes = static_cast<std::size_t>(in.unsignedInteger("tree_nodes"));
+  r.ticks = in.integer("ticks", 0, INT64_MAX);
+  r.iterations = in.unsignedInteger("iterations");
+  r.collisionChecks = in.unsignedInteger("collision_checks");
+  r.staticContacts = in.integer("static_contacts", 0, INT64_MAX);
+  r.setupCpuS = in.number("setup_cpu_s");
+  r.totalCpuS = in.number("total_cpu_s");
+  r.tickCpuP50Us = in.number("tick_cpu_p50_us");
+  r.tickCpuP99Us = in.number("tick_cpu_p99_us");
+  r.tickCpuMaxUs = in.number("tick_cpu_max_us");
+  r.minClearance = in.numberOrNull("min_clearance");
+  r.dt = in.number("dt");
+  r.budgetMode = in.string("budget_mode");
+  r.iterationsPerTick = in.integer("n_e", INT64_MIN, INT64_MAX);
+  r.tickBudgetUs = in.number("tick_budget_us");
+  r.timeLimitS = in.number("time_limit_s");
+  for (const auto& [key, value] : in.object("params").items()) {
+    r.params.emplace(key, paramValue(in, key, value));
+  }
+  for (const auto& [key, value] : in.object("resolved").items()) {
+    if (!value.is_string()) {
+      in.fail("resolved/" + key, fmt::format("expected a string, found {}", value.type_name()));
+    }
+    r.resolved.emplace_back(key, value.get<std::string>());
+  }
+  return r;
 }
 
 nlohmann::json withoutCpuFields(nlohmann::json record) {

@@ -2,6 +2,7 @@ rtplan_add_test(rtplan_framework_test SOURCES
   geometry_test.cpp
   neighbor_index_test.cpp
   params_test.cpp
+  record_json_test.cpp
   registry_test.cpp
   rng_test.cpp
   free_space_test.cpp

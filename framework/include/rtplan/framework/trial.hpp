@@ -51,6 +51,8 @@ struct TrialConfig {
 struct TrialRecord {
   std::string scenario;
   std::string planner;
+  std::string plannerOrigin = "builtin";  ///< "builtin", or the plugin the planner came from
+  std::string plannerVersion;             ///< the plugin's version; empty for built-ins
   int experiment = 1;
   std::size_t samples = 0;
   std::uint64_t seed = 0;
