@@ -1,9 +1,12 @@
 # Experiment suites: parsing, the trial matrix, the parallel resumable runner, shards and their
-# merge, and the interoperable outputs (trials.csv, OMPL logs).
+# merge, the claim sets a suite can have checked, and the interoperable outputs (trials.csv,
+# OMPL logs).
 add_library(rtplan_experiments STATIC
   src/suite.cpp
   src/runner.cpp
   src/outputs.cpp
+  src/claims.cpp
+  src/rt_fmt_paper_claims.cpp
 )
 add_library(rtplan::experiments ALIAS rtplan_experiments)
 rtplan_target_defaults(rtplan_experiments)

@@ -2,6 +2,7 @@ add_library(rtplan_metrics STATIC
   src/path_metrics.cpp
   src/trial_svg.cpp
   src/statistics.cpp
+  src/suite_trial.cpp
   src/summary.cpp
 )
 add_library(rtplan::metrics ALIAS rtplan_metrics)

@@ -12,8 +12,8 @@
 #include "rtplan/experiments/suite.hpp"
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/record_json.hpp"
-#include "rtplan/framework/stats.hpp"
 #include "rtplan/framework/trial.hpp"
+#include "rtplan/metrics/summary.hpp"
 #include "rtplan/metrics/trial_svg.hpp"
 
 namespace rtplan::cli {
@@ -154,50 +154,41 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
   }
   const Experiment experiment = parseExperiment(options.experiment);
   fmt::print(out,
-             "experiment {}, {} samples, seeds 1..{} (costs in m, times in s; means over the "
-             "trials that reached the goal)\n\n",
+             "experiment {}, {} samples, seeds 1..{} (costs in m, times in s; means as in "
+             "summary.json: executed cost over the trials that reached the goal, planned cost and "
+             "planning times over the trials that found a complete path)\n\n",
              options.experiment, options.samples, options.seeds);
   fmt::print(out, "| {:<8} | {:<10} | {:>7} | {:>12} | {:>13} | {:>13} | {:>12} | {:>15} |\n",
              "scenario", "planner", "reached", "planned cost", "executed cost", "planning time",
              "planning cpu", "tick cpu p99 us");
   fmt::print(out, "|{:-<10}|{:-<12}|{:->9}|{:->14}|{:->15}|{:->15}|{:->14}|{:->17}|\n", "", "", "",
              "", "", "", "", "");
-  for (const std::string& scenarioName : options.scenarios) {
-    const Scenario scenario = environments::resolveScenario(registries.environments, scenarioName);
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
     for (const std::string& plannerName : options.planners) {
       const PlannerEntry& planner = registries.planners.get(plannerName);
-      std::vector<double> planned, executed, planningTime, planningCpu, tickP99;
-      std::uint64_t reached = 0;
+      // One cell is one summary group: the trials go through the summary code of
+      // summary.json, as standalone records (the planner is the configuration).
+      std::vector<metrics::SuiteTrial> trials;
       for (std::uint64_t seed = 1; seed <= options.seeds; ++seed) {
         TrialConfig config;
         config.experiment = experiment;
         config.samples = options.samples;
         config.seed = seed;
-        const TrialRecord r = runTrial(scenario, planner, config).record;
-        tickP99.push_back(r.tickCpuP99Us);
-        if (r.status != TrialStatus::kReachedGoal) {
-          continue;
-        }
-        ++reached;
-        planned.push_back(r.plannedCost.value_or(0.0));
-        executed.push_back(r.executedCost);
-        planningTime.push_back(r.planningTimeS.value_or(0.0));
-        planningCpu.push_back(r.planningCpuS.value_or(0.0));
+        metrics::SuiteTrial trial;
+        trial.record = runTrial(scenarios[s], planner, config).record;
+        trials.push_back(std::move(trial));
       }
-      const auto mean = [](const std::vector<double>& v) {
-        if (v.empty()) {
-          return std::string("-");
-        }
-        double sum = 0.0;
-        for (double x : v) {
-          sum += x;
-        }
-        return fmt::format("{:.3f}", sum / static_cast<double>(v.size()));
+      const metrics::SuiteSummary summary(std::move(trials), 1);
+      const metrics::Group& g = summary.groups().begin()->second;
+      const auto mean = [&](const char* metric) {
+        const metrics::Summary& m = g.metrics.at(metric);
+        return m.n == 0 ? std::string("-") : fmt::format("{:.3f}", m.mean);
       };
       fmt::print(
           out, "| {:<8} | {:<10} | {:>7} | {:>12} | {:>13} | {:>13} | {:>12} | {:>15.1f} |\n",
-          scenarioName, plannerName, fmt::format("{}/{}", reached, options.seeds), mean(planned),
-          mean(executed), mean(planningTime), mean(planningCpu), quantile(tickP99, 0.5));
+          options.scenarios[s], plannerName, fmt::format("{}/{}", g.successes, g.trials.size()),
+          mean("planned_cost"), mean("executed_cost"), mean("planning_time_s"),
+          mean("planning_cpu_s"), g.metrics.at("tick_cpu_p99_us").median);
     }
   }
   out << "\ntick cpu p99: the median over trials of each trial's 99th-percentile tick CPU time.\n";

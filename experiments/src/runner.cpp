@@ -16,9 +16,9 @@
 #include <fmt/format.h>
 
 #include "rtplan/environments/scenario_io.hpp"
+#include "rtplan/experiments/claims.hpp"
 #include "rtplan/experiments/outputs.hpp"
 #include "rtplan/framework/errors.hpp"
-#include "rtplan/framework/record_json.hpp"
 #include "rtplan/metrics/summary.hpp"
 
 #ifndef RTPLAN_REPORT_SCRIPT
@@ -50,8 +50,11 @@ Shard parseShard(const std::string& text) {
   throw ConfigError(fmt::format("--shard: expected I/N with 0 <= I < N, got '{}'", text));
 }
 
-Json runOne(const Suite& suite, const Registries& registries, const TrialSpec& spec) {
-  Json record;
+metrics::SuiteTrial runOne(const Suite& suite, const Registries& registries,
+                           const TrialSpec& spec) {
+  metrics::SuiteTrial trial;
+  trial.identity = metrics::TrialIdentity{suite.name,         spec.key,        spec.config->config,
+                                          spec.config->label, spec.repetition, suite.claimSets};
   try {
     const Scenario scenario = environments::resolveScenario(registries.environments, spec.scenario);
     TrialConfig config;
@@ -66,27 +69,21 @@ Json runOne(const Suite& suite, const Registries& registries, const TrialSpec& s
       config.tickBudgetUs = suite.tickBudgetUs;
     }
     config.plannerParams = spec.config->params;
-    record =
-        toJson(runTrial(scenario, registries.planners.get(spec.config->planner), config).record);
+    trial.record = runTrial(scenario, registries.planners.get(spec.config->planner), config).record;
   } catch (const std::exception& e) {
-    record = {{"scenario", fs::path(spec.scenario).stem().string()},
-              {"planner", spec.config->planner},
-              {"experiment", spec.experiment},
-              {"samples", spec.samples},
-              {"seed", spec.seed},
-              {"status", "error"},
-              {"error", e.what()}};
+    TrialRecord& r = trial.record;  // still default: runTrial threw before returning it
+    r.scenario = fs::path(spec.scenario).stem().string();
+    r.planner = spec.config->planner;
+    r.experiment = spec.experiment;
+    r.samples = spec.samples;
+    r.seed = spec.seed;
+    trial.error = e.what();
   }
-  record["suite"] = suite.name;
-  record["key"] = spec.key;
-  record["config"] = spec.config->config;
-  record["label"] = spec.config->label;
-  record["repetition"] = spec.repetition;
-  return record;
+  return trial;
 }
 
-std::vector<Json> readTrials(const std::string& path) {
-  std::vector<Json> trials;
+std::vector<StoredTrial> readTrials(const std::string& path) {
+  std::vector<StoredTrial> trials;
   std::ifstream file(path);
   if (!file) {
     return trials;
@@ -98,14 +95,18 @@ std::vector<Json> readTrials(const std::string& path) {
     if (line.empty()) {
       continue;
     }
+    Json json;
     try {
-      trials.push_back(Json::parse(line));
+      json = Json::parse(line);
     } catch (const Json::parse_error&) {
       if (file.peek() == EOF) {
         break;  // the last line of a killed run: that trial simply runs again
       }
       throw ConfigError(fmt::format("{}:{}: malformed trial record", path, number));
     }
+    metrics::SuiteTrial trial =
+        metrics::suiteTrialFromJson(json, fmt::format("{}:{}", path, number));
+    trials.push_back({std::move(json), std::move(trial)});
   }
   return trials;
 }
@@ -113,7 +114,7 @@ std::vector<Json> readTrials(const std::string& path) {
 namespace {
 
 /// Rewrites trials.jsonl without a truncated last line, so that appends start on a new line.
-void repairTrialsFile(const std::string& path, const std::vector<Json>& trials) {
+void repairTrialsFile(const std::string& path, const std::vector<StoredTrial>& trials) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     return;
@@ -125,8 +126,8 @@ void repairTrialsFile(const std::string& path, const std::vector<Json>& trials) 
     return;
   }
   std::ofstream out(path, std::ios::trunc);
-  for (const Json& trial : trials) {
-    out << trial.dump() << '\n';
+  for (const StoredTrial& trial : trials) {
+    out << trial.json.dump() << '\n';
   }
 }
 
@@ -178,12 +179,12 @@ RunStats runSuite(const Suite& suite, const Registries& registries, const std::s
                   const RunOptions& options) {
   fs::create_directories(outDir);
   const std::string trialsPath = (fs::path(outDir) / "trials.jsonl").string();
-  std::vector<Json> existing = readTrials(trialsPath);
+  std::vector<StoredTrial> existing = readTrials(trialsPath);
   repairTrialsFile(trialsPath, existing);
   std::set<std::string> done;
-  for (const Json& trial : existing) {
-    if (trial.contains("key")) {
-      done.insert(trial["key"].get<std::string>());
+  for (const StoredTrial& stored : existing) {
+    if (stored.trial.identity) {
+      done.insert(stored.trial.identity->key);
     }
   }
 
@@ -213,11 +214,12 @@ RunStats runSuite(const Suite& suite, const Registries& registries, const std::s
   bar.update(0, 0);
   const auto worker = [&] {
     for (std::size_t i = next++; i < todo.size(); i = next++) {
-      const Json record = runOne(suite, registries, *todo[i]);
+      const metrics::SuiteTrial trial = runOne(suite, registries, *todo[i]);
+      const std::string line = metrics::toJson(trial).dump();
       const std::lock_guard<std::mutex> lock(mutex);
-      out << record.dump() << '\n' << std::flush;  // a killed run loses only trials in flight
+      out << line << '\n' << std::flush;  // a killed run loses only trials in flight
       ++finished;
-      if (record["status"] == "error") {
+      if (trial.error) {
         ++stats.errors;
       }
       bar.update(finished, stats.errors);
@@ -236,46 +238,60 @@ RunStats runSuite(const Suite& suite, const Registries& registries, const std::s
   stats.ran = finished;
 
   if (options.writeReports) {
-    writeReports(outDir, readTrials(trialsPath), options);
+    writeReports(outDir, readTrials(trialsPath), suite.claimSets, options);
   }
   return stats;
 }
 
 std::size_t mergeShards(const std::vector<std::string>& shardDirs, const std::string& outDir,
                         const RunOptions& options) {
-  std::map<std::string, Json> byKey;
+  std::map<std::string, StoredTrial> byKey;
+  std::set<std::string> claimSets;  // of every record: shards of one suite name the same
   for (const std::string& dir : shardDirs) {
     const std::string path = (fs::path(dir) / "trials.jsonl").string();
     if (!fs::exists(path)) {
       throw ConfigError(fmt::format("merge: '{}' has no trials.jsonl", dir));
     }
-    for (Json& trial : readTrials(path)) {
-      if (!trial.contains("key")) {
+    for (StoredTrial& stored : readTrials(path)) {
+      if (!stored.trial.identity) {
         throw ConfigError(fmt::format("merge: a record in '{}' has no key", path));
       }
-      byKey.emplace(trial["key"].get<std::string>(), std::move(trial));
+      claimSets.insert(stored.trial.identity->claimSets.begin(),
+                       stored.trial.identity->claimSets.end());
+      byKey.emplace(stored.trial.identity->key, std::move(stored));
     }
   }
   fs::create_directories(outDir);
-  std::vector<Json> trials;
+  std::vector<StoredTrial> trials;
   std::ofstream out(fs::path(outDir) / "trials.jsonl", std::ios::trunc);
-  for (auto& [key, trial] : byKey) {
-    out << trial.dump() << '\n';
-    trials.push_back(std::move(trial));
+  for (auto& [key, stored] : byKey) {
+    out << stored.json.dump() << '\n';
+    trials.push_back(std::move(stored));
   }
   out.close();
   if (options.writeReports) {
-    writeReports(outDir, trials, options);
+    writeReports(outDir, trials, {claimSets.begin(), claimSets.end()}, options);
   }
   return trials.size();
 }
 
-void writeReports(const std::string& outDir, const std::vector<Json>& trials,
-                  const RunOptions& options) {
+void writeReports(const std::string& outDir, const std::vector<StoredTrial>& trials,
+                  const std::vector<std::string>& claimSets, const RunOptions& options) {
   const fs::path dir(outDir);
-  writeTrialsCsv((dir / "trials.csv").string(), trials);
-  std::ofstream(dir / "summary.json") << metrics::summarizeTrials(trials, 1).dump(2) << '\n';
-  writeOmplLogs((dir / "ompl").string(), trials);
+  // Every output in the canonical order, so that none depends on the order in which the
+  // trials finished (--jobs).
+  std::vector<metrics::SuiteTrial> typed;
+  for (const StoredTrial& stored : trials) {
+    typed.push_back(stored.trial);
+  }
+  std::vector<Json> records;
+  for (const std::size_t i : metrics::canonicalOrder(typed)) {
+    records.push_back(trials[i].json);
+  }
+  writeTrialsCsv((dir / "trials.csv").string(), records);
+  const metrics::SuiteSummary summary(std::move(typed), 1);
+  std::ofstream(dir / "summary.json") << summaryDocument(summary, claimSets).dump(2) << '\n';
+  writeOmplLogs((dir / "ompl").string(), records);
   const std::string script =
       options.reportScript.empty() ? RTPLAN_REPORT_SCRIPT : options.reportScript;
   if (!fs::exists(script) || !fs::exists("/usr/bin/python3")) {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rtplan/environments/scenario_io.hpp"
+#include "rtplan/experiments/claims.hpp"
 #include "rtplan/framework/errors.hpp"
 
 namespace rtplan::experiments {
@@ -142,7 +143,7 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
   }
   in.keys(doc, "",
           {"format", "name", "description", "seed", "scenarios", "experiments", "samples",
-           "repetitions", "planners", "trial"});
+           "repetitions", "planners", "trial", "claims"});
   if (in.string(in.required(doc, "", "format"), "/format") != "rtplan-suite/1") {
     in.fail("/format", "expected \"rtplan-suite/1\"");
   }
@@ -232,6 +233,22 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
     }
     if (t.contains("tick_budget_us")) {
       suite.tickBudgetUs = in.number(t["tick_budget_us"], "/trial/tick_budget_us", 0.0, 1e7);
+    }
+  }
+  if (doc.contains("claims")) {
+    const Json& claims = in.array(doc["claims"], "/claims", false);
+    for (std::size_t i = 0; i < claims.size(); ++i) {
+      const std::string pointer = fmt::format("/claims/{}", i);
+      std::string name = in.string(claims[i], pointer);
+      if (findClaimSet(name) == nullptr) {
+        in.fail(pointer, fmt::format("unknown claim set '{}'; known: {}", name,
+                                     fmt::join(claimSetNames(), ", ")));
+      }
+      if (std::find(suite.claimSets.begin(), suite.claimSets.end(), name) !=
+          suite.claimSets.end()) {
+        in.fail(pointer, fmt::format("claim set '{}' is named twice", name));
+      }
+      suite.claimSets.push_back(std::move(name));
     }
   }
   return suite;

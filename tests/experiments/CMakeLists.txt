@@ -1,1 +1,5 @@
-rtplan_add_test(rtplan_experiments_test SOURCES experiments_test.cpp LIBS rtplan::experiments)
+rtplan_add_test(rtplan_experiments_test SOURCES
+  claims_test.cpp
+  experiments_test.cpp
+  LIBS rtplan::experiments
+)

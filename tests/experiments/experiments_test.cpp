@@ -48,9 +48,9 @@ RunOptions quietOptions(std::size_t jobs) {
 /// The trials of a directory, sorted by key, without the CPU-time fields (the only ones that
 /// may differ between two runs of the same trial).
 std::vector<Json> comparable(const fs::path& dir) {
-  std::vector<Json> trials = readTrials((dir / "trials.jsonl").string());
-  for (Json& t : trials) {
-    t = withoutCpuFields(t);
+  std::vector<Json> trials;
+  for (const StoredTrial& stored : readTrials((dir / "trials.jsonl").string())) {
+    trials.push_back(withoutCpuFields(stored.json));
   }
   std::sort(trials.begin(), trials.end(),
             [](const Json& a, const Json& b) { return a["key"] < b["key"]; });
@@ -94,6 +94,15 @@ TEST(Suite, BadSuitesNameTheFieldAndTheProblem) {
                          R"(, "planners": [{"planner": "fmt_star"}, {"planner": "fmt_star"}]})"),
               HasSubstr("duplicate configuration name 'fmt_star'"));
   EXPECT_THAT(suiteError(R"({"format": "rtplan-suite/2"})"), HasSubstr("/format"));
+  EXPECT_THAT(suiteError("{" + base + ", " + fmtPlanner + R"(, "claims": ["rt_fmt_papr"]})"),
+              HasSubstr("s.json: /claims/0: unknown claim set 'rt_fmt_papr'; known: rt_fmt_paper"));
+  EXPECT_THAT(suiteError("{" + base + ", " + fmtPlanner + R"(, "claims": "rt_fmt_paper"})"),
+              HasSubstr("s.json: /claims: expected an array, found string"));
+  EXPECT_THAT(suiteError("{" + base + ", " + fmtPlanner + R"(, "claims": [1]})"),
+              HasSubstr("s.json: /claims/0: expected a string"));
+  EXPECT_THAT(suiteError("{" + base + ", " + fmtPlanner +
+                         R"(, "claims": ["rt_fmt_paper", "rt_fmt_paper"]})"),
+              HasSubstr("s.json: /claims/1: claim set 'rt_fmt_paper' is named twice"));
   EXPECT_THROW(parseShard("3/3"), ConfigError);
   EXPECT_THROW(parseShard("a/b"), ConfigError);
   EXPECT_EQ(parseShard("2/5").index, 2U);
@@ -110,6 +119,10 @@ TEST(Suite, ShippedSuitesLoad) {
   const Suite paper = loadSuiteFile("bench/suites/paper.json", testing::builtins());
   // 2 scenes x 3 experiments x 2 real-time planners + 2 x 1 x 2 static ones, x 5 x 50.
   EXPECT_EQ(expandMatrix(paper).size(), (2U * 3U * 2U + 2U * 1U * 2U) * 5U * 50U);
+  EXPECT_EQ(paper.claimSets, std::vector<std::string>{"rt_fmt_paper"});
+  EXPECT_EQ(loadSuiteFile("bench/suites/quick.json", testing::builtins()).claimSets,
+            std::vector<std::string>{"rt_fmt_paper"});
+  EXPECT_TRUE(smallSuite().claimSets.empty());
 }
 
 TEST(Suite, MatrixKeysAreUniqueAndSeedsArePairedByRepetition) {
@@ -197,7 +210,9 @@ TEST(Runner, AThrowingTrialIsRecordedAndTheSweepGoesOn) {
   EXPECT_EQ(stats.ran, 4U);
   EXPECT_EQ(stats.errors, 2U);
   int errors = 0;
-  for (const Json& t : readTrials((dir / "trials.jsonl").string())) {
+  for (const StoredTrial& stored : readTrials((dir / "trials.jsonl").string())) {
+    const Json& t = stored.json;
+    EXPECT_EQ(stored.trial.error.has_value(), t["status"] == "error");
     if (t["status"] == "error") {
       ++errors;
       EXPECT_EQ(t["error"], "deliberate failure");
@@ -207,6 +222,96 @@ TEST(Runner, AThrowingTrialIsRecordedAndTheSweepGoesOn) {
     }
   }
   EXPECT_EQ(errors, 2);
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Options that write trials.csv, summary.json and the OMPL logs, but not the report (its
+/// script does not exist), so that no Python runs here.
+RunOptions reportsWithoutScript() {
+  RunOptions options = quietOptions(1);
+  options.writeReports = true;
+  options.reportScript = "/nonexistent/report.py";
+  return options;
+}
+
+TEST(Runner, ReadingRecordsNamesTheLineAndTheField) {
+  const fs::path dir = freshDir("badrecord");
+  runSuite(smallSuite(), testing::builtins(), dir.string(), quietOptions(1));
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(dir / "trials.jsonl");
+    for (std::string line; std::getline(in, line);) {
+      lines.push_back(line);
+    }
+  }
+  Json second = Json::parse(lines[1]);
+  second["ticks"] = "many";
+  lines[1] = second.dump();
+  std::ofstream out(dir / "trials.jsonl", std::ios::trunc);
+  for (const std::string& line : lines) {
+    out << line << '\n';
+  }
+  out.close();
+  const std::string path = (dir / "trials.jsonl").string();
+  EXPECT_THAT([&] { readTrials(path); },
+              ::testing::ThrowsMessage<ConfigError>(
+                  HasSubstr(path + ":2: /ticks: expected an integer, found \"many\"")));
+}
+
+TEST(Runner, SummaryDoesNotDependOnTheOrderOfTheTrials) {
+  // trials.jsonl holds the trials in the order they finished, which varies with --jobs; every
+  // output written from it must not. The same records in reverse order give the same bytes.
+  const fs::path dir = freshDir("order");
+  runSuite(smallSuite(), testing::builtins(), dir.string(), reportsWithoutScript());
+  const fs::path reversed = freshDir("order_reversed");
+  fs::create_directories(reversed);
+  std::vector<StoredTrial> trials = readTrials((dir / "trials.jsonl").string());
+  ASSERT_EQ(trials.size(), 12U);
+  std::reverse(trials.begin(), trials.end());
+  writeReports(reversed.string(), trials, {}, reportsWithoutScript());
+  for (const char* file : {"summary.json", "trials.csv", "ompl/small_wall_exp1_n300.log",
+                           "ompl/small_wall_exp2_n300.log"}) {
+    const std::string text = readFile(dir / file);
+    EXPECT_FALSE(text.empty()) << file;
+    EXPECT_EQ(readFile(reversed / file), text) << file;
+  }
+}
+
+TEST(Runner, ClaimSetsComeFromTheSuiteAndSurviveAMerge) {
+  const fs::path plain = freshDir("noclaims");
+  runSuite(smallSuite(), testing::builtins(), plain.string(), reportsWithoutScript());
+  const Json none = Json::parse(readFile(plain / "summary.json"));
+  EXPECT_EQ(none["format"], "rtplan-summary/2");
+  EXPECT_TRUE(none["claims"].empty());  // the suite names no claim set
+
+  Suite suite = smallSuite();
+  suite.claimSets = {"rt_fmt_paper"};
+  std::vector<std::string> shardDirs;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const fs::path dir = freshDir("claims_shard" + std::to_string(i));
+    RunOptions options = reportsWithoutScript();
+    options.shard = {i, 2};
+    runSuite(suite, testing::builtins(), dir.string(), options);
+    shardDirs.push_back(dir.string());
+    const Json shard = Json::parse(readFile(dir / "summary.json"));
+    EXPECT_EQ(shard["claim_sets"][0]["name"], "rt_fmt_paper");
+  }
+  // The records carry the claim sets, so the merge checks them without the suite file.
+  const fs::path merged = freshDir("claims_merged");
+  mergeShards(shardDirs, merged.string(), reportsWithoutScript());
+  const Json summary = Json::parse(readFile(merged / "summary.json"));
+  ASSERT_EQ(summary["claim_sets"].size(), 1U);
+  EXPECT_EQ(summary["claim_sets"][0]["name"], "rt_fmt_paper");
+  EXPECT_FALSE(summary["claims"].empty());
+  for (const StoredTrial& stored : readTrials((merged / "trials.jsonl").string())) {
+    EXPECT_EQ(stored.json["claims"], Json::array({"rt_fmt_paper"}));
+  }
 }
 
 /// A reader of the OMPL log grammar (benchmarking-landscape.md 1.2), strict where
@@ -285,7 +390,10 @@ TEST(Outputs, OmplLogsFollowTheGrammarAndCsvHasOneRowPerTrial) {
   const Suite suite = smallSuite();
   const fs::path dir = freshDir("outputs");
   runSuite(suite, testing::builtins(), dir.string(), quietOptions(2));
-  const std::vector<Json> trials = readTrials((dir / "trials.jsonl").string());
+  std::vector<Json> trials;
+  for (const StoredTrial& stored : readTrials((dir / "trials.jsonl").string())) {
+    trials.push_back(stored.json);
+  }
   const std::vector<std::string> logs = writeOmplLogs((dir / "ompl").string(), trials);
   ASSERT_EQ(logs.size(), 2U);  // one per (scenario, experiment, samples)
   std::size_t runs = 0;

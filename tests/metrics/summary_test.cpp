@@ -1,6 +1,7 @@
 #include "rtplan/metrics/summary.hpp"
 
 #include <algorithm>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -8,77 +9,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "synthetic_trials.hpp"
+
 namespace rtplan::metrics {
 namespace {
 
 using nlohmann::json;
-
-std::string labelOf(const std::string& config) { return config == "rt_fmt" ? "RT-FMT" : "RT-RRT*"; }
-
-/// A trial record as the suite runner writes it: the record fields that matter here plus the
-/// suite's identity fields.
-json trial(const std::string& scenario, int experiment, const std::string& config, int samples,
-           int repetition, const std::string& status, double cost, double planningTime,
-           double arrival) {
-  const bool arrived = status == "reached_goal";
-  return {{"suite", "synthetic"},
-          {"scenario", scenario},
-          {"experiment", experiment},
-          {"config", config},
-          {"label", labelOf(config)},
-          {"planner", config},
-          {"samples", samples},
-          {"repetition", repetition},
-          {"status", status},
-          {"executed_cost", cost},
-          {"planned_cost", cost - 0.5},
-          {"planning_time_s", planningTime},
-          {"planning_cpu_s", planningTime / 10.0},
-          {"arrival_time_s", arrived ? json(arrival) : json(nullptr)},
-          {"first_motion_s", planningTime},
-          {"tick_cpu_p99_us", 100.0 + repetition}};
-}
-
-/// What the runner writes for a trial that threw: identity fields and the message only.
-json errorTrial(const std::string& scenario, int experiment, const std::string& config, int samples,
-                int repetition) {
-  return {{"suite", "synthetic"},     {"scenario", scenario},     {"experiment", experiment},
-          {"config", config},         {"label", labelOf(config)}, {"samples", samples},
-          {"repetition", repetition}, {"status", "error"},        {"error", "planner threw"}};
-}
-
-/// maze only (mine is absent on purpose):
-/// - Exp 1 at 500 and 4500, both planners, 10 repetitions. RT-FMT is cheaper and plans faster
-///   in every repetition. At 4500, RT-RRT*'s repetition 9 collides and RT-FMT has an extra
-///   repetition 10 that threw.
-/// - Exp 2 at 4500, RT-FMT only: cost within 2 % of Exp 1, arrival 5 s earlier.
-/// - Exp 3 at 4500: RT-FMT 10/10 reach the goal, RT-RRT* 2/10.
-std::vector<json> syntheticTrials() {
-  std::vector<json> trials;
-  for (const int samples : {500, 4500}) {
-    for (int rep = 0; rep < 10; ++rep) {
-      const double r = rep;
-      trials.push_back(trial("maze", 1, "rt_fmt", samples, rep, "reached_goal", 10.0 + 0.1 * r,
-                             1.0 + 0.01 * r, 20.0 + 0.1 * r));
-      const bool collides = samples == 4500 && rep == 9;
-      trials.push_back(trial("maze", 1, "rt_rrt_star", samples, rep,
-                             collides ? "collision" : "reached_goal", 12.0 + 0.2 * r,
-                             2.0 + 0.02 * r, 22.0 + 0.1 * r));
-    }
-  }
-  trials.push_back(errorTrial("maze", 1, "rt_fmt", 4500, 10));
-  for (int rep = 0; rep < 10; ++rep) {
-    const double r = rep;
-    trials.push_back(trial("maze", 2, "rt_fmt", 4500, rep, "reached_goal", 10.2 + 0.1 * r,
-                           1.0 + 0.01 * r, 15.0 + 0.1 * r));
-    trials.push_back(trial("maze", 3, "rt_fmt", 4500, rep, "reached_goal", 14.0 + 0.3 * r,
-                           1.0 + 0.01 * r, 18.0 + 0.2 * r));
-    trials.push_back(trial("maze", 3, "rt_rrt_star", 4500, rep,
-                           rep < 2 ? "reached_goal" : "collision", 15.0 + 0.1 * r, 2.0 + 0.03 * r,
-                           25.0));
-  }
-  return trials;
-}
+using testing::syntheticTrial;
+using testing::syntheticTrials;
 
 const json& group(const json& summary, int experiment, const std::string& config, int samples) {
   for (const json& g : summary["groups"]) {
@@ -90,18 +28,14 @@ const json& group(const json& summary, int experiment, const std::string& config
   throw std::runtime_error("group not found");
 }
 
-const json& claim(const json& summary, const std::string& id, const std::string& scenario) {
-  for (const json& c : summary["claims"]) {
-    if (c["id"] == id && c["scenario"] == scenario) {
-      return c;
-    }
-  }
-  throw std::runtime_error("claim not found: " + id + " " + scenario);
+json summaryJson(std::vector<SuiteTrial> trials, std::uint64_t seed) {
+  return SuiteSummary(std::move(trials), seed).toJson();
 }
 
-TEST(SummarizeTrials, GroupsAndCountsEveryTrial) {
-  const json s = summarizeTrials(syntheticTrials(), 1);
-  EXPECT_EQ(s["format"], "rtplan-summary/1");
+TEST(SuiteSummary, GroupsAndCountsEveryTrial) {
+  const json s = summaryJson(syntheticTrials(), 1);
+  EXPECT_EQ(s["format"], "rtplan-summary/2");
+  EXPECT_FALSE(s.contains("claims"));  // claims are claim sets' business (experiments/)
   // maze: Exp 1 x 2 configs x 2 counts, Exp 2 x 1, Exp 3 x 2.
   ASSERT_EQ(s["groups"].size(), 7U);
 
@@ -114,6 +48,8 @@ TEST(SummarizeTrials, GroupsAndCountsEveryTrial) {
   EXPECT_EQ(fmt["success"]["k"], 10);
   EXPECT_EQ(fmt["success"]["n"], 11);
   EXPECT_NEAR(fmt["success"]["rate"].get<double>(), 10.0 / 11.0, 1e-12);
+  const Interval w = wilson(10, 11);
+  EXPECT_EQ(fmt["success"]["wilson95"], json::array({w.lo, w.hi}));
   // ...and is excluded from every metric, even tick_cpu_p99_us.
   for (const char* metric : {"executed_cost", "planning_time_s", "tick_cpu_p99_us"}) {
     EXPECT_EQ(fmt["metrics"][metric]["n"], 10) << metric;
@@ -134,21 +70,30 @@ TEST(SummarizeTrials, GroupsAndCountsEveryTrial) {
   EXPECT_EQ(rrt["metrics"]["planning_time_s"]["n"], 10);
   EXPECT_EQ(rrt["metrics"]["tick_cpu_p99_us"]["excluded"], 0);
 
+  // Fig. 3's points: (planning time, cost) of the 10 arrivals; their mean and ellipse.
+  EXPECT_EQ(fmt["planning_time_vs_cost"]["n"], 10);
+  EXPECT_NEAR(fmt["planning_time_vs_cost"]["mean"][0].get<double>(), 1.045, 1e-12);
+  EXPECT_NEAR(fmt["planning_time_vs_cost"]["mean"][1].get<double>(), 10.45, 1e-12);
   const json& ellipse = fmt["ellipse90"];
   ASSERT_TRUE(ellipse.is_object());
   EXPECT_EQ(ellipse["n"], 10);
+  EXPECT_EQ(ellipse["level"], 0.9);
   EXPECT_NEAR(ellipse["center"][0].get<double>(), 1.045, 1e-12);
   EXPECT_NEAR(ellipse["center"][1].get<double>(), 10.45, 1e-12);
+  // The points lie on a line of slope 10: a degenerate ellipse along it.
+  EXPECT_NEAR(ellipse["angle_rad"].get<double>(), std::atan(10.0), 1e-9);
+  EXPECT_NEAR(ellipse["semi_minor"].get<double>(), 0.0, 1e-6);
 
   const json& exp3rrt = group(s, 3, "rt_rrt_star", 4500);
   EXPECT_EQ(exp3rrt["success"]["k"], 2);
+  EXPECT_EQ(exp3rrt["planning_time_vs_cost"]["n"], 2);
   EXPECT_TRUE(exp3rrt["ellipse90"].is_null());  // two arrivals: too few for an ellipse
 }
 
-TEST(SummarizeTrials, EmptyMetricIsNullNotDropped) {
-  const json s = summarizeTrials({trial("wall", 3, "rt_fmt", 500, 0, "collision", 3.0, 1.0, 0),
-                                  errorTrial("wall", 3, "rt_fmt", 500, 1)},
-                                 5);
+TEST(SuiteSummary, EmptyMetricIsNullNotDropped) {
+  const json s = summaryJson({syntheticTrial("wall", 3, "rt_fmt", 500, 0, "collision", 3.0, 1.0, 0),
+                              syntheticTrial("wall", 3, "rt_fmt", 500, 1, "error", 0, 0, 0)},
+                             5);
   ASSERT_EQ(s["groups"].size(), 1U);
   const json& cost = s["groups"][0]["metrics"]["executed_cost"];
   EXPECT_EQ(cost["n"], 0);
@@ -157,16 +102,41 @@ TEST(SummarizeTrials, EmptyMetricIsNullNotDropped) {
   EXPECT_TRUE(cost["boot95"][0].is_null());
   EXPECT_EQ(s["groups"][0]["success"]["k"], 0);
   EXPECT_EQ(s["groups"][0]["success"]["wilson95"][0], 0.0);
+  EXPECT_TRUE(s["groups"][0]["planning_time_vs_cost"]["mean"].is_null());
 }
 
-TEST(SummarizeTrials, IsDeterministicForASeed) {
-  const auto trials = syntheticTrials();
-  EXPECT_EQ(summarizeTrials(trials, 42).dump(), summarizeTrials(trials, 42).dump());
-  EXPECT_NE(summarizeTrials(trials, 42).dump(), summarizeTrials(trials, 43).dump());
+TEST(SuiteSummary, IsDeterministicForASeed) {
+  EXPECT_EQ(summaryJson(syntheticTrials(), 42).dump(), summaryJson(syntheticTrials(), 42).dump());
+  EXPECT_NE(summaryJson(syntheticTrials(), 42).dump(), summaryJson(syntheticTrials(), 43).dump());
 }
 
-TEST(SummarizeTrials, ComparisonsArePairedByRepetition) {
-  const json s = summarizeTrials(syntheticTrials(), 1);
+TEST(SuiteSummary, ShuffledInputGivesAByteIdenticalSummary) {
+  // The order of trials.jsonl is the order in which trials finished (it varies with --jobs);
+  // the bootstrap, the ellipse's sums and the "first" label all would follow it, were the
+  // summary not computed in the canonical order.
+  const std::string reference = summaryJson(syntheticTrials(), 1).dump(2);
+  std::vector<SuiteTrial> trials = syntheticTrials();
+  std::reverse(trials.begin(), trials.end());
+  EXPECT_EQ(summaryJson(trials, 1).dump(2), reference);
+  std::mt19937_64 shuffler(7);
+  for (int round = 0; round < 5; ++round) {
+    std::shuffle(trials.begin(), trials.end(), shuffler);
+    EXPECT_EQ(summaryJson(trials, 1).dump(2), reference) << "shuffle " << round;
+  }
+}
+
+TEST(SuiteSummary, CanonicalOrderIsByKey) {
+  std::vector<SuiteTrial> trials = syntheticTrials();
+  std::mt19937_64 shuffler(3);
+  std::shuffle(trials.begin(), trials.end(), shuffler);
+  sortCanonically(trials);
+  for (std::size_t i = 1; i < trials.size(); ++i) {
+    EXPECT_LT(trials[i - 1].identity->key, trials[i].identity->key);
+  }
+}
+
+TEST(SuiteSummary, ComparisonsArePairedByRepetition) {
+  const json s = summaryJson(syntheticTrials(), 1);
   const auto find = [&](int experiment, int samples, const std::string& metric) -> json {
     for (const json& c : s["comparisons"]) {
       if (c["experiment"] == experiment && c["samples"] == samples && c["metric"] == metric) {
@@ -180,6 +150,7 @@ TEST(SummarizeTrials, ComparisonsArePairedByRepetition) {
   ASSERT_TRUE(cost.is_object());
   EXPECT_EQ(cost["a"], "rt_fmt");
   EXPECT_EQ(cost["b"], "rt_rrt_star");
+  EXPECT_EQ(cost["pairs"], 9);
   EXPECT_EQ(cost["n_pairs"], 9);
   EXPECT_EQ(cost["w_plus"], 0.0);
   EXPECT_EQ(cost["w_minus"], 45.0);
@@ -196,65 +167,61 @@ TEST(SummarizeTrials, ComparisonsArePairedByRepetition) {
   EXPECT_TRUE(find(2, 4500, "executed_cost").is_null());
 }
 
-TEST(SummarizeTrials, ClaimsOnTheSyntheticSuite) {
-  const json s = summarizeTrials(syntheticTrials(), 1);
-
-  const json& cost = claim(s, "exp1_cost", "maze");
-  EXPECT_EQ(cost["holds"], true);
-  EXPECT_EQ(cost["samples"], 4500);  // the largest count with both planners
-  EXPECT_THAT(cost["measured"].get<std::string>(), ::testing::HasSubstr("RT-FMT 10.45 m"));
-  EXPECT_THAT(cost["interval"].get<std::string>(), ::testing::HasSubstr("boot95"));
-  EXPECT_EQ(claim(s, "exp1_planning_time", "maze")["holds"], true);
-
-  const json& matches = claim(s, "exp2_cost_matches_exp1", "maze");
-  EXPECT_EQ(matches["holds"], true);  // (10.65 - 10.45) / 10.45 = 1.9 %
-  EXPECT_THAT(matches["measured"].get<std::string>(), ::testing::HasSubstr("+1.91 %"));
-
-  EXPECT_EQ(claim(s, "exp2_arrival_rt_fmt", "maze")["holds"], true);
-  // No Exp 2 for RT-RRT*: undecided, and the note says why.
-  const json& rrtArrival = claim(s, "exp2_arrival_rt_rrt_star", "maze");
-  EXPECT_TRUE(rrtArrival["holds"].is_null());
-  EXPECT_THAT(rrtArrival["note"].get<std::string>(), ::testing::HasSubstr("data missing"));
-
-  // 10/10 (Wilson [0.72, 1]) against 2/10 ([0.06, 0.51]): no overlap.
-  const json& success = claim(s, "exp3_success", "maze");
-  EXPECT_EQ(success["holds"], true);
-  EXPECT_EQ(success["samples"], 4500);
-  EXPECT_THAT(success["measured"].get<std::string>(), ::testing::HasSubstr("100 % (10/10)"));
-  EXPECT_THAT(success["paper"].get<std::string>(), ::testing::HasSubstr("46 %"));
-
-  // The paper's other scene is absent from this suite: every mine claim is undecided.
-  for (const char* id : {"exp1_cost", "exp1_planning_time", "exp2_cost_matches_exp1",
-                         "exp2_arrival_rt_fmt", "exp2_arrival_rt_rrt_star", "exp3_success"}) {
-    const json& c = claim(s, id, "mine");
-    EXPECT_TRUE(c["holds"].is_null()) << id;
-    EXPECT_THAT(c["note"].get<std::string>(), ::testing::HasSubstr("data missing")) << id;
-  }
+TEST(SuiteSummary, MetricValueFollowsTheRules) {
+  const SuiteTrial arrived = syntheticTrial("maze", 1, "a", 500, 0, "reached_goal", 10, 1, 20);
+  const SuiteTrial collided = syntheticTrial("maze", 1, "a", 500, 0, "collision", 10, 1, 20);
+  const SuiteTrial threw = syntheticTrial("maze", 1, "a", 500, 0, "error", 0, 0, 0);
+  EXPECT_EQ(metricValue(arrived, "executed_cost"), 10.0);
+  EXPECT_EQ(metricValue(collided, "executed_cost"), std::nullopt);  // a cut-short drive
+  EXPECT_EQ(metricValue(collided, "planning_time_s"), 1.0);         // planning succeeded
+  EXPECT_EQ(metricValue(threw, "tick_cpu_p99_us"), std::nullopt);
+  SuiteTrial infinite = arrived;
+  infinite.record.planningTimeS = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(metricValue(infinite, "planning_time_s"), std::nullopt);
+  EXPECT_THROW(metricValue(arrived, "speed"), std::invalid_argument);
+  EXPECT_EQ(summarizedMetrics().size(), 7U);
 }
 
-TEST(SummarizeTrials, ClaimFailsWhenTheDataContradictIt) {
-  // Exp 3 where RT-RRT* does better: the claim is decided, and false.
-  std::vector<json> trials;
-  for (int rep = 0; rep < 20; ++rep) {
-    trials.push_back(trial("mine", 3, "rt_fmt", 4500, rep, rep < 8 ? "reached_goal" : "collision",
-                           50.0, 3.0, 40.0));
-    trials.push_back(trial("mine", 3, "rt_rrt_star", 4500, rep, "reached_goal", 50.0, 3.0, 40.0));
+TEST(SuiteSummary, ConfigsSayWhereTheirPlannerCameFrom) {
+  std::vector<SuiteTrial> trials;
+  // The plugin configuration's first trial (in key order) threw: an error record does not
+  // name the origin, so the next trial's is taken.
+  trials.push_back(syntheticTrial("maze", 1, "mine_planner", 500, 0, "error", 0, 0, 0));
+  for (int rep = 1; rep < 3; ++rep) {
+    SuiteTrial t = syntheticTrial("maze", 1, "mine_planner", 500, rep, "reached_goal", 5, 1, 9);
+    t.record.plannerOrigin = "acme_plugin";
+    t.record.plannerVersion = "1.4.0";
+    trials.push_back(t);
   }
-  const json s = summarizeTrials(trials, 3);
-  const json& success = claim(s, "exp3_success", "mine");
-  EXPECT_EQ(success["holds"], false);
-  EXPECT_THAT(success["note"].get<std::string>(), ::testing::HasSubstr("outside"));
+  trials.push_back(syntheticTrial("maze", 1, "rt_fmt", 500, 0, "reached_goal", 5, 1, 9));
+  const json configs = SuiteSummary(trials, 1).toJson()["configs"];
+  ASSERT_EQ(configs.size(), 2U);
+  EXPECT_EQ(configs[0]["config"], "mine_planner");
+  EXPECT_EQ(configs[0]["planner_origin"], "acme_plugin");
+  EXPECT_EQ(configs[0]["planner_version"], "1.4.0");
+  EXPECT_EQ(configs[0]["trials"], 3);
+  EXPECT_EQ(configs[1]["config"], "rt_fmt");
+  EXPECT_EQ(configs[1]["label"], "RT-FMT");
+  EXPECT_EQ(configs[1]["planner_origin"], "builtin");
+  EXPECT_EQ(configs[1]["planner_version"], "");
 }
 
-TEST(ClaimsMarkdown, OneRowPerClaim) {
-  const json s = summarizeTrials(syntheticTrials(), 1);
-  const std::string md = claimsMarkdown(s);
-  const auto lines = static_cast<std::size_t>(std::count(md.begin(), md.end(), '\n'));
-  EXPECT_EQ(lines, 2 + s["claims"].size());
-  EXPECT_THAT(md, ::testing::HasSubstr("| exp1_cost: "));
-  EXPECT_THAT(md, ::testing::HasSubstr("| yes |"));
-  EXPECT_THAT(md, ::testing::HasSubstr("| n/a |"));
-  EXPECT_EQ(claimsMarkdown(json::object()).find("exp1"), std::string::npos);
+TEST(SuiteSummary, StandaloneRecordsAreTheirPlannersConfigAndAreNeverPaired) {
+  std::vector<SuiteTrial> trials;
+  for (int rep = 0; rep < 6; ++rep) {
+    for (const char* planner : {"fmt_star", "rrt_star"}) {
+      SuiteTrial t = syntheticTrial("wall", 1, planner, 500, rep, "reached_goal", 30 + rep, 1, 9);
+      t.identity.reset();  // as `rtplan run --json` writes it
+      trials.push_back(t);
+    }
+  }
+  const json s = SuiteSummary(trials, 1).toJson();
+  ASSERT_EQ(s["groups"].size(), 2U);
+  EXPECT_EQ(s["groups"][0]["config"], "fmt_star");
+  EXPECT_EQ(s["groups"][0]["label"], "fmt_star");
+  EXPECT_EQ(s["groups"][0]["trials"], 6);
+  // Without repetitions there is no pairing: no comparison.
+  EXPECT_TRUE(s["comparisons"].empty());
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rtplan/experiments/suite.hpp"
+#include "rtplan/metrics/suite_trial.hpp"
 
 namespace rtplan::experiments {
 
@@ -39,22 +40,32 @@ struct RunStats {
 RunStats runSuite(const Suite& suite, const Registries& registries, const std::string& outDir,
                   const RunOptions& options);
 
-/// Runs one trial and returns its record with the suite's identity fields (suite, key, config,
-/// label, repetition). An exception becomes a record with status "error" and its message.
-nlohmann::json runOne(const Suite& suite, const Registries& registries, const TrialSpec& spec);
+/// Runs one trial and returns its record with the suite's identity (suite, key, config, label,
+/// repetition, claim sets). An exception becomes a trial with `error` set to its message.
+metrics::SuiteTrial runOne(const Suite& suite, const Registries& registries, const TrialSpec& spec);
 
-/// Reads a trials.jsonl file; a truncated last line (a killed run) is dropped, any other
-/// malformed line is a ConfigError naming the line.
-std::vector<nlohmann::json> readTrials(const std::string& path);
+/// One line of trials.jsonl, as written (kept whole, so that merge copies even fields this
+/// version does not know) and as read into the typed form everything downstream uses.
+struct StoredTrial {
+  nlohmann::json json;
+  metrics::SuiteTrial trial;
+};
+
+/// Reads a trials.jsonl file; a truncated last line (a killed run) is dropped. Any other
+/// malformed line, or a record with a missing field or a wrong type, is a ConfigError naming
+/// the file, the line and the field.
+std::vector<StoredTrial> readTrials(const std::string& path);
 
 /// Combines the trials of shard directories into `outDir` (sorted by key, duplicates of a key
-/// dropped), then writes the reports. Every record carries its suite name, key and
-/// configuration, so the trials alone are enough.
+/// dropped), then writes the reports. Every record carries its suite name, key, configuration
+/// and claim sets, so the trials alone are enough: the summary checks the claim sets that any
+/// record names.
 std::size_t mergeShards(const std::vector<std::string>& shardDirs, const std::string& outDir,
                         const RunOptions& options);
 
-/// trials.csv, summary.json, the OMPL logs and the report, from trials.jsonl.
-void writeReports(const std::string& outDir, const std::vector<nlohmann::json>& trials,
-                  const RunOptions& options);
+/// trials.csv, summary.json (with the named claim sets checked), the OMPL logs and the report,
+/// from the trials of trials.jsonl. summary.json does not depend on the order of `trials`.
+void writeReports(const std::string& outDir, const std::vector<StoredTrial>& trials,
+                  const std::vector<std::string>& claimSets, const RunOptions& options);
 
 }  // namespace rtplan::experiments

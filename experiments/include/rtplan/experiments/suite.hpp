@@ -37,6 +37,8 @@ struct Suite {
   std::int64_t iterationsPerTick = 32;
   double timeLimitS = 300.0;
   double tickBudgetUs = 0.0;  ///< > 0: real-time (wall-clock) mode
+  /// Claim sets checked in summary.json (experiments/claims.hpp); none unless named.
+  std::vector<std::string> claimSets;
 };
 
 /// Parses and validates a suite document against the registries: unknown keys, wrong types,

@@ -1,0 +1,330 @@
+#include "rt_fmt_paper_claims.hpp"
+
+#include <cmath>
+#include <optional>
+#include <set>
+#include <string_view>
+#include <utility>
+
+#include <fmt/format.h>
+
+namespace rtplan::experiments {
+namespace {
+
+using metrics::Group;
+using metrics::Interval;
+using metrics::kMinPairs;
+using metrics::pairedTest;
+using metrics::PairedTest;
+using metrics::pairedTestJson;
+using metrics::SuiteSummary;
+using metrics::Summary;
+using metrics::WilcoxonResult;
+using nlohmann::json;
+
+constexpr std::string_view kRtFmt = "rt_fmt";
+constexpr std::string_view kRtRrtStar = "rt_rrt_star";
+constexpr double kAlpha = 0.05;
+constexpr double kCostTolerance = 0.05;
+
+std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "n/a"; }
+
+std::string meanText(const Group& g, std::string_view metric, std::string_view unit) {
+  const Summary& s = g.metrics.at(std::string(metric));
+  return fmt::format("{} {} {} (n = {})", g.label, num(s.mean), unit, s.n);
+}
+
+std::string bootText(const Group& g, std::string_view metric) {
+  const Interval& i = g.metrics.at(std::string(metric)).bootstrap95;
+  return fmt::format("{} [{}, {}]", g.label, num(i.lo), num(i.hi));
+}
+
+std::string testText(const PairedTest& t, std::string_view unit) {
+  if (!t.result) {
+    return fmt::format("{} pairs, too few for the test", t.pairs);
+  }
+  const WilcoxonResult& w = *t.result;
+  return fmt::format("median paired difference {} {}, Wilcoxon p = {}, r = {} ({} pairs)",
+                     num(w.medianDifference), unit, num(w.p), num(w.effectR), t.pairs);
+}
+
+json claimJson(std::string_view id, const std::string& scenario, std::string_view claim,
+               std::string_view paper) {
+  return {{"id", id},           {"scenario", scenario}, {"claim", claim},   {"paper", paper},
+          {"measured", ""},     {"interval", ""},       {"holds", nullptr}, {"note", ""},
+          {"samples", nullptr}, {"test", nullptr}};
+}
+
+class ClaimChecker {
+ public:
+  explicit ClaimChecker(const SuiteSummary& summary) : summary_(summary) {}
+
+  const Group* find(const std::string& scenario, int experiment, std::string_view config,
+                    std::size_t samples) const {
+    return summary_.find({scenario, experiment, std::string(config), samples});
+  }
+
+  /// The display label of a configuration (its trials' `label`), else the paper's name.
+  std::string labelFor(std::string_view config) const {
+    for (const auto& [key, g] : summary_.groups()) {
+      if (key.config == config) {
+        return g.label;
+      }
+    }
+    return config == kRtFmt ? "RT-FMT" : config == kRtRrtStar ? "RT-RRT*" : std::string(config);
+  }
+
+  /// The largest sample count at which both (experiment, config) groups exist.
+  std::optional<std::size_t> largestCommon(const std::string& scenario, int expA,
+                                           std::string_view configA, int expB,
+                                           std::string_view configB) const {
+    std::optional<std::size_t> best;
+    for (const auto& [key, g] : summary_.groups()) {
+      if (key.scenario == scenario && key.experiment == expA && key.config == configA &&
+          find(scenario, expB, configB, key.samples) != nullptr) {
+        best = key.samples;  // the map is ordered by samples within a config
+      }
+    }
+    return best;
+  }
+
+  /// Claims 1 and 2: RT-FMT lower than RT-RRT* in Exp 1 on `metric`.
+  json lowerInExp1(std::string_view id, const std::string& scenario, std::string_view metric,
+                   std::string_view unit, std::string_view claim, std::string_view paper) const {
+    json c = claimJson(id, scenario, claim, paper);
+    const auto samples = largestCommon(scenario, 1, kRtFmt, 1, kRtRrtStar);
+    if (!samples) {
+      c["note"] =
+          "data missing: the suite has no Exp 1 groups of both rt_fmt and rt_rrt_star "
+          "for this scenario";
+      return c;
+    }
+    const Group& a = *find(scenario, 1, kRtFmt, *samples);
+    const Group& b = *find(scenario, 1, kRtRrtStar, *samples);
+    const PairedTest t = pairedTest(a, b, metric);
+    c["samples"] = *samples;
+    c["test"] = pairedTestJson(t);
+    c["measured"] = fmt::format("means {}, {}; {}", meanText(a, metric, unit),
+                                meanText(b, metric, unit), testText(t, unit));
+    c["interval"] =
+        fmt::format("boot95 of the mean: {}, {}", bootText(a, metric), bootText(b, metric));
+    std::string note = fmt::format(
+        "at {} samples, the largest count with both planners; paired by repetition over the "
+        "trials where both values are defined; holds = p < {} and median difference < 0",
+        *samples, kAlpha);
+    if (t.result) {
+      c["holds"] = t.result->p < kAlpha && t.result->medianDifference < 0.0;
+    } else {
+      note += fmt::format("; undecided: {} pairs, at least {} needed", t.pairs, kMinPairs);
+    }
+    c["note"] = note;
+    return c;
+  }
+
+  /// Claim 3: RT-FMT's Exp 2 executed cost matches its Exp 1 cost.
+  json costMatches(const std::string& scenario) const {
+    json c = claimJson("exp2_cost_matches_exp1", scenario,
+                       "RT-FMT's executed cost in Exp 2 (real-time) matches its Exp 1 cost",
+                       "Exp 2 executed costs of RT-FMT match Exp 1 almost exactly");
+    const auto samples = largestCommon(scenario, 1, kRtFmt, 2, kRtFmt);
+    if (!samples) {
+      c["note"] =
+          "data missing: the suite has no rt_fmt groups in both Exp 1 and Exp 2 for this "
+          "scenario";
+      return c;
+    }
+    const Group& e1 = *find(scenario, 1, kRtFmt, *samples);
+    const Group& e2 = *find(scenario, 2, kRtFmt, *samples);
+    const Summary& s1 = e1.metrics.at("executed_cost");
+    const Summary& s2 = e2.metrics.at("executed_cost");
+    const PairedTest t = pairedTest(e2, e1, "executed_cost");
+    c["samples"] = *samples;
+    c["test"] = pairedTestJson(t);
+    c["interval"] =
+        fmt::format("boot95 of the mean: Exp 1 [{}, {}], Exp 2 [{}, {}]", num(s1.bootstrap95.lo),
+                    num(s1.bootstrap95.hi), num(s2.bootstrap95.lo), num(s2.bootstrap95.hi));
+    std::string note = fmt::format(
+        "at {} samples; holds = |mean Exp 2 - mean Exp 1| / mean Exp 1 <= {:g} %; the paired "
+        "test (Exp 2 - Exp 1) is reported, not used",
+        *samples, 100.0 * kCostTolerance);
+    if (s1.n == 0 || s2.n == 0 || s1.mean == 0.0) {
+      c["measured"] = fmt::format("Exp 1 n = {}, Exp 2 n = {}", s1.n, s2.n);
+      c["note"] = note + "; undecided: no trial reached the goal in one of the experiments";
+      return c;
+    }
+    const double relative = (s2.mean - s1.mean) / s1.mean;
+    c["measured"] =
+        fmt::format("mean Exp 1 {} m (n = {}), Exp 2 {} m (n = {}): {:+.2f} %; {}", num(s1.mean),
+                    s1.n, num(s2.mean), s2.n, 100.0 * relative, testText(t, "m"));
+    c["holds"] = std::abs(relative) <= kCostTolerance;
+    c["note"] = note;
+    return c;
+  }
+
+  /// Claim 4: Exp 2 arrives earlier than Exp 1, for one planner.
+  json arrivesEarlier(const std::string& scenario, std::string_view config) const {
+    json c = claimJson(fmt::format("exp2_arrival_{}", config), scenario,
+                       fmt::format("{}: Exp 2 (real-time) arrives earlier than Exp 1 at the "
+                                   "highest sample count",
+                                   labelFor(config)),
+                       "at higher sample counts, the real-time runs of both planners arrive "
+                       "earlier than Exp 1");
+    c["config"] = config;
+    const auto samples = largestCommon(scenario, 1, config, 2, config);
+    if (!samples) {
+      c["note"] = fmt::format(
+          "data missing: the suite has no {} groups in both Exp 1 and Exp 2 for this scenario",
+          config);
+      return c;
+    }
+    const Group& e1 = *find(scenario, 1, config, *samples);
+    const Group& e2 = *find(scenario, 2, config, *samples);
+    const Summary& s1 = e1.metrics.at("arrival_time_s");
+    const Summary& s2 = e2.metrics.at("arrival_time_s");
+    const PairedTest t = pairedTest(e2, e1, "arrival_time_s");
+    c["samples"] = *samples;
+    c["test"] = pairedTestJson(t);
+    c["measured"] = fmt::format("mean arrival Exp 1 {} s (n = {}), Exp 2 {} s (n = {}); {}",
+                                num(s1.mean), s1.n, num(s2.mean), s2.n, testText(t, "s"));
+    c["interval"] =
+        fmt::format("boot95 of the mean: Exp 1 [{}, {}], Exp 2 [{}, {}]", num(s1.bootstrap95.lo),
+                    num(s1.bootstrap95.hi), num(s2.bootstrap95.lo), num(s2.bootstrap95.hi));
+    std::string note = fmt::format(
+        "at {} samples, the largest count with both experiments; arrival over trials that "
+        "reached the goal, paired by repetition; holds = mean Exp 2 < mean Exp 1 and paired "
+        "Wilcoxon (Exp 2 - Exp 1) p < {}",
+        *samples, kAlpha);
+    if (t.result) {
+      c["holds"] = s2.mean < s1.mean && t.result->p < kAlpha;
+    } else {
+      note += fmt::format("; undecided: {} pairs, at least {} needed", t.pairs, kMinPairs);
+    }
+    c["note"] = note;
+    return c;
+  }
+
+  /// Claim 5: Exp 3 success rates.
+  json exp3Success(const std::string& scenario) const {
+    // The paper's rates at 4500 samples (rt-fmt.md §4.8), per scene.
+    std::optional<std::pair<double, double>> paperRates;
+    if (scenario == "maze") {
+      paperRates = {{1.00, 0.46}};
+    } else if (scenario == "mine") {
+      paperRates = {{0.84, 0.50}};
+    }
+    const std::string paper =
+        paperRates ? fmt::format("{}: RT-FMT {:.0f} %, RT-RRT* {:.0f} % at 4500 samples", scenario,
+                                 100.0 * paperRates->first, 100.0 * paperRates->second)
+                   : std::string("not reported for this scene (the paper gives maze and mine)");
+    json c = claimJson("exp3_success", scenario,
+                       "Exp 3 (dynamic obstacles): RT-FMT reaches the goal more often than "
+                       "RT-RRT*",
+                       paper);
+    std::optional<std::size_t> samples;
+    if (find(scenario, 3, kRtFmt, 4500) && find(scenario, 3, kRtRrtStar, 4500)) {
+      samples = 4500;
+    } else {
+      samples = largestCommon(scenario, 3, kRtFmt, 3, kRtRrtStar);
+    }
+    if (!samples) {
+      c["note"] =
+          "data missing: the suite has no Exp 3 groups of both rt_fmt and rt_rrt_star "
+          "for this scenario";
+      return c;
+    }
+    const Group& a = *find(scenario, 3, kRtFmt, *samples);
+    const Group& b = *find(scenario, 3, kRtRrtStar, *samples);
+    c["samples"] = *samples;
+    c["measured"] = fmt::format("{} {:.0f} % ({}/{}), {} {:.0f} % ({}/{})", a.label,
+                                100.0 * a.successRate(), a.successes, a.trials.size(), b.label,
+                                100.0 * b.successRate(), b.successes, b.trials.size());
+    c["interval"] = fmt::format("Wilson 95 %: {} [{:.0f}, {:.0f}] %, {} [{:.0f}, {:.0f}] %",
+                                a.label, 100.0 * a.wilson95.lo, 100.0 * a.wilson95.hi, b.label,
+                                100.0 * b.wilson95.lo, 100.0 * b.wilson95.hi);
+    c["holds"] = a.wilson95.lo > b.wilson95.hi;
+    std::string note = fmt::format(
+        "at {} samples{}; success = reached_goal over all trials (errors included); holds = the "
+        "Wilson intervals do not overlap, RT-FMT's above",
+        *samples, *samples == 4500 ? "" : " (4500 not in the suite: the largest common count)");
+    if (paperRates) {
+      const auto inside = [](double p, const Interval& i) {
+        return p >= i.lo && p <= i.hi ? "inside" : "outside";
+      };
+      note += fmt::format("; the paper's rates lie {} (RT-FMT) and {} (RT-RRT*) our intervals",
+                          inside(paperRates->first, a.wilson95),
+                          inside(paperRates->second, b.wilson95));
+    }
+    c["note"] = note;
+    return c;
+  }
+
+ private:
+  const SuiteSummary& summary_;
+};
+
+}  // namespace
+
+std::string rtFmtPaperTitle() { return "The RT-FMT paper's claims (Silveira et al., ICRA 2023)"; }
+
+std::vector<std::string> rtFmtPaperCaveats() {
+  // What is known to separate this reproduction from the paper's runs (rt-fmt.md 4.7, 4.9;
+  // docs/design.md). Each item is a documented fact, not a fitted explanation.
+  return {
+      "Time. The paper's planning and arrival times are wall-clock times in the Unity Editor "
+      "with an uncapped frame rate, 32 planner iterations per rendered frame. Here a tick is "
+      "0.02 s of simulated time with N_e = 32 iterations, so simulated planning time counts "
+      "iterations: RT-RRT*'s Exp 1 planning time is k / N_e ticks by definition. The compute "
+      "claim is therefore judged on planning CPU time (exp1_planning_cpu).",
+      "Obstacles. The maze spheres' random walk advanced once per rendered frame (frame-rate "
+      "dependent) and the mine trucks' start rows came from the generator shared with the "
+      "planners; here every obstacle has its own seeded stream, advances once per tick, and "
+      "all planners see the same obstacle motion in repetition r (paired comparisons).",
+      "Geometry. The mine uses one 2-D clearance, 1.5 m, for both planners; the authors' RT-FMT "
+      "scenes gave RT-FMT 1.414 m and 1 m pillars. Distances are 2-D, in double precision.",
+      "Success. The paper does not say how its Exp 3 success rate was derived; here it is "
+      "reaching the goal without collision (status reached_goal), counted over all trials.",
+      "Harness quirks not reproduced: the RT-FMT driver's sample-count off-by-one and its stale "
+      "fields after a collision (rt-fmt.md 4.7).",
+      "Sample size. 50 runs per cell, as in the paper, but with different random streams, so the "
+      "paper's rates are one draw from intervals like ours.",
+  };
+}
+
+json checkRtFmtPaperClaims(const SuiteSummary& summary) {
+  // The paper's scenes always get their claims (null when the suite lacks them), plus every
+  // other scene on which either planner of the paper ran.
+  std::set<std::string> scenarios = {"maze", "mine"};
+  for (const auto& [key, g] : summary.groups()) {
+    if (key.config == kRtFmt || key.config == kRtRrtStar) {
+      scenarios.insert(key.scenario);
+    }
+  }
+  const ClaimChecker check(summary);
+  json out = json::array();
+  for (const std::string& s : scenarios) {
+    out.push_back(check.lowerInExp1(
+        "exp1_cost", s, "executed_cost", "m",
+        "Exp 1: RT-FMT's executed cost is lower than RT-RRT*'s",
+        "Exp 1: RT-FMT has lower executed cost than RT-RRT* at equal sample counts"));
+    out.push_back(check.lowerInExp1(
+        "exp1_planning_time", s, "planning_time_s", "s",
+        "Exp 1: RT-FMT's planning time (simulated time to the first complete path) is lower "
+        "than RT-RRT*'s",
+        "Exp 1: RT-FMT has lower planning time than RT-RRT* at equal sample counts"));
+    // The paper's planTime is wall-clock time with an uncapped frame rate, i.e. compute time;
+    // in our fixed-iteration ticks RT-RRT*'s simulated planning time is k / N_e ticks by
+    // definition, so the compute claim is judged on planning CPU time.
+    out.push_back(check.lowerInExp1(
+        "exp1_planning_cpu", s, "planning_cpu_s", "s",
+        "Exp 1: RT-FMT's planning CPU time (to the first complete path; the analogue of the "
+        "paper's wall-clock planTime) is lower than RT-RRT*'s",
+        "Exp 1: RT-FMT has lower planning time than RT-RRT* at equal sample counts"));
+    out.push_back(check.costMatches(s));
+    out.push_back(check.arrivesEarlier(s, kRtFmt));
+    out.push_back(check.arrivesEarlier(s, kRtRrtStar));
+    out.push_back(check.exp3Success(s));
+  }
+  return out;
+}
+
+}  // namespace rtplan::experiments
