@@ -11,10 +11,12 @@ Writes  DIR/report.md      Markdown; figures referenced as figures/<name>.svg
                            base64 data URIs, so it opens without a server
         DIR/figures/*.svg  the figures (matplotlib, Agg backend)
 
-The statistics in the tables and the error bars come from summary.json; the figures' single
-runs come from trials.jsonl. A group (scenario, experiment, config, samples) that appears in
-trials.jsonl but not in summary.json still gets a table row with its trial and status counts
-and its success rate, computed here. See docs/reports.md.
+Every statistic (means, intervals, success rates, ellipses, tests, claims) comes from
+summary.json, which the C++ side computes (docs/statistics.md); this script computes none.
+trials.jsonl gives the single runs of the figures, the status totals and the error messages. A
+group (scenario, experiment, config, samples) that appears in trials.jsonl but not in
+summary.json (a stale summary) still gets a table row with its trial and status counts, and a
+warning. See docs/reports.md.
 
 Exit status: 0 on success, 2 on bad input (one line on stderr: "report.py: error: ...").
 """
@@ -32,7 +34,7 @@ import sys
 from pathlib import Path
 from typing import Any, Iterable, Optional
 
-SUMMARY_FORMAT = "rtplan-summary/1"
+SUMMARY_FORMAT = "rtplan-summary/2"
 STATUSES = ("reached_goal", "collision", "planner_failed", "timeout", "error")
 SUCCESS_STATUS = "reached_goal"
 REQUIRED_TRIAL_FIELDS = ("scenario", "experiment", "samples", "status")
@@ -59,8 +61,6 @@ TABLE_METRICS = (
     Metric("tick_cpu_p99_us", "Tick CPU p99", "µs"),
 )
 METRIC_BY_KEY = {m.key: m for m in TABLE_METRICS + (Metric("planned_cost", "Planned cost", "m"),)}
-Z95 = 1.959963984540054
-CHI2_2DOF_90 = -2.0 * math.log(1.0 - 0.90)  # r^2 of the 90 % data ellipse (see statistics.hpp)
 FIG_WIDTH_IN = 10.0
 # Text stays text (smaller files, crisp in browsers); a fixed hash salt makes the element ids,
 # and so the files, identical from run to run.
@@ -139,7 +139,7 @@ def read_summary(path: Path) -> dict:
     if not isinstance(summary, dict) or summary.get("format") != SUMMARY_FORMAT:
         found = summary.get("format") if isinstance(summary, dict) else type(summary).__name__
         raise ReportError(f"{path}: format is {found!r}, expected {SUMMARY_FORMAT!r}")
-    for key in ("groups", "comparisons", "claims"):
+    for key in ("configs", "groups", "comparisons", "claim_sets", "claims"):
         value = summary.setdefault(key, [])
         if value is None:
             summary[key] = []
@@ -160,7 +160,9 @@ class Dataset:
     trials: list[dict]
     groups: dict[tuple, dict]
     comparisons: list[dict]
+    claim_sets: list[dict]
     claims: list[dict]
+    config_info: list[dict]  # summary.json's configs: planner, origin, version, trials
     labels: dict[str, str]
     configs: list[str]
     scenarios: list[str]
@@ -177,8 +179,16 @@ def unique(values: Iterable) -> list:
     return list(dict.fromkeys(v for v in values if v is not None))
 
 
+def canonical_order(trials: list[dict]) -> list[dict]:
+    """The trials by key (then by content), as the C++ side orders them: the order in which
+    trials finished, and so trials.jsonl's order, varies with --jobs, and the figures must
+    not."""
+    return sorted(trials, key=lambda t: (str(t.get("key") or ""), json.dumps(t, sort_keys=True)))
+
+
 def build_dataset(trials: list[dict], summary: dict, warnings: list[str]) -> Dataset:
     """Indexes the summary groups, adds groups known only from the trials, checks counts."""
+    trials = canonical_order(trials)
     by_key: dict[tuple, list[dict]] = {}
     for trial in trials:
         by_key.setdefault(group_key(trial), []).append(trial)
@@ -197,15 +207,17 @@ def build_dataset(trials: list[dict], summary: dict, warnings: list[str]) -> Dat
     for key, members in by_key.items():
         if key not in groups:
             groups[key] = group_from_trials(key, members)
-            warnings.append(f"{describe_key(key)} is not in summary.json: "
-                            "counts and success computed from trials.jsonl, no statistics")
-    everything = [g for g in summary["groups"] if valid_key(group_key(g))] + trials
+            warnings.append(f"{describe_key(key)} is not in summary.json: its row has the "
+                            "counts of trials.jsonl and no statistics (regenerate summary.json)")
+    config_info = [c for c in summary["configs"] if isinstance(c.get("config"), str)]
+    everything = config_info + [g for g in summary["groups"] if valid_key(group_key(g))] + trials
     labels = {}
     for obj in everything:
         config = obj.get("config") or obj.get("planner")
         labels.setdefault(config, obj.get("label") or config)
     return Dataset(trials=trials, groups=groups, comparisons=summary["comparisons"],
-                   claims=summary["claims"], labels=labels,
+                   claim_sets=summary["claim_sets"], claims=summary["claims"],
+                   config_info=config_info, labels=labels,
                    configs=unique(o.get("config") or o.get("planner") for o in everything),
                    scenarios=unique(o.get("scenario") for o in everything), warnings=warnings)
 
@@ -221,29 +233,16 @@ def describe_key(key: tuple) -> str:
     return f"{scenario}/{config}/exp{experiment}/n{samples}"
 
 
-def wilson(k: int, n: int, z: float = Z95) -> list[float]:
-    """Wilson score interval of k/n (the same formula as rtplan::metrics::wilson)."""
-    if n == 0:
-        return [0.0, 1.0]
-    p = k / n
-    denom = 1.0 + z * z / n
-    centre = (p + z * z / (2 * n)) / denom
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denom
-    return [max(0.0, centre - half), min(1.0, centre + half)]
-
-
 def group_from_trials(key: tuple, members: list[dict]) -> dict:
-    """A stand-in for a group missing from summary.json: counts and success only."""
+    """A stand-in for a group missing from summary.json: its counts, no statistics."""
     scenario, experiment, config, samples = key
     counts: dict[str, int] = {}
     for trial in members:
         counts[trial["status"]] = counts.get(trial["status"], 0) + 1
-    k, n = counts.get(SUCCESS_STATUS, 0), len(members)
     return {"scenario": scenario, "experiment": experiment, "config": config,
-            "label": members[0].get("label"), "samples": samples, "trials": n,
-            "status_counts": counts,
-            "success": {"k": k, "n": n, "rate": k / n if n else None, "wilson95": wilson(k, n)},
-            "metrics": {}, "ellipse90": None, "from_trials_only": True}
+            "label": members[0].get("label"), "samples": samples, "trials": len(members),
+            "status_counts": counts, "success": None, "metrics": {}, "ellipse90": None,
+            "planning_time_vs_cost": None, "from_trials_only": True}
 
 
 def groups_of(data: Dataset, scenario: str, experiment: int) -> list[dict]:
@@ -413,6 +412,9 @@ def header_blocks(data: Dataset, out_dir: Path) -> list:
              f"{len(data.scenarios)} scenes, {len(data.configs)} planner configurations "
              f"({', '.join(data.labels[c] for c in data.configs)})."),
         status_totals_table(totals, n),
+    ]
+    blocks += config_blocks(data)
+    blocks += [
         Para("How failed trials are treated: the success rate counts all trials of a group "
              "(success = `reached_goal`; its interval is the Wilson 95 % score interval). "
              "Executed cost and arrival time statistics cover only the trials that reached "
@@ -433,6 +435,26 @@ def status_totals_table(totals: dict[str, int], n: int) -> Table:
     rows = [[Cell(status, "fail" if status != SUCCESS_STATUS else ""), str(k),
              f"{100 * k / n:.1f} %"] for status, k in ordered_counts(totals)]
     return Table(["Status", "Trials", "Share"], rows or [["–", "0", "–"]], numeric={1, 2})
+
+
+def config_blocks(data: Dataset) -> list:
+    """The planner configurations of summary.json; where a planner came from (a plugin and
+    its version) only when some configuration's planner is not built in."""
+    if not data.config_info:
+        return []
+    plugins = any(c.get("planner_origin") not in (None, "", "builtin")
+                  or c.get("planner_version") for c in data.config_info)
+    headers = (["Config", "Name", "Planner"] + (["Origin", "Version"] if plugins else [])
+               + ["Trials"])
+    rows = []
+    for c in data.config_info:
+        row = [data.labels.get(c["config"], c["config"]), c["config"],
+               str(c.get("planner") or "–")]
+        if plugins:
+            row += [str(c.get("planner_origin") or "–"), str(c.get("planner_version") or "–")]
+        rows.append(row + [fmt_num(c.get("trials"))])
+    return [Heading(3, "Planner configurations"),
+            Table(headers, rows, numeric={len(headers) - 1})]
 
 
 def error_blocks(trials: list[dict]) -> list:
@@ -508,48 +530,43 @@ def comparison_blocks(data: Dataset) -> list:
 
 
 def claim_blocks(data: Dataset) -> list:
-    """The paper's claims against the measurements, as summary.json judges them."""
-    blocks: list = [Heading(2, "The paper's claims", "claims")]
-    if not data.claims:
-        return blocks + [Para("summary.json has no claims.")]
-    blocks.append(Para("✓ the measurement supports the claim, ✗ it contradicts it, – it "
-                       "cannot be judged from this sweep (missing data or an undecided "
-                       "interval)."))
+    """The claims of the claim sets the suite named, as summary.json judges them; nothing when
+    it named none."""
+    if not data.claims and not data.claim_sets:
+        return []
+    blocks: list = [Heading(2, "Claims", "claims"),
+                    Para("✓ the measurement supports the claim, ✗ it contradicts it, – it "
+                         "cannot be judged from this sweep (missing data or an undecided "
+                         "interval).")]
+    sets = [cs for cs in data.claim_sets if isinstance(cs.get("name"), str)]
+    named = {cs["name"] for cs in sets}
+    # Claims of a set summary.json does not describe still get a table, under their set's name.
+    sets += [{"name": n} for n in unique(c.get("claim_set") for c in data.claims)
+             if n not in named]
+    for claim_set in sets:
+        name = claim_set["name"]
+        claims = [c for c in data.claims if c.get("claim_set") == name]
+        title = claim_set.get("title")
+        blocks.append(Heading(3, f"Claim set {name}" + (f": {title}" if title else "")))
+        blocks.append(claims_table(claims) if claims else Para("This claim set has no claims."))
+        caveats = [str(c) for c in claim_set.get("caveats") or []]
+        if caveats:
+            blocks += [Para("Why the measurements can differ from the claims' source:"),
+                       Bullets(caveats)]
+    return blocks
+
+
+def claims_table(claims: list[dict]) -> Table:
     rows = []
-    for c in data.claims:
+    for c in claims:
         holds = c.get("holds")
         rows.append([str(c.get("id", "")), str(c.get("scenario") or "–"),
                      fmt_num(c.get("samples")), str(c.get("claim", "")), str(c.get("paper", "")),
                      str(c.get("measured", "")), str(c.get("interval", "")),
                      Cell(fmt_holds(holds), {True: "ok", False: "bad"}.get(holds, "")),
                      str(c.get("note", ""))])
-    blocks.append(Table(["Id", "Scene", "Samples", "Claim", "Paper", "Measured", "Interval",
-                         "Holds", "Note"], rows, numeric={2}))
-    return blocks + [Heading(3, "Why our numbers can differ from the paper's", "differences"),
-                     Bullets(list(DIFFERENCES))]
-
-
-# What is known to separate this reproduction from the paper's runs (rt-fmt.md 4.7, 4.9;
-# docs/design.md). Each item is a documented fact, not a fitted explanation.
-DIFFERENCES = (
-    "Time. The paper's planning and arrival times are wall-clock times in the Unity Editor "
-    "with an uncapped frame rate, 32 planner iterations per rendered frame. Here a tick is "
-    "0.02 s of simulated time with N_e = 32 iterations, so simulated planning time counts "
-    "iterations: RT-RRT*'s Exp 1 planning time is k / N_e ticks by definition. The compute "
-    "claim is therefore judged on planning CPU time (exp1_planning_cpu).",
-    "Obstacles. The maze spheres' random walk advanced once per rendered frame (frame-rate "
-    "dependent) and the mine trucks' start rows came from the generator shared with the "
-    "planners; here every obstacle has its own seeded stream, advances once per tick, and "
-    "all planners see the same obstacle motion in repetition r (paired comparisons).",
-    "Geometry. The mine uses one 2-D clearance, 1.5 m, for both planners; the authors' RT-FMT "
-    "scenes gave RT-FMT 1.414 m and 1 m pillars. Distances are 2-D, in double precision.",
-    "Success. The paper does not say how its Exp 3 success rate was derived; here it is "
-    "reaching the goal without collision (status reached_goal), counted over all trials.",
-    "Harness quirks not reproduced: the RT-FMT driver's sample-count off-by-one and its stale "
-    "fields after a collision (rt-fmt.md 4.7).",
-    "Sample size. 50 runs per cell, as in the paper, but with different random streams, so the "
-    "paper's rates are one draw from intervals like ours.",
-)
+    return Table(["Id", "Scene", "Samples", "Claim", "Paper", "Measured", "Interval", "Holds",
+                  "Note"], rows, numeric={2})
 
 
 def scene_blocks(data: Dataset, scenario: str, figures: list[Figure]) -> list:
@@ -567,11 +584,14 @@ def scene_blocks(data: Dataset, scenario: str, figures: list[Figure]) -> list:
 def build_document(data: Dataset, out_dir: Path, figures: dict[str, list[Figure]]) -> list:
     blocks = header_blocks(data, out_dir)
     links = [f"[Scene {s}](#scene-{slug(s)})" for s in data.scenarios]
-    links += ["[Comparisons](#comparisons)", "[Claims](#claims)"]
+    links.append("[Comparisons](#comparisons)")
+    claims = claim_blocks(data)
+    if claims:
+        links.append("[Claims](#claims)")
     blocks.append(Para("Contents: " + " · ".join(links)))
     for scenario in data.scenarios:
         blocks += scene_blocks(data, scenario, figures.get(scenario, []))
-    return blocks + comparison_blocks(data) + claim_blocks(data)
+    return blocks + comparison_blocks(data) + claims
 
 
 # ---- Markdown ----
@@ -741,22 +761,6 @@ def runs_xy(data: Dataset, scenario: str, config: str, samples: int) -> list[tup
     return points
 
 
-def ellipse_from_points(points: list[tuple[float, float]]) -> Optional[dict]:
-    """The 90 % data ellipse of the points (rtplan::metrics::confidenceEllipse)."""
-    import numpy as np
-
-    if len(points) < 3:
-        return None
-    arr = np.asarray(points, dtype=float)
-    cov = np.cov(arr, rowvar=False)
-    values, vectors = np.linalg.eigh(cov)  # ascending
-    major = vectors[:, 1]
-    return {"center": arr.mean(axis=0).tolist(),
-            "semi_major": math.sqrt(max(values[1], 0.0) * CHI2_2DOF_90),
-            "semi_minor": math.sqrt(max(values[0], 0.0) * CHI2_2DOF_90),
-            "angle_rad": math.atan2(major[1], major[0]), "n": len(points)}
-
-
 def valid_ellipse(ellipse: Any) -> bool:
     return (isinstance(ellipse, dict) and interval(ellipse.get("center")) is not None
             and finite(ellipse.get("semi_major")) is not None
@@ -774,21 +778,40 @@ def draw_ellipse(ax, ellipse: dict, colour, gid: str) -> None:
                          edgecolor=colour, linewidth=1.0, alpha=0.8, gid=gid))
 
 
+def time_cost_mean(group: dict) -> Optional[tuple[float, float]]:
+    """summary.json's mean (planning time, executed cost) of the group's Fig. 3 points."""
+    points = group.get("planning_time_vs_cost")
+    return interval(points.get("mean")) if isinstance(points, dict) else None
+
+
+def exp1_series(data: Dataset, scenario: str, config: str) -> list[dict]:
+    """Fig. 3 data of one configuration, one entry per sample count: the single runs (from
+    trials.jsonl), and their mean and 90 % ellipse (from summary.json; None where it has
+    none)."""
+    series = []
+    for g in (g for g in groups_of(data, scenario, 1) if g["config"] == config):
+        points = runs_xy(data, scenario, config, g["samples"])
+        mean = time_cost_mean(g)
+        ellipse = g.get("ellipse90")
+        if points or mean:
+            series.append({"samples": g["samples"], "points": points, "mean": mean,
+                           "ellipse": ellipse if valid_ellipse(ellipse) else None})
+    return series
+
+
 def plot_exp1_config(ax, data: Dataset, scenario: str, config: str, colour) -> bool:
     """One configuration of Fig. 3: its runs, its ellipses, and its means joined by a line."""
     means = []
-    for g in (g for g in groups_of(data, scenario, 1) if g["config"] == config):
-        points = runs_xy(data, scenario, config, g["samples"])
-        if not points:
-            continue
-        xs, ys = zip(*points)
-        ax.scatter(xs, ys, marker="s", s=16, facecolors="none", edgecolors=colour,
-                   linewidths=0.7, alpha=0.6)
-        means.append((sum(xs) / len(xs), sum(ys) / len(ys), g["samples"]))
-        ellipse = g.get("ellipse90")
-        ellipse = ellipse if valid_ellipse(ellipse) else ellipse_from_points(points)
-        if ellipse:
-            draw_ellipse(ax, ellipse, colour, f"ellipse90-{slug(config)}-{g['samples']}")
+    for entry in exp1_series(data, scenario, config):
+        if entry["points"]:
+            xs, ys = zip(*entry["points"])
+            ax.scatter(xs, ys, marker="s", s=16, facecolors="none", edgecolors=colour,
+                       linewidths=0.7, alpha=0.6)
+        if entry["mean"]:
+            means.append((*entry["mean"], entry["samples"]))
+        if entry["ellipse"]:
+            draw_ellipse(ax, entry["ellipse"], colour,
+                         f"ellipse90-{slug(config)}-{entry['samples']}")
     if not means:
         return False
     ax.plot([m[0] for m in means], [m[1] for m in means], "-o", color=colour, markersize=6,
@@ -815,7 +838,8 @@ def exp1_legend(ax, data: Dataset, configs: list[str], colours: dict) -> None:
 def figure_exp1_scatter(plt, data: Dataset, scenario: str, path: Path) -> bool:
     """Fig. 3 analogue: Exp 1 executed cost vs planning time, runs, means and 90 % ellipses."""
     groups = groups_of(data, scenario, 1)
-    if not any(runs_xy(data, scenario, g["config"], g["samples"]) for g in groups):
+    if not any(runs_xy(data, scenario, g["config"], g["samples"]) or time_cost_mean(g)
+               for g in groups):
         return False
     colours = config_colours(data)
     fig, ax = plt.subplots(figsize=(FIG_WIDTH_IN * 0.75, FIG_WIDTH_IN * 0.5))

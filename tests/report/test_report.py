@@ -3,21 +3,30 @@
 
 Builds DIR/trials.jsonl (72 trials: 2 scenes x 3 experiments x 2 configs x 2 sample counts x
 3 repetitions, with collisions, planner failures, a timeout and an error) and a matching
-DIR/summary.json, runs report.py, and checks the tables, the claims, the figures and the
-error handling. Prints one line per check and "report: N passed, M failed"; exits 1 if any
-check failed.
+DIR/summary.json, renders the report, and checks the tables, the claims, the figures, that
+every statistic shown is summary.json's, and the error handling. Prints one line per check and
+"report: N passed, M failed"; exits 1 if any check failed.
+
+The report module is imported once and run in this process (matplotlib is imported once: a
+separate interpreter per rendering spent most of the test's time importing it); one case runs
+report.py as a program, to check its command-line contract (exit status 2, one stderr line).
 
 Usage: /usr/bin/python3 tests/report/test_report.py [--keep DIR]
   --keep DIR   build the synthetic sweep in DIR and keep it (to look at the report)
+Prints "SKIPPED: ..." and exits 0 when matplotlib is not importable.
 """
 
 from __future__ import annotations
 
 import argparse
 import base64
+import contextlib
+import dataclasses
 import importlib.util
+import io
 import json
 import math
+import random
 import re
 import shutil
 import subprocess
@@ -27,6 +36,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
+REPORT_MODULE = None  # scripts/report.py, loaded once by main()
 REPORT = REPO / "scripts" / "report.py"
 PYTHON = sys.executable
 SCENES = ("maze", "mine")
@@ -34,15 +44,27 @@ CONFIGS = (("rt_fmt", "RT-FMT", "rt_fmt"), ("rt_rrt_star", "RT-RRT*", "rt_rrt_st
 SAMPLES = (500, 1500)
 REPS = 3
 OMITTED_GROUP = ("mine", 2, "rt_rrt_star", 1500)  # in trials.jsonl, not in summary.json
-NULL_ELLIPSE_GROUP = ("maze", 1, "rt_fmt", 1500)  # ellipse90: null -> computed by report
+NULL_ELLIPSE_GROUP = ("maze", 1, "rt_fmt", 1500)  # ellipse90: null -> the report draws none
+# Statistics in the synthetic summary.json that no computation from trials.jsonl would give:
+# the report must show these, proving it takes its numbers from summary.json.
+PLANTED_WILSON_GROUP = ("maze", 2, "rt_fmt", 500)
+PLANTED_WILSON = [0.123, 0.987]
+PLANTED_MEAN_GROUP = ("maze", 1, "rt_rrt_star", 500)
+PLANTED_MEAN = [7.25, 42.5]
+PLUGIN = {"planner_origin": "acme_plugin", "planner_version": "3.1.4"}  # rt_rrt_star's
 ERROR_MESSAGE = "std::bad_alloc while building the tree"
+CLAIM_SET = {"name": "synthetic_claims", "title": "Claims of a synthetic paper",
+             "caveats": ["Synthetic caveat: the numbers are made up."]}
 CLAIMS = [
     {"id": "exp1_cost", "claim": "RT-FMT has lower Exp 1 executed cost", "paper": "lower",
-     "measured": "-3.1 m", "interval": "[-4.0, -2.2]", "holds": True, "note": "paired"},
+     "measured": "-3.1 m", "interval": "[-4.0, -2.2]", "holds": True, "note": "paired",
+     "claim_set": "synthetic_claims"},
     {"id": "exp3_maze_success", "claim": "RT-FMT reaches 100 % in maze Exp 3", "paper": "100 %",
-     "measured": "66.7 %", "interval": "[20.8, 93.9]", "holds": False, "note": "small n"},
+     "measured": "66.7 %", "interval": "[20.8, 93.9]", "holds": False, "note": "small n",
+     "claim_set": "synthetic_claims"},
     {"id": "exp3_mine_success", "claim": "RT-FMT 84 % in mine Exp 3", "paper": "84 %",
-     "measured": "–", "interval": "", "holds": None, "note": "not enough trials"},
+     "measured": "–", "interval": "", "holds": None, "note": "not enough trials",
+     "claim_set": "synthetic_claims"},
 ]
 
 
@@ -71,6 +93,8 @@ def make_trial(scene: str, exp: int, config: tuple, samples: int, rep: int) -> d
             "repetition": rep, "seed": 1000 + rep, "status": status}
     if status == "error":
         return dict(base, error=ERROR_MESSAGE)
+    if name == "rt_rrt_star":
+        base.update(PLUGIN)
     slow = 1.6 if name == "rt_rrt_star" else 1.0
     scale = 3.0 if scene == "mine" else 1.0
     plan = 0.4 * slow * samples / 500 + 0.03 * rep
@@ -129,17 +153,22 @@ def make_group(key: tuple, members: list[dict]) -> dict:
         "first_motion_s": stats([t.get("first_motion_s") for t in members], n),
         "tick_cpu_p99_us": stats([t.get("tick_cpu_p99_us") for t in members], n),
     }
+    xs = [t["planning_time_s"] for t in ok]
+    ys = [t["executed_cost"] for t in ok]
+    mean = [sum(xs) / len(xs), sum(ys) / len(ys)] if ok else None
+    if key == PLANTED_MEAN_GROUP:
+        mean = PLANTED_MEAN
     ellipse = None
     if exp == 1 and key != NULL_ELLIPSE_GROUP and len(ok) >= 2:
-        xs = [t["planning_time_s"] for t in ok]
-        ys = [t["executed_cost"] for t in ok]
-        ellipse = {"center": [sum(xs) / len(xs), sum(ys) / len(ys)], "semi_major": 3.0,
-                   "semi_minor": 0.05, "angle_rad": 1.5, "n": len(ok)}
+        ellipse = {"center": mean, "semi_major": 3.0, "semi_minor": 0.05, "angle_rad": 1.5,
+                   "level": 0.9, "n": len(ok)}
+    success = {"k": k, "n": n, "rate": k / n, "wilson95": wilson(k, n)}
+    if key == PLANTED_WILSON_GROUP:
+        success["wilson95"] = PLANTED_WILSON
     return {"scenario": scene, "experiment": exp, "config": config,
             "label": members[0]["label"], "planner": members[0]["planner"], "samples": samples,
-            "trials": n, "status_counts": counts,
-            "success": {"k": k, "n": n, "rate": k / n, "wilson95": wilson(k, n)},
-            "metrics": metrics, "ellipse90": ellipse}
+            "trials": n, "status_counts": counts, "success": success, "metrics": metrics,
+            "planning_time_vs_cost": {"n": len(ok), "mean": mean}, "ellipse90": ellipse}
 
 
 def make_summary(trials: list[dict]) -> dict:
@@ -158,8 +187,12 @@ def make_summary(trials: list[dict]) -> dict:
          "z": -1.6, "p": 2.5e-7, "effect_r": -0.92, "rank_biserial": -1.0,
          "median_difference": -54.0},
     ]
-    return {"format": "rtplan-summary/1", "groups": groups, "comparisons": comparisons,
-            "claims": CLAIMS}
+    configs = [{"config": name, "label": label, "planner": planner, "planner_origin": "builtin",
+                "planner_version": "", "trials": sum(t["config"] == name for t in trials)}
+               for name, label, planner in CONFIGS]
+    configs[1].update(PLUGIN)
+    return {"format": "rtplan-summary/2", "configs": configs, "groups": groups,
+            "comparisons": comparisons, "claim_sets": [CLAIM_SET], "claims": CLAIMS}
 
 
 def write_dir(path: Path, trials: list[dict], summary: dict) -> Path:
@@ -171,7 +204,34 @@ def write_dir(path: Path, trials: list[dict], summary: dict) -> Path:
     return path
 
 
-def run_report(path: Path) -> subprocess.CompletedProcess:
+def load_report_module():
+    spec = importlib.util.spec_from_file_location("report", REPORT)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["report"] = module  # dataclasses look their module up there
+    spec.loader.exec_module(module)
+    return module
+
+
+@dataclasses.dataclass
+class Run:
+    returncode: int
+    stdout: str
+    stderr: str
+
+
+def run_report(path: Path) -> Run:
+    """report.py's main() on DIR, in this process (matplotlib stays imported)."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            code = REPORT_MODULE.main([str(path)])
+        except SystemExit as exc:  # argparse
+            code = exc.code if isinstance(exc.code, int) else 2
+    return Run(code, out.getvalue(), err.getvalue())
+
+
+def run_report_program(path: Path) -> subprocess.CompletedProcess:
+    """report.py as a separate program: its exit status and stderr as a caller sees them."""
     return subprocess.run([PYTHON, str(REPORT), str(path)], capture_output=True, text=True,
                           timeout=300)
 
@@ -245,6 +305,39 @@ def check_group_rows(ctx: dict) -> None:
     assert f"| {mean:.4g} ± " in md, mean
 
 
+def check_statistics_come_from_summary(ctx: dict) -> None:
+    """A planted interval and a planted Fig. 3 mean, which the trials do not give, are what
+    the report shows; and report.py has no statistics of its own left."""
+    scene, exp, config, samples = PLANTED_WILSON_GROUP
+    row = table_row(section(ctx["md"], f"### {scene}: Exp {exp} "), "RT-FMT", str(samples))
+    lo, hi = PLANTED_WILSON
+    assert f"[{100 * lo:.1f}, {100 * hi:.1f}]" in row, row
+    data = dataset(ctx["dir"])
+    scene, _, config, samples = PLANTED_MEAN_GROUP
+    series = {e["samples"]: e for e in REPORT_MODULE.exp1_series(data, scene, config)}
+    assert series[samples]["mean"] == tuple(PLANTED_MEAN), series[samples]
+    assert series[samples]["points"], "the single runs come from trials.jsonl"
+    source = REPORT.read_text()
+    for name in ("def wilson", "bootstrap(", "np.cov", "np.linalg", "import numpy"):
+        assert name not in source, f"report.py computes statistics itself: {name!r}"
+
+
+def dataset(out: Path):
+    trials, warnings = REPORT_MODULE.read_trials(out / "trials.jsonl")
+    return REPORT_MODULE.build_dataset(trials, REPORT_MODULE.read_summary(out / "summary.json"),
+                                       warnings)
+
+
+def check_config_table(ctx: dict) -> None:
+    """The configurations with their planner, and where a plugin planner came from."""
+    part = section(ctx["md"], "### Planner configurations")
+    assert "| Config | Name | Planner | Origin | Version | Trials |" in part, part
+    row = table_row(part, "RT-RRT\\*", "rt\\_rrt\\_star", "rt\\_rrt\\_star")
+    assert "| acme\\_plugin | 3.1.4 | 36 |" in row, row
+    row = table_row(part, "RT-FMT", "rt\\_fmt", "rt\\_fmt")
+    assert "| builtin | – | 36 |" in row, row
+
+
 def check_excluded_visible(ctx: dict) -> None:
     """Groups with failures show (n=k) on the metrics that exclude them."""
     group = find_group(ctx["summary"], ("maze", 3, "rt_rrt_star", 1500))
@@ -258,6 +351,7 @@ def check_omitted_group(ctx: dict) -> None:
     scene, exp, config, samples = OMITTED_GROUP
     row = table_row(section(ctx["md"], f"### {scene}: Exp {exp} "), "RT-RRT\\*", str(samples))
     assert "(not in summary.json)" in row, row
+    assert "| 3 | – |" in row, row  # its counts, but no success rate: no statistics here
     assert "is not in summary.json" in ctx["md"]
 
 
@@ -279,8 +373,10 @@ def check_comparisons(ctx: dict) -> None:
 def check_claims_last(ctx: dict) -> None:
     md = ctx["md"]
     h2 = [line for line in md.splitlines() if line.startswith("## ")]
-    assert h2[-1] == "## The paper's claims", h2
-    claims_part = md[md.index("## The paper's claims"):]
+    assert h2[-1] == "## Claims", h2
+    claims_part = md[md.index("## Claims"):]
+    assert "### Claim set synthetic\\_claims: Claims of a synthetic paper" in claims_part
+    assert "- Synthetic caveat: the numbers are made up." in claims_part, claims_part
     for claim, mark in zip(CLAIMS, ("✓", "✗", "–")):
         row = table_row(claims_part, claim["id"].replace("_", "\\_"))
         assert f"| {mark} |" in row, row
@@ -308,28 +404,17 @@ def check_figures(ctx: dict) -> None:
     assert not others, others
 
 
-def check_fallback_ellipse(ctx: dict) -> None:
-    """Every Exp 1 group with >= 3 runs has an ellipse, the one with ellipse90 null included
-    (computed from its runs); the computation matches the 90 % data ellipse."""
+def check_ellipses_from_summary(ctx: dict) -> None:
+    """An ellipse is drawn exactly for the Exp 1 groups whose ellipse90 summary.json gives,
+    with its parameters; none for the group whose ellipse90 is null (no fallback)."""
     svg = (ctx["dir"] / "figures" / "maze_exp1_cost_vs_planning_time.svg").read_text()
     ids = sorted(re.findall(r'id="(ellipse90-[^"]+)"', svg))
-    assert ids == ["ellipse90-rt_fmt-1500", "ellipse90-rt_fmt-500", "ellipse90-rt_rrt_star-1500",
+    assert ids == ["ellipse90-rt_fmt-500", "ellipse90-rt_rrt_star-1500",
                    "ellipse90-rt_rrt_star-500"], ids
-    report = load_report_module()
-    e = report.ellipse_from_points([(1, 0), (-1, 0), (0, 2), (0, -2)])
-    r2 = -2 * math.log(0.1)
-    assert math.isclose(e["semi_major"], math.sqrt(8 / 3 * r2)), e
-    assert math.isclose(e["semi_minor"], math.sqrt(2 / 3 * r2)), e
-    assert math.isclose(abs(e["angle_rad"]), math.pi / 2), e
-    assert report.ellipse_from_points([(0, 0), (1, 1)]) is None
-
-
-def load_report_module():
-    spec = importlib.util.spec_from_file_location("report", REPORT)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["report"] = module  # dataclasses look their module up there
-    spec.loader.exec_module(module)
-    return module
+    data = dataset(ctx["dir"])
+    for entry in REPORT_MODULE.exp1_series(data, "maze", "rt_fmt"):
+        group = find_group(ctx["summary"], ("maze", 1, "rt_fmt", entry["samples"]))
+        assert entry["ellipse"] == group["ellipse90"], (entry["ellipse"], group["ellipse90"])
 
 
 def check_html_tables(ctx: dict) -> None:
@@ -339,24 +424,29 @@ def check_html_tables(ctx: dict) -> None:
 
 
 def check_partial_dir(ctx: dict) -> None:
-    """Only Exp 1 of one scene, a sparse summary: report works, absent figures are skipped."""
+    """Only Exp 1 of one scene, a sparse summary without configurations and claim sets:
+    report works, absent figures are skipped, no claims section."""
     trials = [t for t in ctx["trials"] if t["scenario"] == "maze" and t["experiment"] == 1]
-    summary = {"format": "rtplan-summary/1",
+    summary = {"format": "rtplan-summary/2",
                "groups": [{"scenario": "maze", "experiment": 1, "config": "rt_fmt",
                            "samples": 500, "trials": 3, "ellipse90": None,
+                           "success": {"k": 2, "n": 3, "rate": 2 / 3, "wilson95": [0.2, 0.94]},
                            "metrics": {"executed_cost": {"n": 0}}}]}
     out = write_dir(ctx["tmp"] / "partial", trials, summary)
     result = run_report(out)
     assert result.returncode == 0, result.stderr
+    # Only the group in summary.json has a success rate; the others get no success figure.
     names = sorted(p.name for p in (out / "figures").iterdir())
     assert names == ["maze_exp1_cost_vs_planning_time.svg", "maze_success.svg"], names
     md = (out / "report.md").read_text()
-    assert "summary.json has no claims." in md and "summary.json has no comparisons." in md
+    assert "summary.json has no comparisons." in md
+    assert "## Claims" not in md and "(#claims)" not in md, "a suite without claim sets"
+    assert "### Planner configurations" not in md
 
 
 def check_empty_dir(ctx: dict) -> None:
     """No trials yet and an empty summary: a report that says so, no figures."""
-    out = write_dir(ctx["tmp"] / "empty", [], {"format": "rtplan-summary/1", "groups": []})
+    out = write_dir(ctx["tmp"] / "empty", [], {"format": "rtplan-summary/2", "groups": []})
     result = run_report(out)
     assert result.returncode == 0, result.stderr
     md = (out / "report.md").read_text()
@@ -397,45 +487,70 @@ def bad_input_cases(ctx: dict) -> list[tuple[str, Path, str]]:
     (d / "trials.jsonl").write_text("".join(lines))
     cases.append(("record without status", d, "trials.jsonl:5: trial record lacks status"))
     d = write_dir(tmp / "bad_summary", trials, summary)
-    (d / "summary.json").write_text('{"format": "rtplan-summary/1", "groups": [')
+    (d / "summary.json").write_text('{"format": "rtplan-summary/2", "groups": [')
     cases.append(("malformed summary", d, "summary.json:1: malformed JSON"))
     d = write_dir(tmp / "wrong_format", trials, dict(summary, format="other/2"))
     cases.append(("wrong summary format", d, "format is 'other/2'"))
+    d = write_dir(tmp / "old_format", trials, dict(summary, format="rtplan-summary/1"))
+    cases.append(("summary of an older rtplan", d,
+                  "format is 'rtplan-summary/1', expected 'rtplan-summary/2'"))
     return cases
 
 
 def check_bad_inputs(ctx: dict) -> None:
-    for name, path, fragment in bad_input_cases(ctx):
-        result = run_report(path)
+    cases = bad_input_cases(ctx)
+    for number, (name, path, fragment) in enumerate(cases):
+        # The first case runs as a program (the exit status a caller sees), the rest in-process.
+        result = run_report_program(path) if number == 0 else run_report(path)
         lines = result.stderr.strip().splitlines()
-        assert result.returncode != 0, f"{name}: exit 0"
+        assert result.returncode == 2, f"{name}: exit {result.returncode}"
         assert len(lines) == 1, f"{name}: {len(lines)} lines: {result.stderr!r}"
         assert lines[0].startswith("report.py: error: "), f"{name}: {lines[0]!r}"
         assert fragment in lines[0], f"{name}: {lines[0]!r} lacks {fragment!r}"
         print(f"    {name}: {lines[0]}")
 
 
+def report_files(out: Path) -> dict[str, bytes]:
+    files = [out / "report.md", out / "report.html", *sorted((out / "figures").iterdir())]
+    return {p.relative_to(out).as_posix(): p.read_bytes() for p in files}
+
+
 def check_deterministic(ctx: dict) -> None:
-    """A second run over the same DIR writes byte-identical files."""
-    out = ctx["dir"]
-    before = {p: p.read_bytes() for p in [out / "report.md", out / "report.html",
-                                          *sorted((out / "figures").iterdir())]}
-    result = run_report(out)
+    """A second rendering writes byte-identical files, even from a trials.jsonl with the same
+    records in another order (trials finish in any order): no dates, fixed SVG ids, and
+    figures drawn in the canonical order of the trials."""
+    before = report_files(ctx["dir"])
+    shuffled = list(ctx["trials"])
+    random.Random(5).shuffle(shuffled)
+    other = write_dir(ctx["tmp"] / "shuffled", shuffled, ctx["summary"])
+    (other / "trials.csv").write_text("scenario,planner\n")
+    result = run_report(other)
     assert result.returncode == 0, result.stderr
-    changed = [p.name for p, data in before.items() if p.read_bytes() != data]
+    after = report_files(other)
+    assert after.keys() == before.keys(), sorted(after.keys() ^ before.keys())
+    changed = [name for name, data in after.items() if before[name] != data]
     assert not changed, changed
 
 
-CHECKS = [check_full_report, check_header, check_group_rows, check_excluded_visible,
-          check_omitted_group, check_error_visible, check_comparisons, check_claims_last,
-          check_figures, check_fallback_ellipse, check_html_tables, check_partial_dir,
-          check_empty_dir, check_truncated_last_line, check_bad_inputs, check_deterministic]
+CHECKS = [check_full_report, check_header, check_config_table, check_group_rows,
+          check_statistics_come_from_summary, check_excluded_visible, check_omitted_group,
+          check_error_visible, check_comparisons, check_claims_last, check_figures,
+          check_ellipses_from_summary, check_html_tables, check_partial_dir, check_empty_dir,
+          check_truncated_last_line, check_bad_inputs, check_deterministic]
 
 
 def main() -> int:
+    global REPORT_MODULE
     parser = argparse.ArgumentParser()
     parser.add_argument("--keep", type=Path, help="build the sweep here and keep it")
     args = parser.parse_args()
+    try:
+        importlib.import_module("matplotlib")  # imported once here, used by every rendering
+    except ImportError:
+        print(f"SKIPPED: python3-matplotlib not importable by {PYTHON} "
+              "(apt-get install -y python3-matplotlib)")
+        return 0
+    REPORT_MODULE = load_report_module()
     tmp = Path(tempfile.mkdtemp(prefix="rtplan_report_test_"))
     out = args.keep or tmp / "sweep"
     if args.keep and out.exists():
