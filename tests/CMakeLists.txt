@@ -9,7 +9,6 @@ add_subdirectory(environments)
 add_subdirectory(planners)
 add_subdirectory(experiments)
 add_subdirectory(metrics)
-add_subdirectory(docs)
 add_subdirectory(regression)
 
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rtplan>

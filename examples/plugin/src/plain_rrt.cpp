@@ -1,24 +1,37 @@
 #include "plain_rrt.hpp"
 
-namespace rtplan::examples {
+#include <algorithm>
+#include <utility>
 
-PlannerEntry PlainRrt::entry() {
-  PlannerEntry e;
-  e.name = "plain_rrt";
+#include "rtplan/planner_kit/paths.hpp"
+
+namespace example {
+
+using rtplan::IterationResult;
+using rtplan::Vec2;
+
+rtplan::PlannerEntry PlainRrt::entry() {
+  rtplan::PlannerEntry e;
+  e.name = "plain_rrt";  // stable snake_case key: records depend on it
   e.summary = "RRT (LaValle 1998): the example plugin of docs/adding-a-planner.md";
+  // A batch planner, deterministic under its seed; one iteration is one nearest query and at
+  // most one swept-disc check, whatever the tree size.
+  e.capabilities.boundedIteration = true;
   e.schema.addReal("range", 2.0, 0.01, 1e6, "steering distance [m]")
       .addReal("goal_bias", 0.05, 0.0, 1.0, "probability of sampling the goal");
-  e.factory = [](const PlanningProblem& problem, const ParamSet& set, Rng rng) {
+  e.factory = [](const rtplan::PlanningProblem& problem, const rtplan::ParamSet& set,
+                 rtplan::Rng rng) {
     const PlainRrtParams params{set.real("range"), set.real("goal_bias")};
     return std::make_unique<PlainRrt>(problem, params, std::move(rng));
   };
   return e;
 }
 
-PlainRrt::PlainRrt(const PlanningProblem& problem, const PlainRrtParams& params, Rng rng)
+PlainRrt::PlainRrt(const rtplan::PlanningProblem& problem, const PlainRrtParams& params,
+                   rtplan::Rng rng)
     : BatchPlanner(problem.robotRadius), problem_(problem), params_(params), rng_(std::move(rng)) {
   positions_.push_back(problem.start);
-  parents_.push_back(TreeSnapshot::kNoParent);
+  parents_.push_back(rtplan::TreeSnapshot::kNoParent);
   index_->add(problem.start);
 }
 
@@ -32,12 +45,13 @@ IterationResult PlainRrt::iterate() {
   }
   ++attempts_;
   ++counters_.iterations;
-  const Box& bounds = problem_.world->bounds();
+  const rtplan::Box& bounds = problem_.world->bounds();
   const Vec2 sample = rng_.uniform01() < params_.goalBias
                           ? problem_.goal
                           : Vec2(rng_.uniform(bounds.min.x(), bounds.max.x()),
                                  rng_.uniform(bounds.min.y(), bounds.max.y()));
-  const NeighborIndex::Neighbor nearest = *index_->nearest(sample);
+  const rtplan::NeighborIndex::Neighbor nearest = *index_->nearest(sample);
+  ++counters_.neighborQueries;
   if (nearest.distance == 0.0) {
     return IterationResult::kWorked;
   }
@@ -51,19 +65,19 @@ IterationResult PlainRrt::iterate() {
   index_->add(x);
   positions_.push_back(x);
   parents_.push_back(static_cast<std::int32_t>(nearest.id));
-  if (x == problem_.goal) {  // reached by a goal-biased sample
-    solve(planner_kit::rootToNode(positions_, parents_, positions_.size() - 1));
+  if (x == problem_.goal) {  // reached by a goal-biased sample: done
+    solve(rtplan::planner_kit::rootToNode(positions_, parents_, positions_.size() - 1));
   }
   return IterationResult::kWorked;
 }
 
 std::vector<std::string> PlainRrt::checkInvariants() const {
-  // The generic checks of the snapshot: one root, valid parents, no cycles, consistent costs.
-  return checkTreeSnapshot(tree());
+  // The generic checks of the snapshot: one root, valid parents, no cycles, costs that add up.
+  return rtplan::checkTreeSnapshot(tree());
 }
 
-TreeSnapshot PlainRrt::tree() const {
-  TreeSnapshot snapshot;
+rtplan::TreeSnapshot PlainRrt::tree() const {
+  rtplan::TreeSnapshot snapshot;
   snapshot.positions = positions_;
   snapshot.parents = parents_;
   snapshot.costs.assign(positions_.size(), 0.0);
@@ -75,4 +89,4 @@ TreeSnapshot PlainRrt::tree() const {
   return snapshot;
 }
 
-}  // namespace rtplan::examples
+}  // namespace example
