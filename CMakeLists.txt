@@ -6,10 +6,17 @@ option(RTPLAN_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(RTPLAN_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(RTPLAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI presets turn this on)" OFF)
 set(RTPLAN_SANITIZERS "" CACHE STRING "Comma-separated -fsanitize= list, e.g. address,undefined")
+# The binary interface between rtplan and its runtime plugins ("planner contract v2"); the
+# bump rules are in docs/packaging.md. The plugin loader refuses any other number.
+set(RTPLAN_PLUGIN_ABI_VERSION 2)
+# The built-in scenes (scenarios/<name>.json): compiled into rtplan_environments and
+# installed under share/rtplan/scenarios/.
+set(RTPLAN_BUILTIN_SCENARIOS maze mine wall dynamic)
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(RtplanDependencies)
 include(RtplanTargetDefaults)
+include(RtplanPackage)
 
 if(RTPLAN_BUILD_TESTS)
   enable_testing()
@@ -23,6 +30,7 @@ add_subdirectory(metrics)
 add_subdirectory(experiments)
 add_subdirectory(builtin)
 add_subdirectory(apps)
+rtplan_install_package()
 
 if(RTPLAN_BUILD_TESTS)
   add_subdirectory(tests)

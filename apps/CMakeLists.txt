@@ -1,3 +1,17 @@
-add_executable(rtplan cli/main.cpp cli/commands.cpp)
+add_executable(rtplan cli/main.cpp cli/commands.cpp cli/data_dir.cpp)
 rtplan_target_defaults(rtplan)
+rtplan_executable(rtplan)
 target_link_libraries(rtplan PRIVATE rtplan::builtin rtplan::metrics rtplan::experiments CLI11::CLI11)
+# A relative path ("../share/rtplan"): the executable finds its data next to itself.
+target_compile_definitions(rtplan PRIVATE RTPLAN_BIN_TO_DATA="${RTPLAN_BIN_TO_DATA}")
+
+# The data the executable finds in share/rtplan, copied into <build>/share/rtplan as well.
+set(scenarioFiles "")
+foreach(name IN LISTS RTPLAN_BUILTIN_SCENARIOS)
+  list(APPEND scenarioFiles "${PROJECT_SOURCE_DIR}/scenarios/${name}.json")
+endforeach()
+rtplan_data_files(rtplan DESTINATION scenarios FILES ${scenarioFiles})
+rtplan_data_files(rtplan DESTINATION suites FILES
+  "${PROJECT_SOURCE_DIR}/bench/suites/paper.json"
+  "${PROJECT_SOURCE_DIR}/bench/suites/quick.json")
+rtplan_data_files(rtplan DESTINATION scripts FILES "${PROJECT_SOURCE_DIR}/scripts/report.py")

@@ -1,6 +1,6 @@
 # The built-in scenes are data: scenarios/*.json, compiled into the library so that the
-# binary needs no data path, and parsed by the same loader that reads a user's file.
-set(RTPLAN_BUILTIN_SCENARIOS maze mine wall dynamic)
+# binary needs no data path, and parsed by the same loader that reads a user's file. The
+# list, RTPLAN_BUILTIN_SCENARIOS, is in the top-level CMakeLists.txt.
 set(generated "${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp")
 set(body "")
 foreach(name IN LISTS RTPLAN_BUILTIN_SCENARIOS)
@@ -22,7 +22,7 @@ const std::vector<BuiltinScenarioText>& builtinScenarioTexts() {
 }  // namespace rtplan::environments::detail
 ]=] @ONLY)
 
-add_library(rtplan_environments STATIC
+add_library(rtplan_environments SHARED
   src/scenario_io.cpp
   src/register.cpp
   src/random_boxes.cpp
@@ -30,7 +30,6 @@ add_library(rtplan_environments STATIC
 )
 add_library(rtplan::environments ALIAS rtplan_environments)
 rtplan_target_defaults(rtplan_environments)
-target_include_directories(rtplan_environments
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+rtplan_component(rtplan_environments INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/include")
+target_include_directories(rtplan_environments PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rtplan_environments PUBLIC rtplan::framework)

@@ -1,4 +1,9 @@
-add_library(rtplan_framework STATIC
+# The version header is generated into the build tree, next to the sources' include tree, and
+# installed with it.
+set(generatedInclude "${CMAKE_CURRENT_BINARY_DIR}/include")
+configure_file(version.hpp.in "${generatedInclude}/rtplan/framework/version.hpp" @ONLY)
+
+add_library(rtplan_framework SHARED
   src/errors.cpp
   src/geometry.cpp
   src/world.cpp
@@ -15,8 +20,8 @@ add_library(rtplan_framework STATIC
 )
 add_library(rtplan::framework ALIAS rtplan_framework)
 rtplan_target_defaults(rtplan_framework)
-target_include_directories(rtplan_framework PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+rtplan_component(rtplan_framework INCLUDE_DIRS
+  "${CMAKE_CURRENT_SOURCE_DIR}/include" "${generatedInclude}")
 target_link_libraries(rtplan_framework
   PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE nanoflann::nanoflann)

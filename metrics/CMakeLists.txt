@@ -1,4 +1,4 @@
-add_library(rtplan_metrics STATIC
+add_library(rtplan_metrics SHARED
   src/path_metrics.cpp
   src/trial_svg.cpp
   src/statistics.cpp
@@ -6,8 +6,7 @@ add_library(rtplan_metrics STATIC
 )
 add_library(rtplan::metrics ALIAS rtplan_metrics)
 rtplan_target_defaults(rtplan_metrics)
-target_include_directories(rtplan_metrics PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+rtplan_component(rtplan_metrics INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/include")
 # Eigen (the ellipse's eigen-solver), fmt and nlohmann_json (the summary) come through the
 # framework's PUBLIC links; Eigen is named too because statistics.cpp uses it directly.
 target_link_libraries(rtplan_metrics PUBLIC rtplan::framework Eigen3::Eigen

@@ -1,6 +1,7 @@
 # Each planner lives in its own folder (<name>/<name>.hpp and .cpp); common/ holds what the
-# planners share. Headers are included as "<name>/<name>.hpp".
-add_library(rtplan_planners STATIC
+# planners share. Headers are included as "<name>/<name>.hpp" (in the build tree only: the
+# installed interface is include/rtplan/planners/).
+add_library(rtplan_planners SHARED
   common/path_follower.cpp
   common/sampling.cpp
   fmt_star/fmt_star.cpp
@@ -13,7 +14,6 @@ add_library(rtplan_planners STATIC
 )
 add_library(rtplan::planners ALIAS rtplan_planners)
 rtplan_target_defaults(rtplan_planners)
-target_include_directories(rtplan_planners PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+rtplan_component(rtplan_planners INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/include")
+target_include_directories(rtplan_planners PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(rtplan_planners PUBLIC rtplan::framework)

@@ -7,5 +7,5 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 cmake --preset release
 cmake --build --preset release -j "$(nproc)"
-./build/release/apps/rtplan experiment bench/suites/quick.json --out results/quick "$@"
+./build/release/bin/rtplan experiment bench/suites/quick.json --out results/quick "$@"
 echo "report: results/quick/report.html (tables: results/quick/report.md)"

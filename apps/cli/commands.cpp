@@ -204,9 +204,11 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
 }
 
 void experiment(const Registries& registries, const std::string& suitePath,
-                const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet) {
+                const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet,
+                const std::string& reportScript) {
   const experiments::Suite suite = experiments::loadSuiteFile(suitePath, registries);
   experiments::RunOptions options;
+  options.reportScript = reportScript;
   options.jobs = jobs;
   options.shard = experiments::parseShard(shard);
   options.progress = quiet ? nullptr : &std::cerr;
@@ -217,8 +219,10 @@ void experiment(const Registries& registries, const std::string& suitePath,
       suite.name, stats.matrix, stats.skipped, stats.ran, stats.errors, outDir);
 }
 
-void merge(const std::vector<std::string>& dirs, const std::string& outDir) {
+void merge(const std::vector<std::string>& dirs, const std::string& outDir,
+           const std::string& reportScript) {
   experiments::RunOptions options;
+  options.reportScript = reportScript;
   options.progress = &std::cerr;
   const std::size_t n = experiments::mergeShards(dirs, outDir, options);
   fmt::print("merged {} trials from {} directories into {}\n", n, dirs.size(), outDir);

@@ -38,7 +38,9 @@ void describe(const Registries& registries, const std::string& name, std::ostrea
 void run(const Registries& registries, const RunOptions& options, std::ostream& out);
 void compare(const Registries& registries, const CompareOptions& options, std::ostream& out);
 void experiment(const Registries& registries, const std::string& suitePath,
-                const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet);
-void merge(const std::vector<std::string>& dirs, const std::string& outDir);
+                const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet,
+                const std::string& reportScript);
+void merge(const std::vector<std::string>& dirs, const std::string& outDir,
+           const std::string& reportScript);
 
 }  // namespace rtplan::cli

@@ -1,19 +1,31 @@
 // rtplan: list plugins, describe them, run one trial, compare planners.
 #include <algorithm>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <thread>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "commands.hpp"
+#include "data_dir.hpp"
 #include "rtplan/builtin.hpp"
+#include "rtplan/framework/version.hpp"
 
 namespace {
 
 int fail(const std::string& message) {
   std::cerr << "rtplan: error: " << message << '\n';
   return 2;
+}
+
+std::string versionText() {
+  const std::filesystem::path data = rtplan::cli::dataDir();
+  std::error_code ec;
+  return fmt::format("rtplan {} (plugin ABI version {}; data {}{})", RTPLAN_VERSION_STRING,
+                     RTPLAN_PLUGIN_ABI_VERSION, data.string(),
+                     std::filesystem::is_directory(data, ec) ? "" : ", not found");
 }
 
 }  // namespace
@@ -24,6 +36,7 @@ int main(int argc, char** argv) {
 
   CLI::App app{"rtplan: benchmark real-time sampling-based motion planners in 2-D worlds"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", versionText);
 
   app.add_subcommand("list", "list the registered planners and scenarios");
 
@@ -93,12 +106,16 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
     return fail(e.what());
   }
 
   try {
     const rtplan::Registries registries = rtplan::makeBuiltinRegistries();
+    // The renderer ships in share/rtplan; the runner is told where, nothing is compiled in.
+    const std::string reportScript = (rtplan::cli::dataDir() / "scripts" / "report.py").string();
     if (app.got_subcommand("list")) {
       rtplan::cli::listPlugins(registries, std::cout);
     } else if (describeCmd->parsed()) {
@@ -108,9 +125,9 @@ int main(int argc, char** argv) {
     } else if (compareCmd->parsed()) {
       rtplan::cli::compare(registries, compare, std::cout);
     } else if (experimentCmd->parsed()) {
-      rtplan::cli::experiment(registries, suitePath, outDir, jobs, shard, quiet);
+      rtplan::cli::experiment(registries, suitePath, outDir, jobs, shard, quiet, reportScript);
     } else if (mergeCmd->parsed()) {
-      rtplan::cli::merge(mergeInputs, mergeOut);
+      rtplan::cli::merge(mergeInputs, mergeOut, reportScript);
     }
   } catch (const std::exception& e) {
     return fail(e.what());

@@ -21,10 +21,6 @@
 #include "rtplan/framework/record_json.hpp"
 #include "rtplan/metrics/summary.hpp"
 
-#ifndef RTPLAN_REPORT_SCRIPT
-#define RTPLAN_REPORT_SCRIPT "scripts/report.py"
-#endif
-
 namespace rtplan::experiments {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
@@ -276,12 +272,13 @@ void writeReports(const std::string& outDir, const std::vector<Json>& trials,
   writeTrialsCsv((dir / "trials.csv").string(), trials);
   std::ofstream(dir / "summary.json") << metrics::summarizeTrials(trials, 1).dump(2) << '\n';
   writeOmplLogs((dir / "ompl").string(), trials);
-  const std::string script =
-      options.reportScript.empty() ? RTPLAN_REPORT_SCRIPT : options.reportScript;
-  if (!fs::exists(script) || !fs::exists("/usr/bin/python3")) {
+  // The caller says where the renderer is (the CLI: <share/rtplan>/scripts/report.py); no path
+  // is compiled in.
+  const std::string& script = options.reportScript;
+  if (script.empty() || !fs::exists(script) || !fs::exists("/usr/bin/python3")) {
     if (options.progress != nullptr) {
       *options.progress << fmt::format("report: {} or /usr/bin/python3 not found; no report.html\n",
-                                       script);
+                                       script.empty() ? "(no report script given)" : script);
     }
     return;
   }

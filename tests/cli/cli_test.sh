@@ -63,5 +63,32 @@ else
   failures=$((failures + 1))
 fi
 
+# The data folder: share/rtplan beside bin/ (the build tree is laid out like an install
+# prefix), unless RTPLAN_DATA_DIR says otherwise.
+data="$(cd "$(dirname "$rtplan")/.." && pwd -P)/share/rtplan"
+if "$rtplan" --version | grep -qF "data $data)" && [[ -f "$data/scripts/report.py" &&
+  -f "$data/scenarios/maze.json" && -f "$data/suites/quick.json" ]]; then
+  passed=$((passed + 1))
+else
+  echo "FAIL: the data folder: $("$rtplan" --version), expected $data"
+  failures=$((failures + 1))
+fi
+if [[ -x /usr/bin/python3 ]]; then  # the runner needs it to run any report script
+  mkdir -p "$tmp/data/scripts"
+  printf 'import pathlib, sys\npathlib.Path(sys.argv[1], "report.html").write_text("from RTPLAN_DATA_DIR")\n' \
+    >"$tmp/data/scripts/report.py"
+  printf '{"format": "rtplan-suite/1", "name": "tiny", "scenarios": ["wall"], "experiments": [1],
+    "samples": [200], "repetitions": 1, "planners": [{"planner": "fmt_star"}]}' >"$tmp/tiny.json"
+  RTPLAN_DATA_DIR="$tmp/data" "$rtplan" experiment "$tmp/tiny.json" --out "$tmp/tiny" --quiet \
+    --jobs 1 >/dev/null
+  if RTPLAN_DATA_DIR="$tmp/data" "$rtplan" --version | grep -qF "data $tmp/data)" &&
+    grep -qx "from RTPLAN_DATA_DIR" "$tmp/tiny/report.html"; then
+    passed=$((passed + 1))
+  else
+    echo "FAIL: RTPLAN_DATA_DIR: the experiment did not run its scripts/report.py"
+    failures=$((failures + 1))
+  fi
+fi
+
 echo "cli: $passed passed, $failures failed"
 [[ $failures -eq 0 ]]

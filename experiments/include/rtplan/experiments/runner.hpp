@@ -23,7 +23,7 @@ struct RunOptions {
   Shard shard;
   std::ostream* progress = nullptr;  ///< progress bar; nullptr = silent
   bool writeReports = true;          ///< trials.csv, summary.json, OMPL logs, report
-  std::string reportScript;          ///< scripts/report.py; empty = the installed default
+  std::string reportScript;          ///< the path of report.py; empty = no report.html
 };
 
 struct RunStats {
