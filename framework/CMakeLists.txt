@@ -17,6 +17,7 @@ add_library(rtplan_framework SHARED
   src/stats.cpp
   src/trial.cpp
   src/record_json.cpp
+  src/plugin_loader.cpp
 )
 add_library(rtplan::framework ALIAS rtplan_framework)
 rtplan_target_defaults(rtplan_framework)
@@ -24,4 +25,4 @@ rtplan_component(rtplan_framework INCLUDE_DIRS
   "${CMAKE_CURRENT_SOURCE_DIR}/include" "${generatedInclude}")
 target_link_libraries(rtplan_framework
   PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE nanoflann::nanoflann)
+  PRIVATE nanoflann::nanoflann ${CMAKE_DL_LIBS})

@@ -61,35 +61,51 @@ ParamOverrides parseSets(const std::vector<std::string>& sets) {
   return overrides;
 }
 
+/// "builtin 0.1.0" or "plugin <name> <version>, <library>".
+std::string originText(const Provenance& provenance) {
+  return provenance.library.empty() ? fmt::format("{} {}", provenance.origin, provenance.version)
+                                    : fmt::format("plugin {} {}, {}", provenance.origin,
+                                                  provenance.version, provenance.library);
+}
+
 std::string formatOptional(const std::optional<double>& value, std::string_view unit) {
   return value ? fmt::format("{:.3f}{}", *value, unit) : std::string("-");
 }
 
 }  // namespace
 
-void listPlugins(const Registries& registries, std::ostream& out) {
+void listPlugins(const Registries& registries, const std::vector<LoadedPlugin>& plugins,
+                 std::ostream& out) {
   out << "planners:\n";
   for (const std::string& name : registries.planners.names()) {
     const PlannerEntry& entry = registries.planners.get(name);
-    fmt::print(out, "  {:<16} {:<9} {}\n", name, entry.realTime ? "real-time" : "batch",
-               entry.summary);
+    fmt::print(out, "  {:<16} {:<9} {:<14} {}\n", name, entry.realTime ? "real-time" : "batch",
+               entry.provenance.origin, entry.summary);
   }
   out << "scenarios:\n";
   for (const std::string& name : registries.environments.names()) {
-    fmt::print(out, "  {:<16} {}\n", name, registries.environments.get(name).summary);
+    const EnvironmentEntry& entry = registries.environments.get(name);
+    fmt::print(out, "  {:<16} {:<14} {}\n", name, entry.provenance.origin, entry.summary);
+  }
+  if (!plugins.empty()) {
+    out << "plugins:\n";
+    for (const LoadedPlugin& plugin : plugins) {
+      fmt::print(out, "  {:<16} {:<9} {} (built against rtplan {})\n", plugin.name, plugin.version,
+                 plugin.library, plugin.rtplanVersion);
+    }
   }
 }
 
 void describe(const Registries& registries, const std::string& name, std::ostream& out) {
   if (registries.planners.contains(name)) {
     const PlannerEntry& entry = registries.planners.get(name);
-    fmt::print(out, "planner {} ({})\n  {}\nparameters (--set key=value):\n", name,
-               entry.realTime ? "real-time" : "batch", entry.summary);
+    fmt::print(out, "planner {} ({}, {})\n  {}\nparameters (--set key=value):\n", name,
+               entry.realTime ? "real-time" : "batch", originText(entry.provenance), entry.summary);
     printSchema(entry.schema, out);
   } else if (registries.environments.contains(name)) {
     const EnvironmentEntry& entry = registries.environments.get(name);
-    fmt::print(out, "scenario {}\n  {}\nparameters (--scenario-set key=value):\n", name,
-               entry.summary);
+    fmt::print(out, "scenario {} ({})\n  {}\nparameters (--scenario-set key=value):\n", name,
+               originText(entry.provenance), entry.summary);
     printSchema(entry.schema, out);
   } else {
     throw ConfigError(fmt::format("unknown planner or scenario '{}'; planners: {}; scenarios: {}",

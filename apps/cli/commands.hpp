@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "rtplan/framework/plugin_loader.hpp"
 #include "rtplan/framework/registry.hpp"
 
 namespace rtplan::cli {
@@ -33,7 +34,8 @@ struct CompareOptions {
   std::uint64_t seeds = 3;
 };
 
-void listPlugins(const Registries& registries, std::ostream& out);
+void listPlugins(const Registries& registries, const std::vector<LoadedPlugin>& plugins,
+                 std::ostream& out);
 void describe(const Registries& registries, const std::string& name, std::ostream& out);
 void run(const Registries& registries, const RunOptions& options, std::ostream& out);
 void compare(const Registries& registries, const CompareOptions& options, std::ostream& out);

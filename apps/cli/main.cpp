@@ -1,5 +1,6 @@
 // rtplan: list plugins, describe them, run one trial, compare planners.
 #include <algorithm>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -11,7 +12,10 @@
 #include "commands.hpp"
 #include "data_dir.hpp"
 #include "rtplan/builtin.hpp"
-#include "rtplan/framework/version.hpp"
+#include "rtplan/experiments/suite.hpp"
+#include "rtplan/framework/errors.hpp"
+#include "rtplan/framework/plugin.hpp"
+#include "rtplan/framework/plugin_loader.hpp"
 
 namespace {
 
@@ -24,8 +28,34 @@ std::string versionText() {
   const std::filesystem::path data = rtplan::cli::dataDir();
   std::error_code ec;
   return fmt::format("rtplan {} (plugin ABI version {}; data {}{})", RTPLAN_VERSION_STRING,
-                     RTPLAN_PLUGIN_ABI_VERSION, data.string(),
+                     rtplan::kPluginAbiVersion, data.string(),
                      std::filesystem::is_directory(data, ec) ? "" : ", not found");
+}
+
+/// RTPLAN_PLUGIN_PATH first, then every --plugin, then the plugins the suite names: a name
+/// defined twice is an error whichever two of them define it.
+void loadPlugins(rtplan::PluginLoader& loader, const std::vector<std::string>& plugins,
+                 const std::string& suitePath) {
+  const char* searchPath = std::getenv("RTPLAN_PLUGIN_PATH");
+  if (searchPath != nullptr) {
+    try {
+      loader.loadSearchPath(searchPath);
+    } catch (const rtplan::ConfigError& e) {
+      throw rtplan::ConfigError(fmt::format("RTPLAN_PLUGIN_PATH: {}", e.what()));
+    }
+  }
+  for (const std::string& plugin : plugins) {
+    loader.load(plugin);
+  }
+  if (!suitePath.empty()) {
+    for (const std::string& plugin : rtplan::experiments::readSuitePlugins(suitePath)) {
+      try {
+        loader.load(plugin);
+      } catch (const rtplan::ConfigError& e) {
+        throw rtplan::ConfigError(fmt::format("{}: /plugins: {}", suitePath, e.what()));
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -36,7 +66,13 @@ int main(int argc, char** argv) {
 
   CLI::App app{"rtplan: benchmark real-time sampling-based motion planners in 2-D worlds"};
   app.require_subcommand(1);
+  // Global options may also follow the subcommand ("rtplan run --plugin x.so ...").
+  app.fallthrough();
   app.set_version_flag("--version", versionText);
+  std::vector<std::string> plugins;
+  app.add_option("--plugin", plugins,
+                 "load a plugin library (repeatable; also RTPLAN_PLUGIN_PATH, docs/packaging.md)")
+      ->type_name("LIB");
 
   app.add_subcommand("list", "list the registered planners and scenarios");
 
@@ -113,11 +149,15 @@ int main(int argc, char** argv) {
   }
 
   try {
-    const rtplan::Registries registries = rtplan::makeBuiltinRegistries();
+    rtplan::Registries registries = rtplan::makeBuiltinRegistries();
+    rtplan::PluginLoader loader(registries);
+    if (!mergeCmd->parsed()) {  // merge reads records only
+      loadPlugins(loader, plugins, experimentCmd->parsed() ? suitePath : std::string());
+    }
     // The renderer ships in share/rtplan; the runner is told where, nothing is compiled in.
     const std::string reportScript = (rtplan::cli::dataDir() / "scripts" / "report.py").string();
     if (app.got_subcommand("list")) {
-      rtplan::cli::listPlugins(registries, std::cout);
+      rtplan::cli::listPlugins(registries, loader.plugins(), std::cout);
     } else if (describeCmd->parsed()) {
       rtplan::cli::describe(registries, describeName, std::cout);
     } else if (runCmd->parsed()) {

@@ -93,7 +93,7 @@ EnvironmentEntry randomBoxesEntry() {
       "random_boxes",
       "generator: random axis-aligned boxes, start and goal in opposite corners (may be "
       "unsolvable)",
-      std::move(schema), makeRandomBoxes};
+      std::move(schema), makeRandomBoxes, Provenance{}};
 }
 
 }  // namespace rtplan::environments::detail

@@ -30,8 +30,8 @@ void registerAll(EnvironmentRegistry& registry) {
     auto scenario = std::make_shared<const Scenario>(
         parseScenario(text.json, fmt::format("builtin:{}", text.name)));
     registry.add(EnvironmentEntry{std::string(text.name), firstSentence(scenario->description),
-                                  ParamSchema{},
-                                  [scenario](const ParamSet&) { return *scenario; }});
+                                  ParamSchema{}, [scenario](const ParamSet&) { return *scenario; },
+                                  Provenance{}});
   }
   registry.add(detail::randomBoxesEntry());
 }

@@ -129,20 +129,55 @@ std::string paramText(const Reader& in, const Json& value, const std::string& po
           fmt::format("expected a string, number or boolean, found {}", value.type_name()));
 }
 
+/// "plugins": library paths, relative ones resolved against the suite's folder.
+std::vector<std::string> pluginPaths(const Reader& in, const Json& doc,
+                                     const std::string& baseDir) {
+  std::vector<std::string> paths;
+  if (!doc.is_object() || !doc.contains("plugins")) {
+    return paths;
+  }
+  const Json& list = in.array(doc["plugins"], "/plugins", false);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = in.string(list[i], fmt::format("/plugins/{}", i));
+    paths.push_back(std::filesystem::path(path).is_absolute()
+                        ? path
+                        : (std::filesystem::path(baseDir) / path).lexically_normal().string());
+  }
+  return paths;
+}
+
+Json parseJson(std::string_view jsonText, std::string_view source) {
+  try {
+    return Json::parse(jsonText);
+  } catch (const Json::parse_error& e) {
+    throw ConfigError(fmt::format("{}: malformed JSON: {}", source, e.what()));
+  }
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) {
+    throw ConfigError(fmt::format("{}: cannot read the suite file", path));
+  }
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+std::string folderOf(const std::string& path) {
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return dir.empty() ? "." : dir;
+}
+
 }  // namespace
 
 Suite parseSuite(std::string_view jsonText, std::string_view source, const Registries& registries,
                  const std::string& baseDir) {
   const Reader in(source);
-  Json doc;
-  try {
-    doc = Json::parse(jsonText);
-  } catch (const Json::parse_error& e) {
-    throw ConfigError(fmt::format("{}: malformed JSON: {}", source, e.what()));
-  }
+  const Json doc = parseJson(jsonText, source);
   in.keys(doc, "",
-          {"format", "name", "description", "seed", "scenarios", "experiments", "samples",
-           "repetitions", "planners", "trial"});
+          {"format", "name", "description", "seed", "plugins", "scenarios", "experiments",
+           "samples", "repetitions", "planners", "trial"});
   if (in.string(in.required(doc, "", "format"), "/format") != "rtplan-suite/1") {
     in.fail("/format", "expected \"rtplan-suite/1\"");
   }
@@ -157,6 +192,7 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
   if (doc.contains("seed")) {
     suite.seed = static_cast<std::uint64_t>(in.integer(doc["seed"], "/seed", 0, INT64_MAX));
   }
+  suite.plugins = pluginPaths(in, doc, baseDir);
   const Json& scenarios = in.array(in.required(doc, "", "scenarios"), "/scenarios", true);
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const std::string pointer = fmt::format("/scenarios/{}", i);
@@ -238,14 +274,11 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
 }
 
 Suite loadSuiteFile(const std::string& path, const Registries& registries) {
-  std::ifstream file(path);
-  if (!file) {
-    throw ConfigError(fmt::format("{}: cannot read the suite file", path));
-  }
-  std::stringstream text;
-  text << file.rdbuf();
-  const std::string baseDir = std::filesystem::path(path).parent_path().string();
-  return parseSuite(text.str(), path, registries, baseDir.empty() ? "." : baseDir);
+  return parseSuite(readText(path), path, registries, folderOf(path));
+}
+
+std::vector<std::string> readSuitePlugins(const std::string& path) {
+  return pluginPaths(Reader(path), parseJson(readText(path), path), folderOf(path));
 }
 
 std::vector<TrialSpec> expandMatrix(const Suite& suite) {

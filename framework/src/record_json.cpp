@@ -26,6 +26,8 @@ nlohmann::json toJson(const TrialRecord& r) {
   return {
       {"scenario", r.scenario},
       {"planner", r.planner},
+      {"planner_origin", r.plannerOrigin},
+      {"planner_version", r.plannerVersion},
       {"experiment", r.experiment},
       {"samples", r.samples},
       {"seed", r.seed},

@@ -162,6 +162,8 @@ TrialResult runTrial(const Scenario& scenario, const PlannerEntry& entry,
   TrialRecord& record = result.record;
   record.scenario = scenario.name;
   record.planner = entry.name;
+  record.plannerOrigin = entry.provenance.origin;
+  record.plannerVersion = entry.provenance.version;
   record.experiment = static_cast<int>(config.experiment);
   record.samples = config.samples;
   record.seed = config.seed;

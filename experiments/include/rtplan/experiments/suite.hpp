@@ -37,6 +37,8 @@ struct Suite {
   std::int64_t iterationsPerTick = 32;
   double timeLimitS = 300.0;
   double tickBudgetUs = 0.0;  ///< > 0: real-time (wall-clock) mode
+  /// The plugin libraries the suite names ("plugins"), resolved against its folder.
+  std::vector<std::string> plugins;
 };
 
 /// Parses and validates a suite document against the registries: unknown keys, wrong types,
@@ -45,6 +47,11 @@ struct Suite {
 Suite parseSuite(std::string_view jsonText, std::string_view source, const Registries& registries,
                  const std::string& baseDir = ".");
 Suite loadSuiteFile(const std::string& path, const Registries& registries);
+
+/// The plugin libraries a suite file names in "plugins" (resolved against its folder), read
+/// before the suite is parsed: its planners and scenarios may come from them, so the caller
+/// loads them into the registries and then calls loadSuiteFile.
+std::vector<std::string> readSuitePlugins(const std::string& path);
 
 /// One trial of the matrix.
 struct TrialSpec {

@@ -7,8 +7,10 @@ namespace rtplan {
 
 /// Thrown for every set-up or configuration problem: an unknown planner or scene, a bad
 /// parameter value, a malformed scenario file, a start in collision. Planning outcomes are
-/// never exceptions; they are values in the trial record.
-class ConfigError : public std::runtime_error {
+/// never exceptions; they are values in the trial record. Default visibility, because it is
+/// thrown across library boundaries and plugins are built with hidden visibility
+/// (docs/packaging.md): it must be one type on both sides.
+class __attribute__((visibility("default"))) ConfigError : public std::runtime_error {
  public:
   explicit ConfigError(const std::string& message) : std::runtime_error(message) {}
 };

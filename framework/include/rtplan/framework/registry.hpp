@@ -16,6 +16,7 @@
 #include "rtplan/framework/planner.hpp"
 #include "rtplan/framework/rng.hpp"
 #include "rtplan/framework/scenario.hpp"
+#include "rtplan/framework/version.hpp"
 
 namespace rtplan {
 
@@ -59,6 +60,14 @@ class Registry {
   std::map<std::string, Entry, std::less<>> entries_;
 };
 
+/// Where a registry entry comes from. The plugin loader sets it on every entry a plugin
+/// registers, whatever the plugin put there; built-in entries keep the default.
+struct Provenance {
+  std::string origin = "builtin";               ///< "builtin" or the plugin's name
+  std::string version = RTPLAN_VERSION_STRING;  ///< the plugin's version; rtplan's for built-ins
+  std::string library;                          ///< the plugin's shared library; "" for built-ins
+};
+
 /// Creates a planner for one trial. The Rng is the planner's own stream.
 using PlannerFactory =
     std::function<std::unique_ptr<Planner>(const PlanningProblem&, const ParamSet&, Rng)>;
@@ -69,6 +78,7 @@ struct PlannerEntry {
   bool realTime = false;  ///< keeps its tree across ticks and moves the root with the robot
   ParamSchema schema;
   PlannerFactory factory;
+  Provenance provenance;
 };
 
 /// Builds a scenario; generators may use the parameters.
@@ -79,6 +89,7 @@ struct EnvironmentEntry {
   std::string summary;
   ParamSchema schema;
   EnvironmentFactory factory;
+  Provenance provenance;
 };
 
 using PlannerRegistry = Registry<PlannerEntry>;

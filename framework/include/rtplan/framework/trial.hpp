@@ -51,6 +51,8 @@ struct TrialConfig {
 struct TrialRecord {
   std::string scenario;
   std::string planner;
+  std::string plannerOrigin;   ///< "builtin", or the name of the plugin that registered it
+  std::string plannerVersion;  ///< the plugin's version; the rtplan version for a built-in
   int experiment = 1;
   std::size_t samples = 0;
   std::uint64_t seed = 0;
