@@ -19,3 +19,10 @@ set_tests_properties(cli.end_to_end PROPERTIES LABELS cli TIMEOUT 120)
 
 add_test(NAME report.render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/run_report_test.sh)
 set_tests_properties(report.render PROPERTIES LABELS report TIMEOUT 180 SKIP_REGULAR_EXPRESSION "SKIPPED:")
+
+# The consumer test: install into a temporary prefix and build tests/package/consumer against
+# it with find_package(rtplan), then against the build tree (docs/packaging.md).
+add_test(NAME package.consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.sh ${CMAKE_COMMAND}
+    ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_GENERATOR} ${CMAKE_CXX_COMPILER})
+set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 300)

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# The consumer test (as fmt's): install the build into a temporary prefix, move the prefix (it
+# must be relocatable), build tests/package/consumer against it with find_package(rtplan), run
+# the consumer, and run the installed rtplan, with the consumer's plugin; then build the
+# consumer against the build tree (rtplan_DIR=<build>, export()).
+#   package_test.sh <cmake> <build dir> <source dir> <generator> <c++ compiler>
+set -euo pipefail
+cmake="$1"
+build="$2"
+source="$3"
+generator="$4"
+cxx="$5"
+consumer="$source/tests/package/consumer"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+fail() {
+  echo "FAIL: $*"
+  exit 1
+}
+run_logged() {  # run_logged <log> <command...>: quiet unless it fails
+  local log="$1"
+  shift
+  "$@" >"$log" 2>&1 || {
+    cat "$log"
+    fail "$*"
+  }
+}
+# Every librtplan_* the program loads comes from under <dir>.
+libraries_from() {  # libraries_from <dir> <program>
+  local dir="$1" program="$2" line
+  local count=0
+  while read -r line; do
+    [[ "$line" == *"=> $dir/"* ]] || fail "$program loads $line, not from $dir"
+    count=$((count + 1))
+  done < <(ldd "$program" | grep 'librtplan_')
+  [[ $count -gt 0 ]] || fail "$program loads no librtplan_* library"
+}
+
+echo "== install into a temporary prefix, then move it"
+run_logged "$tmp/install.log" "$cmake" --install "$build" --prefix "$tmp/staging"
+mv "$tmp/staging" "$tmp/prefix"
+prefix="$tmp/prefix"
+config=$(find "$prefix" -name rtplanConfig.cmake)
+[[ -n "$config" ]] || fail "no rtplanConfig.cmake under the prefix"
+config_dir=$(dirname "$config")
+for file in bin/rtplan include/rtplan/framework/plugin.hpp include/rtplan/framework/version.hpp \
+  include/rtplan/framework/registry.hpp include/rtplan/builtin.hpp \
+  share/rtplan/scripts/report.py share/rtplan/scenarios/maze.json \
+  share/rtplan/suites/quick.json share/rtplan/suites/paper.json; do
+  [[ -e "$prefix/$file" ]] || fail "not installed: $file"
+done
+for file in rtplanConfigVersion.cmake rtplanTargets.cmake; do
+  [[ -e "$config_dir/$file" ]] || fail "not installed: $config_dir/$file"
+done
+# Neither the prefix it was installed to nor the source or build tree is written anywhere
+# (the binaries' debug information names the sources, so only text files are checked for them).
+if grep -rlF "$tmp/staging" "$prefix"; then fail "files name the original prefix"; fi
+if grep -rlIF -e "$source" -e "$build" "$prefix"; then fail "text files name the source or build tree"; fi
+
+echo "== the installed rtplan"
+"$prefix/bin/rtplan" --version | grep -qF "data $prefix/share/rtplan)" ||
+  fail "rtplan --version: $("$prefix/bin/rtplan" --version)"
+"$prefix/bin/rtplan" list | grep -qE '^  fmt_star +batch +builtin' || fail "rtplan list"
+libraries_from "$prefix" "$prefix/bin/rtplan"
+
+echo "== the consumer against the installed prefix"
+run_logged "$tmp/configure.log" "$cmake" -S "$consumer" -B "$tmp/installed" -G "$generator" \
+  -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix"
+grep -qF "rtplan_DIR:PATH=$config_dir" "$tmp/installed/CMakeCache.txt" ||
+  fail "find_package(rtplan) did not find the prefix: $(grep rtplan_DIR "$tmp/installed/CMakeCache.txt")"
+run_logged "$tmp/build.log" "$cmake" --build "$tmp/installed"
+"$tmp/installed/consumer" | grep -q "^consumer: rtplan .*, range 3.5$" || fail "the consumer"
+libraries_from "$prefix" "$tmp/installed/consumer"
+plugin="$tmp/installed/libconsumer_plugin.so"
+"$prefix/bin/rtplan" --plugin "$plugin" list | grep -qE '^  consumer_field +consumer_plugin ' ||
+  fail "the consumer's plugin is not listed"
+"$prefix/bin/rtplan" --plugin "$plugin" run --scenario consumer_field --planner fmt_star \
+  --samples 200 --experiment 2 --json | grep -q '"status":"reached_goal"' ||
+  fail "fmt_star on the consumer's scenario"
+
+echo "== the consumer against the build tree (rtplan_DIR)"
+run_logged "$tmp/configure-build.log" "$cmake" -S "$consumer" -B "$tmp/build-tree" \
+  -G "$generator" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Release -Drtplan_DIR="$build"
+run_logged "$tmp/build-build.log" "$cmake" --build "$tmp/build-tree" --target consumer
+"$tmp/build-tree/consumer" | grep -q "^consumer: rtplan " || fail "the consumer (build tree)"
+libraries_from "$build" "$tmp/build-tree/consumer"
+
+echo "package: passed"
