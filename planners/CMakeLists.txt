@@ -1,6 +1,6 @@
 # Each planner lives in its own folder (<name>/<name>.hpp and .cpp), built on the framework's
 # interfaces and the planner kit. Headers are included as "<name>/<name>.hpp".
-add_library(rtplan_planners STATIC
+add_library(rtplan_planners SHARED
   fmt_star/fmt_star.cpp
   rrt_star/rrt_star.cpp
   rt_fmt/rt_fmt.cpp
@@ -12,7 +12,8 @@ add_library(rtplan_planners STATIC
 )
 add_library(rtplan::planners ALIAS rtplan_planners)
 rtplan_target_defaults(rtplan_planners)
-target_include_directories(rtplan_planners PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+rtplan_component(rtplan_planners INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/include")
+# The planners' own headers ("<name>/<name>.hpp") are for the build tree only: the installed
+# interface is include/rtplan/planners/.
+target_include_directories(rtplan_planners PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(rtplan_planners PUBLIC rtplan::planner_kit)

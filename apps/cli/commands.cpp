@@ -61,15 +61,22 @@ ParamOverrides parseSets(const std::vector<std::string>& sets) {
   return overrides;
 }
 
+/// "builtin 0.1.0" or "plugin <name> <version>, <library>".
+std::string originText(const Provenance& provenance) {
+  return provenance.library.empty() ? fmt::format("{} {}", provenance.origin, provenance.version)
+                                    : fmt::format("plugin {} {}, {}", provenance.origin,
+                                                  provenance.version, provenance.library);
+}
+
 std::string formatOptional(const std::optional<double>& value, std::string_view unit) {
   return value ? fmt::format("{:.3f}{}", *value, unit) : std::string("-");
 }
 
 }  // namespace
 
-/// "real-time, anytime, bounded" and the like.
-std::string capabilityText(const PlannerCapabilities& c) {
-  std::vector<std::string> words{c.realTime ? "real-time" : "batch"};
+/// The capabilities beyond the kind (real-time or batch), e.g. "anytime, bounded".
+std::string capabilityFlags(const PlannerCapabilities& c) {
+  std::vector<std::string> words;
   if (c.anytime) {
     words.emplace_back("anytime");
   }
@@ -77,7 +84,7 @@ std::string capabilityText(const PlannerCapabilities& c) {
     words.emplace_back("bounded");
   }
   if (c.supportsGoalChange) {
-    words.emplace_back("goal-changes");
+    words.emplace_back("goal changes");
   }
   if (!c.deterministic) {
     words.emplace_back("non-deterministic");
@@ -85,29 +92,46 @@ std::string capabilityText(const PlannerCapabilities& c) {
   return fmt::format("{}", fmt::join(words, ", "));
 }
 
-void listPlugins(const Registries& registries, std::ostream& out) {
+std::string_view kindText(const PlannerCapabilities& c) {
+  return c.realTime ? "real-time" : "batch";
+}
+
+void listPlugins(const Registries& registries, const std::vector<LoadedPlugin>& plugins,
+                 std::ostream& out) {
   out << "planners:\n";
   for (const std::string& name : registries.planners.names()) {
     const PlannerEntry& entry = registries.planners.get(name);
-    fmt::print(out, "  {:<16} {}\n  {:<16} ({})\n", name, entry.summary, "",
-               capabilityText(entry.capabilities));
+    const std::string flags = capabilityFlags(entry.capabilities);
+    fmt::print(out, "  {:<16} {:<9} {:<14} {}{}\n", name, kindText(entry.capabilities),
+               entry.provenance.origin, entry.summary, flags.empty() ? "" : " [" + flags + "]");
   }
   out << "scenarios:\n";
   for (const std::string& name : registries.environments.names()) {
-    fmt::print(out, "  {:<16} {}\n", name, registries.environments.get(name).summary);
+    const EnvironmentEntry& entry = registries.environments.get(name);
+    fmt::print(out, "  {:<16} {:<14} {}\n", name, entry.provenance.origin, entry.summary);
+  }
+  if (!plugins.empty()) {
+    out << "plugins:\n";
+    for (const LoadedPlugin& plugin : plugins) {
+      fmt::print(out, "  {:<16} {:<9} {} (built against rtplan {})\n", plugin.name, plugin.version,
+                 plugin.library, plugin.rtplanVersion);
+    }
   }
 }
 
 void describe(const Registries& registries, const std::string& name, std::ostream& out) {
   if (registries.planners.contains(name)) {
     const PlannerEntry& entry = registries.planners.get(name);
-    fmt::print(out, "planner {} ({})\n  {}\nparameters (--set key=value):\n", name,
-               capabilityText(entry.capabilities), entry.summary);
+    const std::string flags = capabilityFlags(entry.capabilities);
+    fmt::print(out,
+               "planner {} ({}, {})\n  {}\n  capabilities: {}{}\nparameters (--set key=value):\n",
+               name, kindText(entry.capabilities), originText(entry.provenance), entry.summary,
+               kindText(entry.capabilities), flags.empty() ? "" : ", " + flags);
     printSchema(entry.schema, out);
   } else if (registries.environments.contains(name)) {
     const EnvironmentEntry& entry = registries.environments.get(name);
-    fmt::print(out, "scenario {}\n  {}\nparameters (--scenario-set key=value):\n", name,
-               entry.summary);
+    fmt::print(out, "scenario {} ({})\n  {}\nparameters (--scenario-set key=value):\n", name,
+               originText(entry.provenance), entry.summary);
     printSchema(entry.schema, out);
   } else {
     throw ConfigError(fmt::format("unknown planner or scenario '{}'; planners: {}; scenarios: {}",
@@ -213,9 +237,11 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
 }
 
 void experiment(const Registries& registries, const std::string& suitePath,
-                const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet) {
+                const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet,
+                const std::string& reportScript) {
   const experiments::Suite suite = experiments::loadSuiteFile(suitePath, registries);
   experiments::RunOptions options;
+  options.reportScript = reportScript;
   options.jobs = jobs;
   options.shard = experiments::parseShard(shard);
   options.progress = quiet ? nullptr : &std::cerr;
@@ -226,8 +252,10 @@ void experiment(const Registries& registries, const std::string& suitePath,
       suite.name, stats.matrix, stats.skipped, stats.ran, stats.errors, outDir);
 }
 
-void merge(const std::vector<std::string>& dirs, const std::string& outDir) {
+void merge(const std::vector<std::string>& dirs, const std::string& outDir,
+           const std::string& reportScript) {
   experiments::RunOptions options;
+  options.reportScript = reportScript;
   options.progress = &std::cerr;
   const std::size_t n = experiments::mergeShards(dirs, outDir, options);
   fmt::print("merged {} trials from {} directories into {}\n", n, dirs.size(), outDir);

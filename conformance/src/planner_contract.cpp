@@ -239,7 +239,8 @@ TEST_P(PlannerContract, SameSeedGivesTheSameRecord) {
 
 TEST_P(PlannerContract, PlanningWorkIsDoneInIterationsNotInTicks) {
   // The same planning work spread over ticks of 8 or of 32 iterations: the number of
-  // iterations needed for the complete global path must not depend on the split.
+  // iterations needed for the complete global path must not depend on the split, and the
+  // solution comes in the tick that runs the last of them.
   if (!GetParam().capabilities.deterministic) {
     GTEST_SKIP() << "declared non-deterministic";
   }
@@ -252,7 +253,14 @@ TEST_P(PlannerContract, PlanningWorkIsDoneInIterationsNotInTicks) {
   ASSERT_TRUE(a.planningIterations && b.planningIterations);
   EXPECT_NEAR(static_cast<double>(*a.planningIterations),
               static_cast<double>(*b.planningIterations), 32.0);
-  EXPECT_NEAR(*a.planningTimeS / *b.planningTimeS, 4.0, 0.2);
+  // Each split solves in the first tick whose cumulative budget covers those iterations.
+  for (const TrialRecord* r : {&a, &b}) {
+    const auto ticks = static_cast<std::uint64_t>(std::llround(*r->planningTimeS / r->dt));
+    const auto perTick = static_cast<std::uint64_t>(r->iterationsPerTick);
+    EXPECT_LE(*r->planningIterations, perTick * ticks) << "n_e " << perTick;
+    EXPECT_GT(*r->planningIterations + perTick, perTick * ticks)
+        << "n_e " << perTick << ": the planner waited for ticks instead of iterating";
+  }
 }
 
 TEST_P(PlannerContract, RunsUnderAWallClockBudget) {

@@ -28,6 +28,8 @@ TrialSimulation::TrialSimulation(const Scenario& scenario, const PlannerEntry& p
   TrialRecord& record = result_.record;
   record.scenario = scenario_.name;
   record.planner = planner.name;
+  record.plannerOrigin = planner.provenance.origin;
+  record.plannerVersion = planner.provenance.version;
   record.experiment = static_cast<int>(config_.experiment);
   record.samples = config_.samples;
   record.seed = config_.seed;

@@ -83,9 +83,12 @@ rtplan::EnvironmentEntry slalomEntry() {
       .addReal("walker_speed", 0.8, 0.0, 100.0, "speed of the random-walk obstacles [m/s]")
       .addReal("blocking_radius", 2.0, 0.001, 1000.0, "r_b suggested to planners [m]")
       .addReal("sensing_range", 10.0, 0.0, 10000.0, "r_o [m]");
-  return rtplan::EnvironmentEntry{
-      "slalom", "generator (example plugin): a corridor of walls with alternating gaps",
-      std::move(schema), makeSlalom};
+  rtplan::EnvironmentEntry entry;
+  entry.name = "slalom";
+  entry.summary = "generator (example plugin): a corridor of walls with alternating gaps";
+  entry.schema = std::move(schema);
+  entry.factory = makeSlalom;
+  return entry;
 }
 
 }  // namespace example

@@ -39,6 +39,8 @@ struct Suite {
   double tickBudgetUs = 0.0;  ///< > 0: real-time (wall-clock) mode
   /// Claim sets checked in summary.json (experiments/claims.hpp); none unless named.
   std::vector<std::string> claimSets;
+  /// The plugin libraries the suite names ("plugins"), resolved against its folder.
+  std::vector<std::string> plugins;
 };
 
 /// Parses and validates a suite document against the registries: unknown keys, wrong types,
@@ -47,6 +49,11 @@ struct Suite {
 Suite parseSuite(std::string_view jsonText, std::string_view source, const Registries& registries,
                  const std::string& baseDir = ".");
 Suite loadSuiteFile(const std::string& path, const Registries& registries);
+
+/// The plugin libraries a suite file names in "plugins" (resolved against its folder), read
+/// before the suite is parsed: its planners and scenarios may come from them, so the caller
+/// loads them into the registries and then calls loadSuiteFile.
+std::vector<std::string> readSuitePlugins(const std::string& path);
 
 /// One trial of the matrix.
 struct TrialSpec {
