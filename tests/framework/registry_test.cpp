@@ -1,10 +1,9 @@
 #include "rtplan/framework/registry.hpp"
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include "rtplan/framework/errors.hpp"
 #include "test_support.hpp"
@@ -48,7 +47,6 @@ TEST(Registry, DuplicateRegistrationIsRejected) {
   EXPECT_THROW(registry.add(entry), ConfigError);
   EXPECT_TRUE(registry.contains("p"));
 }
-
 
 }  // namespace
 }  // namespace rtplan
