@@ -12,5 +12,7 @@ scripts/format-check.sh
 if [[ "${RTPLAN_SKIP_ASAN:-0}" != 1 ]]; then
   cmake --preset asan
   cmake --build --preset asan -j "$jobs"
-  ctest --preset asan -j "$jobs" -LE 'bench|rtplan_rt_fmt_paper_test|rtplan_rt_rrt_star_test|rtplan_pinned_records_test'
+  # The package tests build and install whole consumer projects: they check the CMake
+  # package, not memory safety, and the ci preset runs them already.
+  ctest --preset asan -j "$jobs" -LE 'bench|package|rtplan_rt_fmt_paper_test|rtplan_rt_rrt_star_test|rtplan_pinned_records_test'
 fi
