@@ -4,6 +4,7 @@ project(rtplan VERSION 0.2.0 DESCRIPTION "Benchmarking real-time sampling-based 
 
 option(RTPLAN_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(RTPLAN_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(RTPLAN_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; the fuzz preset)" OFF)
 option(RTPLAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI presets turn this on)" OFF)
 set(RTPLAN_SANITIZERS "" CACHE STRING "Comma-separated -fsanitize= list, e.g. address,undefined")
 # The binary interface between rtplan and its runtime plugins ("planner contract v2"); the
@@ -39,4 +40,7 @@ if(RTPLAN_BUILD_TESTS)
 endif()
 if(RTPLAN_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(RTPLAN_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

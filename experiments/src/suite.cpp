@@ -150,7 +150,7 @@ std::vector<std::string> pluginPaths(const Reader& in, const Json& doc,
 Json parseJson(std::string_view jsonText, std::string_view source) {
   try {
     return Json::parse(jsonText);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw ConfigError(fmt::format("{}: malformed JSON: {}", source, e.what()));
   }
 }
