@@ -7,6 +7,7 @@ add_library(rtplan_experiments SHARED
   src/outputs.cpp
   src/claims.cpp
   src/rt_fmt_paper_claims.cpp
+  src/slurm_script.cpp
 )
 add_library(rtplan::experiments ALIAS rtplan_experiments)
 rtplan_target_defaults(rtplan_experiments)

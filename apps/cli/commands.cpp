@@ -1,5 +1,7 @@
 #include "commands.hpp"
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <ostream>
@@ -9,6 +11,7 @@
 
 #include "rtplan/environments/scenario_io.hpp"
 #include "rtplan/experiments/runner.hpp"
+#include "rtplan/experiments/slurm_script.hpp"
 #include "rtplan/experiments/suite.hpp"
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/record_json.hpp"
@@ -250,6 +253,45 @@ void experiment(const Registries& registries, const std::string& suitePath,
       "suite {}: {} trials in this shard, {} already done, {} run now, {} errors; "
       "results in {}\n",
       suite.name, stats.matrix, stats.skipped, stats.ran, stats.errors, outDir);
+}
+
+void emitSlurm(const Registries& registries, const std::string& suitePath,
+               const std::string& outDir, std::size_t shards, std::size_t cpusPerTask,
+               const std::vector<std::string>& plugins, std::ostream& out) {
+  namespace fs = std::filesystem;
+  // Loading the suite here catches its errors before anything is queued.
+  const experiments::Suite suite = experiments::loadSuiteFile(suitePath, registries);
+  const std::size_t trials = experiments::expandMatrix(suite).size();
+  if (shards == 0) {
+    shards = std::max<std::size_t>(1, std::min<std::size_t>(8, trials));
+  } else if (shards > trials) {
+    throw ConfigError(fmt::format("--shards: {} shards for {} trials; at most one shard per trial",
+                                  shards, trials));
+  }
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) {
+    throw ConfigError("--emit: cannot find the rtplan executable (/proc/self/exe)");
+  }
+  const auto absolute = [](const std::string& path) {
+    return fs::absolute(path).lexically_normal().string();
+  };
+  experiments::SlurmSweep sweep;
+  sweep.rtplan = self.string();
+  sweep.suite = absolute(suitePath);
+  sweep.outDir = absolute(outDir);
+  sweep.suiteName = suite.name;
+  sweep.shards = shards;
+  sweep.cpusPerTask = cpusPerTask;
+  for (const std::string& plugin : plugins) {
+    sweep.plugins.push_back(absolute(plugin));
+  }
+  for (const std::string& path : experiments::writeSlurmScripts(sweep)) {
+    fmt::print(out, "wrote {}\n", path);
+  }
+  fmt::print(
+      out, "suite {}: {} trials in {} shards; submit with: bash {}\n", suite.name, trials, shards,
+      experiments::shellQuote((fs::path(sweep.outDir) / experiments::kSlurmSubmitFile).string()));
 }
 
 void merge(const std::vector<std::string>& dirs, const std::string& outDir,

@@ -42,6 +42,11 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
 void experiment(const Registries& registries, const std::string& suitePath,
                 const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet,
                 const std::string& reportScript);
+/// `experiment --emit slurm`: the Slurm job array, merge job and submit script of a sharded
+/// sweep (experiments/slurm_script.hpp), written into outDir; `shards` 0 = min(8, trials).
+void emitSlurm(const Registries& registries, const std::string& suitePath,
+               const std::string& outDir, std::size_t shards, std::size_t cpusPerTask,
+               const std::vector<std::string>& plugins, std::ostream& out);
 void merge(const std::vector<std::string>& dirs, const std::string& outDir,
            const std::string& reportScript);
 

@@ -129,6 +129,17 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   experimentCmd->add_option("--shard", shard, "run only shard I of N (0-based), e.g. 3/16");
   experimentCmd->add_flag("--quiet", quiet, "no progress bar");
+  std::string emit;
+  std::size_t emitShards = 0;
+  experimentCmd
+      ->add_option("--emit", emit,
+                   "write a cluster job script instead of running (slurm: a job array into "
+                   "--out, docs/cluster.md)")
+      ->check(CLI::IsMember({"slurm"}));
+  auto* shardsOption =
+      experimentCmd
+          ->add_option("--shards", emitShards, "with --emit: the number of shards (array tasks)")
+          ->check(CLI::Range(1, 100000));
 
   std::vector<std::string> mergeInputs;
   std::string mergeOut;
@@ -164,7 +175,16 @@ int main(int argc, char** argv) {
       rtplan::cli::run(registries, run, std::cout);
     } else if (compareCmd->parsed()) {
       rtplan::cli::compare(registries, compare, std::cout);
+    } else if (experimentCmd->parsed() && !emit.empty()) {
+      if (experimentCmd->count("--shard") != 0) {
+        throw rtplan::ConfigError("--emit writes a script for every shard; drop --shard");
+      }
+      rtplan::cli::emitSlurm(registries, suitePath, outDir, emitShards,
+                             experimentCmd->count("--jobs") != 0 ? jobs : 1, plugins, std::cout);
     } else if (experimentCmd->parsed()) {
+      if (shardsOption->count() != 0) {
+        throw rtplan::ConfigError("--shards goes with --emit; to run one shard use --shard I/N");
+      }
       rtplan::cli::experiment(registries, suitePath, outDir, jobs, shard, quiet, reportScript);
     } else if (mergeCmd->parsed()) {
       rtplan::cli::merge(mergeInputs, mergeOut, reportScript);

@@ -1,6 +1,7 @@
 #include "rtplan/environments/scenario_io.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -60,6 +61,23 @@ Box parseBounds(const FieldReader& in, const Json& value, const std::string& pat
   return Box{Vec2(xMin, yMin), Vec2(xMax, yMax)};
 }
 
+/// Box::fromCenter, refused when the corners it computes are not finite and ordered (a size
+/// too small for the magnitude of its centre, or corners past the largest double): such a box
+/// could not be written as min/max and read back (found by fuzz/scenario_fuzzer.cpp).
+Box centeredBox(const FieldReader& in, const Vec2& center, const Vec2& size,
+                const std::string& path) {
+  const Box box = Box::fromCenter(center, size);
+  const bool finite = std::isfinite(box.min.x()) && std::isfinite(box.min.y()) &&
+                      std::isfinite(box.max.x()) && std::isfinite(box.max.y());
+  if (!finite || !(box.min.x() < box.max.x() && box.min.y() < box.max.y())) {
+    in.fail(path, fmt::format("size [{}, {}] at center [{}, {}] gives corners min [{}, {}], max "
+                              "[{}, {}] that are not finite and ordered in double precision",
+                              size.x(), size.y(), center.x(), center.y(), box.min.x(), box.min.y(),
+                              box.max.x(), box.max.y()));
+  }
+  return box;
+}
+
 /// {"min": [x, y], "max": [x, y]} or {"center": [x, y], "size": [w, h]}.
 Box parseBox(const FieldReader& in, const Json& value, const std::string& path) {
   in.object(value, path, {"name", "min", "max", "center", "size"});
@@ -71,7 +89,7 @@ Box parseBox(const FieldReader& in, const Json& value, const std::string& path) 
   if (centered) {
     const Vec2 center = in.point(in.required(value, path, "center"), childPath(path, "center"));
     const Vec2 size = in.size(in.required(value, path, "size"), childPath(path, "size"));
-    return Box::fromCenter(center, size);
+    return centeredBox(in, center, size, childPath(path, "size"));
   }
   const Vec2 lo = in.point(in.required(value, path, "min"), childPath(path, "min"));
   const Vec2 hi = in.point(in.required(value, path, "max"), childPath(path, "max"));
@@ -136,7 +154,8 @@ StaticObstacles parseObstacles(const FieldReader& in, const Json& value, const s
       const std::string gridLabel = label("box_grid", optionalName(in, item, itemPath), itemPath);
       for (std::size_t j = 0; j < ys.size(); ++j) {
         for (std::size_t i = 0; i < xs.size(); ++i) {
-          out.boxes.push_back(Box::fromCenter(Vec2(xs[i], ys[j]), size));
+          out.boxes.push_back(
+              centeredBox(in, Vec2(xs[i], ys[j]), size, childPath(itemPath, "size")));
           out.boxLabels.push_back(fmt::format("{} cell ({}, {})", gridLabel, xs[i], ys[j]));
         }
       }

@@ -144,6 +144,23 @@ TEST(ScenarioIo, RejectsMissingKey) {
   EXPECT_THAT(errorOf(doc), HasSubstr("test.json: /robot/radius: missing required key"));
 }
 
+// A box whose corners round together could not be written as min/max and read back (the
+// round-trip oracle of fuzz/scenario_fuzzer.cpp found the grid case).
+TEST(ScenarioIo, RejectsCenteredBoxesTooSmallForTheirPosition) {
+  Json doc = validDocument();
+  doc["obstacles"]["boxes"][1]["center"] = {5, 1e33};
+  EXPECT_THAT(errorOf(doc), AllOf(HasSubstr("test.json: /obstacles/boxes/1/size: size [1, 1] at "
+                                            "center [5, 1e+33]"),
+                                  HasSubstr("not finite and ordered")));
+  doc = validDocument();
+  doc["obstacles"]["box_grids"][0]["centers_y"] = {2, 1e33};
+  EXPECT_THAT(errorOf(doc), HasSubstr("test.json: /obstacles/box_grids/0/size: size [0.5, 0.5]"));
+  doc = validDocument();
+  doc["obstacles"]["boxes"][1]["center"] = {1.7e308, -3};
+  doc["obstacles"]["boxes"][1]["size"] = {1e308, 1};
+  EXPECT_THAT(errorOf(doc), HasSubstr("/obstacles/boxes/1/size: "));
+}
+
 TEST(ScenarioIo, RejectsUnknownTopLevelKey) {
   Json doc = validDocument();
   doc["colour"] = "red";
