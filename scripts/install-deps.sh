@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
-# Installs rtplan's build dependencies from Debian 12's packages (needs root or sudo), and
-# Debian's matplotlib for the report figures (used through /usr/bin/python3).
+# Installs rtplan's build dependencies from Debian 12's packages (needs root or sudo),
+# Debian's matplotlib for the report figures (used through /usr/bin/python3), clang 14 with
+# its libFuzzer runtime for the fuzz preset (docs/fuzzing.md), and GNU parallel, Slurm and
+# munge for the scale-out tests (docs/cluster.md).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build clang-format clang-tidy
   libeigen3-dev libnanoflann-dev libfmt-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib python3-numpy
+  clang-14 libclang-rt-14-dev
+  parallel slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do
