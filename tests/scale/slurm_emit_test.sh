@@ -29,6 +29,20 @@ same_as_single "$weird/out/merged"
 if bash "$array" 2>"$tmp/err.txt"; then fail "the array script ran without SLURM_ARRAY_TASK_ID"; fi
 grep -q "run this script as a Slurm job array" "$tmp/err.txt" || fail "$(cat "$tmp/err.txt")"
 
+# Misuse is a one-line error with exit code 2.
+expect_error() {
+  local expected=$1
+  shift
+  local code=0
+  "$rtplan" "$@" >/dev/null 2>"$tmp/err.txt" || code=$?
+  [[ $code -eq 2 ]] || fail "rtplan $*: exit code $code, expected 2"
+  grep -q -- "$expected" "$tmp/err.txt" || fail "rtplan $*: said $(cat "$tmp/err.txt")"
+}
+expect_error "17 shards for 16 trials" experiment "$suite" --emit slurm --out "$tmp/e" --shards 17
+expect_error "drop --shard" experiment "$suite" --emit slurm --out "$tmp/e" --shard 1/2
+expect_error "--shards goes with --emit" experiment "$suite" --out "$tmp/e" --shards 2
+expect_error "--emit: pbs not in {slurm}" experiment "$suite" --emit pbs --out "$tmp/e"
+
 # submit.sh with a stand-in sbatch that records its arguments one per line.
 mkdir -p "$tmp/bin"
 cat >"$tmp/bin/sbatch" <<'STUB'
