@@ -5,6 +5,7 @@ add_library(rtplan_experiments SHARED
   src/suite.cpp
   src/runner.cpp
   src/outputs.cpp
+  src/process.cpp
   src/claims.cpp
   src/rt_fmt_paper_claims.cpp
 )

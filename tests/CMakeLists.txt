@@ -11,6 +11,7 @@ add_subdirectory(experiments)
 add_subdirectory(metrics)
 add_subdirectory(regression)
 add_subdirectory(plugins)
+add_subdirectory(robustness)
 
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rtplan>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

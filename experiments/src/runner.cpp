@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -15,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "process.hpp"
 #include "rtplan/environments/scenario_io.hpp"
 #include "rtplan/experiments/claims.hpp"
 #include "rtplan/experiments/outputs.hpp"
@@ -298,9 +298,11 @@ void writeReports(const std::string& outDir, const std::vector<StoredTrial>& tri
     }
     return;
   }
-  const std::string command = fmt::format("/usr/bin/python3 '{}' '{}'", script, outDir);
-  if (std::system(command.c_str()) != 0 && options.progress != nullptr) {
-    *options.progress << fmt::format("report: '{}' failed; the data files are complete\n", command);
+  // An argument vector, no shell: the paths reach the script as they are, quotes and all.
+  const std::string failure = runProgram({"/usr/bin/python3", script, outDir});
+  if (!failure.empty() && options.progress != nullptr) {
+    *options.progress << fmt::format("report: {} {} failed ({}); the data files are complete\n",
+                                     script, outDir, failure);
   }
 }
 
