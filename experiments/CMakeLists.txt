@@ -6,6 +6,8 @@ add_library(rtplan_experiments SHARED
   src/runner.cpp
   src/outputs.cpp
   src/process.cpp
+  src/fingerprint.cpp
+  src/trials_file.cpp
   src/claims.cpp
   src/rt_fmt_paper_claims.cpp
 )

@@ -20,6 +20,7 @@ add_library(rtplan_framework SHARED
   src/stats.cpp
   src/trial.cpp
   src/record_json.cpp
+  src/file_io.cpp
   src/plugin_loader.cpp
 )
 add_library(rtplan::framework ALIAS rtplan_framework)

@@ -1,6 +1,5 @@
 #include "commands.hpp"
 
-#include <fstream>
 #include <iostream>
 #include <ostream>
 
@@ -11,6 +10,7 @@
 #include "rtplan/experiments/runner.hpp"
 #include "rtplan/experiments/suite.hpp"
 #include "rtplan/framework/errors.hpp"
+#include "rtplan/framework/file_io.hpp"
 #include "rtplan/framework/record_json.hpp"
 #include "rtplan/framework/trial.hpp"
 #include "rtplan/metrics/summary.hpp"
@@ -151,6 +151,7 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
   config.dt = options.dt;
   config.iterationsPerTick = options.iterationsPerTick;
   config.timeLimitS = options.timeLimitS;
+  config.wallClockCapS = options.wallClockCapS;
   if (options.tickBudgetUs > 0.0) {
     config.budgetMode = BudgetMode::kWallClock;
     config.tickBudgetUs = options.tickBudgetUs;
@@ -159,15 +160,15 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
 
   const TrialResult result = runTrial(scenario, planner, config);
   if (!options.svgPath.empty()) {
-    std::ofstream svg(options.svgPath);
-    if (!svg) {
-      throw ConfigError(fmt::format("--svg: cannot write '{}'", options.svgPath));
+    try {
+      writeFileAtomically(options.svgPath, metrics::renderTrialSvg(scenario, result));
+    } catch (const ConfigError& e) {
+      throw ConfigError(fmt::format("--svg: {}", e.what()));
     }
-    svg << metrics::renderTrialSvg(scenario, result);
   }
   const TrialRecord& r = result.record;
   if (options.json) {
-    out << toJson(r).dump() << '\n';
+    out << toJson(r).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     return;
   }
   fmt::print(out,

@@ -1,5 +1,10 @@
 // rtplan: list plugins, describe them, run one trial, compare planners.
 #include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -20,9 +25,44 @@
 namespace {
 
 int fail(const std::string& message) {
-  std::cerr << "rtplan: error: " << message << '\n';
+  // One line whatever the message quotes (a parser's "last read" may hold a raw newline).
+  std::string line;
+  for (const char c : message) {
+    line += c == '\n' ? std::string("\\n") : c == '\r' ? std::string("\\r") : std::string(1, c);
+  }
+  std::cerr << "rtplan: error: " << line << '\n';
   return 2;
 }
+
+/// Whole unsigned 64-bit integers only: CLI11 would take "-1" as 2^64 - 1 and saturate
+/// anything larger than 2^64 - 1.
+const CLI::Validator kUnsigned64(
+    [](const std::string& text) -> std::string {
+      std::uint64_t value = 0;
+      const char* end = text.data() + text.size();
+      const auto parsed = std::from_chars(text.data(), end, value);
+      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
+          parsed.ec != std::errc() || parsed.ptr != end) {
+        return fmt::format("expected an integer in [0, 18446744073709551615], got '{}'", text);
+      }
+      return {};
+    },
+    "UINT");
+
+/// A finite number: "nan", "inf" and overflowing literals such as 1e999 are errors (NaN passes
+/// every range check, as all its comparisons are false).
+const CLI::Validator kFinite(
+    [](const std::string& text) -> std::string {
+      char* end = nullptr;
+      errno = 0;
+      const double value = std::strtod(text.c_str(), &end);
+      if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE ||
+          !std::isfinite(value)) {
+        return fmt::format("expected a finite number, got '{}'", text);
+      }
+      return {};
+    },
+    "NUMBER");
 
 std::string versionText() {
   const std::filesystem::path data = rtplan::cli::dataDir();
@@ -85,21 +125,26 @@ int main(int argc, char** argv) {
   runCmd->add_option("--scenario", run.scenario, "built-in scenario name or scenario file")
       ->required();
   runCmd->add_option("--planner", run.planner, "planner name (see 'rtplan list')")->required();
-  runCmd->add_option("--samples", run.samples, "sample budget")->check(CLI::Range(1, 10000000));
-  runCmd->add_option("--seed", run.seed, "trial seed");
+  runCmd->add_option("--samples", run.samples, "sample budget")
+      ->check(kUnsigned64 & CLI::Range(1, 10000000));
+  runCmd->add_option("--seed", run.seed, "trial seed")->check(kUnsigned64);
   runCmd->add_option("--experiment", run.experiment, "1, 2 or 3")->check(CLI::Range(1, 3));
   runCmd->add_option("--set", run.plannerSets, "planner parameter key=value (repeatable)");
   runCmd->add_option("--scenario-set", run.scenarioSets,
                      "generator parameter key=value (repeatable)");
   runCmd->add_option("--n-e", run.iterationsPerTick, "planner iterations per tick (N_e)")
       ->check(CLI::Range(1, 1000000));
-  runCmd->add_option("--dt", run.dt, "tick length [s]")->check(CLI::Range(1e-4, 1.0));
+  runCmd->add_option("--dt", run.dt, "tick length [s]")->check(kFinite & CLI::Range(1e-4, 1.0));
   runCmd->add_option("--time-limit", run.timeLimitS, "simulated time limit [s]")
-      ->check(CLI::Range(1e-3, 1e6));
+      ->check(kFinite & CLI::Range(1e-3, 1e6));
   runCmd
       ->add_option("--tick-budget-us", run.tickBudgetUs,
                    "real-time mode: wall-clock planning budget per tick [us]")
-      ->check(CLI::Range(1.0, 1e7));
+      ->check(kFinite & CLI::Range(1.0, 1e7));
+  runCmd
+      ->add_option("--wall-clock-cap-s", run.wallClockCapS,
+                   "end the trial as timeout after this much wall-clock time (not reproducible)")
+      ->check(kFinite & CLI::Range(0.0, 1e7));
   runCmd->add_flag("--json", run.json, "print the trial record as one JSON object");
   runCmd->add_option("--svg", run.svgPath, "draw the trial to this SVG file");
 
@@ -109,10 +154,10 @@ int main(int argc, char** argv) {
   compareCmd->add_option("--scenarios", compare.scenarios, "scenario names")->delimiter(',');
   compareCmd->add_option("--planners", compare.planners, "planner names")->delimiter(',');
   compareCmd->add_option("--samples", compare.samples, "sample budget")
-      ->check(CLI::Range(1, 10000000));
+      ->check(kUnsigned64 & CLI::Range(1, 10000000));
   compareCmd->add_option("--experiment", compare.experiment, "1, 2 or 3")->check(CLI::Range(1, 3));
   compareCmd->add_option("--seeds", compare.seeds, "trials per cell (seeds 1..N)")
-      ->check(CLI::Range(1, 100000));
+      ->check(kUnsigned64 & CLI::Range(1, 100000));
 
   std::string suitePath;
   std::string outDir;
@@ -126,7 +171,7 @@ int main(int argc, char** argv) {
       ->required();
   experimentCmd->add_option("--out", outDir, "output directory (resumed if it exists)")->required();
   experimentCmd->add_option("--jobs", jobs, "parallel trials (default: all cores)")
-      ->check(CLI::Range(1, 1024));
+      ->check(kUnsigned64 & CLI::Range(1, 1024));
   experimentCmd->add_option("--shard", shard, "run only shard I of N (0-based), e.g. 3/16");
   experimentCmd->add_flag("--quiet", quiet, "no progress bar");
 
@@ -171,6 +216,12 @@ int main(int argc, char** argv) {
     }
   } catch (const std::exception& e) {
     return fail(e.what());
+  }
+  // A result that did not reach its destination (a full disk behind a redirection) is a
+  // failure, not "done".
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
+    return fail("cannot write the standard output");
   }
   return 0;
 }

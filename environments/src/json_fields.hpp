@@ -63,6 +63,9 @@ inline std::string describeValue(const Json& value) {
 /// Reads fields of one document; knows its source for the messages.
 class FieldReader {
  public:
+  /// The largest magnitude of any number in a scenario [m, m/s, ...].
+  static constexpr double kMaxMagnitude = 1e9;
+
   explicit FieldReader(std::string_view source) : source_(source) {}
 
   [[noreturn]] void fail(const std::string& path, std::string_view problem) const {
@@ -118,6 +121,11 @@ class FieldReader {
     const double x = value.get<double>();
     if (!std::isfinite(x)) {
       fail(path, "non-finite number");
+    }
+    // Beyond this, sizes and distances computed from the numbers (a world of +-1e308 is
+    // 2e308 wide) overflow to infinity and the failure would show up far from its cause.
+    if (std::abs(x) > kMaxMagnitude) {
+      fail(path, fmt::format("must be within +-{:g}, found {}", kMaxMagnitude, x));
     }
     return x;
   }

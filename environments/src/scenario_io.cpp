@@ -1,19 +1,16 @@
 #include "rtplan/environments/scenario_io.hpp"
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
-#include "json_document.hpp"
 #include "json_fields.hpp"
 #include "rtplan/framework/errors.hpp"
+#include "rtplan/framework/file_io.hpp"
+#include "rtplan/framework/json_document.hpp"
 
 namespace rtplan::environments {
 namespace {
@@ -23,6 +20,13 @@ using detail::FieldReader;
 using detail::Json;
 
 constexpr std::string_view kFormat = "rtplan-scenario/1";
+
+/// Static obstacles (boxes, circles and grid cells together) and dynamic obstacles a scenario
+/// may have: far above any real scene (the built-in maze has a few hundred), low enough that
+/// a typo such as a 10^4 x 10^4 box grid fails at load instead of after minutes of planning
+/// and gigabytes of memory.
+constexpr std::size_t kMaxStaticObstacles = 100000;
+constexpr std::size_t kMaxDynamicObstacles = 10000;
 
 /// The static obstacles of a document, each with a label for collision messages (StaticWorld
 /// keeps only the geometry).
@@ -60,6 +64,25 @@ Box parseBounds(const FieldReader& in, const Json& value, const std::string& pat
   return Box{Vec2(xMin, yMin), Vec2(xMax, yMax)};
 }
 
+/// A box given by center and size must still have min < max once rounded to doubles (a tiny
+/// size at a large coordinate does not), or it could not be written out and read back.
+Box representableBox(const FieldReader& in, const Vec2& center, const Vec2& size,
+                     const std::string& path) {
+  const Box box = Box::fromCenter(center, size);
+  if (!(box.min.x() < box.max.x() && box.min.y() < box.max.y())) {
+    in.fail(path, fmt::format("a box of size [{}, {}] at [{}, {}] is too small to represent",
+                              size.x(), size.y(), center.x(), center.y()));
+  }
+  return box;
+}
+
+void requireRoom(const FieldReader& in, const std::string& path, std::size_t have,
+                 std::size_t adding, std::size_t limit, std::string_view what) {
+  if (adding > limit || have > limit - adding) {
+    in.fail(path, fmt::format("more than {} {} in one scenario", limit, what));
+  }
+}
+
 /// {"min": [x, y], "max": [x, y]} or {"center": [x, y], "size": [w, h]}.
 Box parseBox(const FieldReader& in, const Json& value, const std::string& path) {
   in.object(value, path, {"name", "min", "max", "center", "size"});
@@ -71,7 +94,7 @@ Box parseBox(const FieldReader& in, const Json& value, const std::string& path) 
   if (centered) {
     const Vec2 center = in.point(in.required(value, path, "center"), childPath(path, "center"));
     const Vec2 size = in.size(in.required(value, path, "size"), childPath(path, "size"));
-    return Box::fromCenter(center, size);
+    return representableBox(in, center, size, childPath(path, "size"));
   }
   const Vec2 lo = in.point(in.required(value, path, "min"), childPath(path, "min"));
   const Vec2 hi = in.point(in.required(value, path, "max"), childPath(path, "max"));
@@ -102,6 +125,7 @@ StaticObstacles parseObstacles(const FieldReader& in, const Json& value, const s
   if (const Json* boxes = FieldReader::optional(value, "boxes")) {
     const std::string listPath = childPath(path, "boxes");
     in.array(*boxes, listPath);
+    requireRoom(in, listPath, 0, boxes->size(), kMaxStaticObstacles, "static obstacles");
     for (std::size_t i = 0; i < boxes->size(); ++i) {
       const std::string itemPath = childPath(listPath, i);
       out.boxes.push_back(parseBox(in, (*boxes)[i], itemPath));
@@ -111,6 +135,8 @@ StaticObstacles parseObstacles(const FieldReader& in, const Json& value, const s
   if (const Json* circles = FieldReader::optional(value, "circles")) {
     const std::string listPath = childPath(path, "circles");
     in.array(*circles, listPath);
+    requireRoom(in, listPath, out.boxes.size(), circles->size(), kMaxStaticObstacles,
+                "static obstacles");
     for (std::size_t i = 0; i < circles->size(); ++i) {
       const std::string itemPath = childPath(listPath, i);
       const Json& item = in.object((*circles)[i], itemPath, {"name", "center", "radius"});
@@ -134,9 +160,14 @@ StaticObstacles parseObstacles(const FieldReader& in, const Json& value, const s
                                        childPath(itemPath, "centers_y"));
       const Vec2 size = in.size(in.required(item, itemPath, "size"), childPath(itemPath, "size"));
       const std::string gridLabel = label("box_grid", optionalName(in, item, itemPath), itemPath);
+      // Checked before expanding: xs x ys cells is where a small file becomes a huge scene.
+      const std::size_t cells =
+          ys.size() <= kMaxStaticObstacles / xs.size() ? xs.size() * ys.size() : SIZE_MAX;
+      requireRoom(in, itemPath, out.boxes.size() + out.circles.size(), cells, kMaxStaticObstacles,
+                  "static obstacles (grid cells count one each)");
       for (std::size_t j = 0; j < ys.size(); ++j) {
         for (std::size_t i = 0; i < xs.size(); ++i) {
-          out.boxes.push_back(Box::fromCenter(Vec2(xs[i], ys[j]), size));
+          out.boxes.push_back(representableBox(in, Vec2(xs[i], ys[j]), size, itemPath));
           out.boxLabels.push_back(fmt::format("{} cell ({}, {})", gridLabel, xs[i], ys[j]));
         }
       }
@@ -325,6 +356,8 @@ Scenario parseScenarioDocument(const FieldReader& in, const Json& doc, std::stri
   }
   if (const Json* list = FieldReader::optional(doc, "dynamic_obstacles")) {
     in.array(*list, "/dynamic_obstacles");
+    requireRoom(in, "/dynamic_obstacles", 0, list->size(), kMaxDynamicObstacles,
+                "dynamic obstacles");
     for (std::size_t i = 0; i < list->size(); ++i) {
       s.dynamicObstacles.push_back(
           parseDynamicObstacle(in, (*list)[i], childPath("/dynamic_obstacles", i), i));
@@ -389,25 +422,12 @@ Json shapeJson(const ObstacleShape& shape) {
 
 Scenario parseScenario(std::string_view jsonText, std::string_view source) {
   const FieldReader in(source);
-  const Json doc = detail::parseDocument(jsonText, source);
+  const Json doc = rtplan::detail::parseDocument(jsonText, source);
   return parseScenarioDocument(in, doc, source);
 }
 
 Scenario loadScenarioFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw ConfigError(fmt::format("{}: cannot read the file: it is a directory", path));
-  }
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    throw ConfigError(fmt::format("{}: cannot read the file: {}", path, std::strerror(errno)));
-  }
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad()) {
-    throw ConfigError(fmt::format("{}: cannot read the file: read error", path));
-  }
-  return parseScenario(text.str(), path);
+  return parseScenario(readRegularFile(path, "the scenario file"), path);
 }
 
 Json toJson(const Scenario& scenario) {

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 #include <fmt/format.h>
+
+#include "rtplan/framework/file_io.hpp"
 
 namespace rtplan::experiments {
 namespace fs = std::filesystem;
@@ -50,6 +52,9 @@ std::string csvCell(const std::string& text) {
 std::map<std::string, std::string> flatten(const Json& trial) {
   std::map<std::string, std::string> row;
   for (const auto& item : trial.items()) {
+    if (item.key() == "fingerprint") {
+      continue;  // its settings are columns already; the scenario hash is kept in the JSONL
+    }
     if ((item.key() == "params" || item.key() == "resolved") && item.value().is_object()) {
       const std::string prefix = item.key() == "params" ? "param." : "resolved.";
       for (const auto& param : item.value().items()) {
@@ -94,7 +99,7 @@ void writeTrialsCsv(const std::string& path, const std::vector<Json>& trials) {
   }
   std::vector<std::string> columns = leading;
   columns.insert(columns.end(), others.begin(), others.end());
-  std::ofstream out(path, std::ios::trunc);
+  std::ostringstream out;
   for (std::size_t i = 0; i < columns.size(); ++i) {
     out << (i > 0 ? "," : "") << csvCell(columns[i]);
   }
@@ -106,6 +111,7 @@ void writeTrialsCsv(const std::string& path, const std::vector<Json>& trials) {
     }
     out << '\n';
   }
+  writeFileAtomically(path, out.str());
 }
 
 namespace {
@@ -170,7 +176,7 @@ std::vector<std::string> writeOmplLogs(const std::string& dir, const std::vector
     const std::string suite = configs.begin()->second.front()->value("suite", "rtplan");
     const std::string name = fmt::format("{}_{}_exp{}_n{}", suite, scenario, experiment, samples);
     const std::string path = (fs::path(dir) / (name + ".log")).string();
-    std::ofstream out(path, std::ios::trunc);
+    std::ostringstream out;
     std::size_t runs = 0;
     double totalCpu = 0.0;
     for (const auto& [config, list] : configs) {
@@ -227,6 +233,7 @@ std::vector<std::string> writeOmplLogs(const std::string& dir, const std::vector
       }
       out << ".\n";
     }
+    writeFileAtomically(path, out.str());
     paths.push_back(path);
   }
   return paths;

@@ -2,23 +2,26 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
+#include <exception>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <ostream>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include "fingerprint.hpp"
 #include "process.hpp"
 #include "rtplan/environments/scenario_io.hpp"
 #include "rtplan/experiments/claims.hpp"
 #include "rtplan/experiments/outputs.hpp"
 #include "rtplan/framework/errors.hpp"
+#include "rtplan/framework/file_io.hpp"
 #include "rtplan/metrics/summary.hpp"
 
 namespace rtplan::experiments {
@@ -26,33 +29,45 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 Shard parseShard(const std::string& text) {
-  const std::size_t slash = text.find('/');
-  try {
-    if (slash != std::string::npos) {
-      std::size_t used = 0;
-      const std::string indexText = text.substr(0, slash);
-      const std::string countText = text.substr(slash + 1);
-      const unsigned long index = std::stoul(indexText, &used);
-      if (used == indexText.size()) {
-        const unsigned long count = std::stoul(countText, &used);
-        if (used == countText.size() && count >= 1 && index < count) {
-          return {index, count};
-        }
-      }
+  // Digits only: std::stoul would take "-1" as 2^64 - 1 and "0x3" as 0.
+  const auto number = [](std::string_view digits, std::size_t& value) {
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string_view::npos) {
+      return false;
     }
-  } catch (const std::exception&) {
-    // fall through to the error below
+    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    return error == std::errc() && end == digits.data() + digits.size();
+  };
+  const std::size_t slash = text.find('/');
+  Shard shard;
+  if (slash != std::string::npos && number(std::string_view(text).substr(0, slash), shard.index) &&
+      number(std::string_view(text).substr(slash + 1), shard.count) && shard.count >= 1 &&
+      shard.index < shard.count) {
+    return shard;
   }
   throw ConfigError(fmt::format("--shard: expected I/N with 0 <= I < N, got '{}'", text));
 }
 
 metrics::SuiteTrial runOne(const Suite& suite, const Registries& registries,
                            const TrialSpec& spec) {
+  if (spec.scenarioIndex < suite.loadedScenarios.size()) {
+    return runOne(suite, registries, spec, suite.loadedScenarios[spec.scenarioIndex]);
+  }
+  try {
+    return runOne(suite, registries, spec,
+                  environments::resolveScenario(registries.environments, spec.scenario));
+  } catch (const std::exception& e) {
+    metrics::SuiteTrial trial = runOne(suite, registries, spec, Scenario{});
+    trial.error = e.what();
+    return trial;
+  }
+}
+
+metrics::SuiteTrial runOne(const Suite& suite, const Registries& registries, const TrialSpec& spec,
+                           const Scenario& scenario) {
   metrics::SuiteTrial trial;
   trial.identity = metrics::TrialIdentity{suite.name,         spec.key,        spec.config->config,
                                           spec.config->label, spec.repetition, suite.claimSets};
   try {
-    const Scenario scenario = environments::resolveScenario(registries.environments, spec.scenario);
     TrialConfig config;
     config.experiment = parseExperiment(spec.experiment);
     config.samples = spec.samples;
@@ -60,6 +75,7 @@ metrics::SuiteTrial runOne(const Suite& suite, const Registries& registries,
     config.dt = suite.dt;
     config.iterationsPerTick = suite.iterationsPerTick;
     config.timeLimitS = suite.timeLimitS;
+    config.wallClockCapS = suite.wallClockCapS;
     if (suite.tickBudgetUs > 0.0) {
       config.budgetMode = BudgetMode::kWallClock;
       config.tickBudgetUs = suite.tickBudgetUs;
@@ -68,7 +84,7 @@ metrics::SuiteTrial runOne(const Suite& suite, const Registries& registries,
     trial.record = runTrial(scenario, registries.planners.get(spec.config->planner), config).record;
   } catch (const std::exception& e) {
     TrialRecord& r = trial.record;  // still default: runTrial threw before returning it
-    r.scenario = fs::path(spec.scenario).stem().string();
+    r.scenario = scenario.name.empty() ? scenarioKey(spec.scenario) : scenario.name;
     r.planner = spec.config->planner;
     r.experiment = spec.experiment;
     r.samples = spec.samples;
@@ -78,54 +94,7 @@ metrics::SuiteTrial runOne(const Suite& suite, const Registries& registries,
   return trial;
 }
 
-std::vector<StoredTrial> readTrials(const std::string& path) {
-  std::vector<StoredTrial> trials;
-  std::ifstream file(path);
-  if (!file) {
-    return trials;
-  }
-  std::string line;
-  std::size_t number = 0;
-  while (std::getline(file, line)) {
-    ++number;
-    if (line.empty()) {
-      continue;
-    }
-    Json json;
-    try {
-      json = Json::parse(line);
-    } catch (const Json::parse_error&) {
-      if (file.peek() == EOF) {
-        break;  // the last line of a killed run: that trial simply runs again
-      }
-      throw ConfigError(fmt::format("{}:{}: malformed trial record", path, number));
-    }
-    metrics::SuiteTrial trial =
-        metrics::suiteTrialFromJson(json, fmt::format("{}:{}", path, number));
-    trials.push_back({std::move(json), std::move(trial)});
-  }
-  return trials;
-}
-
 namespace {
-
-/// Rewrites trials.jsonl without a truncated last line, so that appends start on a new line.
-void repairTrialsFile(const std::string& path, const std::vector<StoredTrial>& trials) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return;
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string content = text.str();
-  if (content.empty() || content.back() == '\n') {
-    return;
-  }
-  std::ofstream out(path, std::ios::trunc);
-  for (const StoredTrial& trial : trials) {
-    out << trial.json.dump() << '\n';
-  }
-}
 
 /// Trials done, rate and time left, redrawn in place on a terminal.
 class ProgressBar {
@@ -171,21 +140,130 @@ class ProgressBar {
 
 }  // namespace
 
+namespace {
+
+/// One line of trials.jsonl. `replace`: bytes that are not UTF-8 can never make writing throw.
+std::string recordLine(const Json& record) {
+  return record.dump(-1, ' ', false, Json::error_handler_t::replace) + '\n';
+}
+
+/// The trials of the matrix that `trialsPath` holds already, after checking that each record
+/// belongs to this suite and was run with the settings the suite gives now.
+std::set<std::string> finishedTrials(const std::vector<StoredTrial>& existing,
+                                     const std::map<std::string, const Json*>& expected,
+                                     const Suite& suite, const std::string& trialsPath) {
+  std::map<std::string, std::size_t> lineOf;
+  std::size_t line = 0;
+  for (const StoredTrial& stored : existing) {
+    ++line;  // readTrials keeps no blank lines, and the runner writes none
+    const std::string where = fmt::format("{}: record {}", trialsPath, line);
+    if (!stored.trial.identity) {
+      throw ConfigError(fmt::format("{} has no key: not the output of a suite", where));
+    }
+    const metrics::TrialIdentity& id = *stored.trial.identity;
+    const std::string advice = "use another --out, or delete the folder to start over";
+    if (id.suite != suite.name) {
+      throw ConfigError(
+          fmt::format("{} is of suite '{}', not '{}'; {}", where, id.suite, suite.name, advice));
+    }
+    const auto it = expected.find(id.key);
+    if (it == expected.end()) {
+      throw ConfigError(
+          fmt::format("{}: trial '{}' is not in the suite's matrix any more (the "
+                      "suite changed); {}",
+                      where, id.key, advice));
+    }
+    const auto fingerprint = stored.json.find("fingerprint");
+    const std::string difference = fingerprintDifference(
+        fingerprint == stored.json.end() ? Json() : *fingerprint, *it->second);
+    if (!difference.empty()) {
+      throw ConfigError(fmt::format("{}: trial '{}' was run with other settings: {}; {}", where,
+                                    id.key, difference, advice));
+    }
+    if (const auto [seen, fresh] = lineOf.emplace(id.key, line); !fresh) {
+      throw ConfigError(fmt::format("{}: trial '{}' is recorded twice (records {} and {})",
+                                    trialsPath, id.key, seen->second, line));
+    }
+  }
+  std::set<std::string> done;
+  for (const auto& [key, unused] : lineOf) {
+    done.insert(key);
+  }
+  return done;
+}
+
+/// Appends records, fsyncing every kSyncEvery records or kSyncSeconds, whichever comes first:
+/// a power cut loses at most that much, and the disk is not asked to sync every trial.
+class RecordSink {
+ public:
+  explicit RecordSink(const std::string& path) : file_(path) {}
+  void write(const std::string& line) {
+    file_.append(line);
+    ++unsynced_;
+    const auto now = std::chrono::steady_clock::now();
+    if (unsynced_ >= kSyncEvery || now - lastSync_ >= kSyncInterval) {
+      file_.sync();
+      unsynced_ = 0;
+      lastSync_ = now;
+    }
+  }
+  void close() { file_.close(); }
+
+ private:
+  static constexpr std::size_t kSyncEvery = 64;
+  static constexpr std::chrono::seconds kSyncInterval{2};
+  AppendFile file_;
+  std::size_t unsynced_ = 0;
+  std::chrono::steady_clock::time_point lastSync_ = std::chrono::steady_clock::now();
+};
+
+void createFolder(const std::string& dir, std::string_view option) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    throw ConfigError(fmt::format("{}: cannot create '{}': {}", option, dir, ec.message()));
+  }
+}
+
+}  // namespace
+
 RunStats runSuite(const Suite& suite, const Registries& registries, const std::string& outDir,
                   const RunOptions& options) {
-  fs::create_directories(outDir);
+  createFolder(outDir, "--out");
+  const DirectoryLock folderLock(outDir, "--out");
   const std::string trialsPath = (fs::path(outDir) / "trials.jsonl").string();
-  std::vector<StoredTrial> existing = readTrials(trialsPath);
-  repairTrialsFile(trialsPath, existing);
-  std::set<std::string> done;
-  for (const StoredTrial& stored : existing) {
-    if (stored.trial.identity) {
-      done.insert(stored.trial.identity->key);
+  if (const std::size_t removed = repairTrialsFile(trialsPath); removed > 0 && options.progress) {
+    *options.progress << fmt::format(
+        "{}: removed the torn last record ({} bytes) of a killed run\n", trialsPath, removed);
+  }
+  const std::vector<StoredTrial> existing = readTrials(trialsPath);
+
+  // Each scenario once: the suite read them at load time (a hand-made Suite did not).
+  std::vector<Scenario> ownScenarios;
+  if (suite.loadedScenarios.size() != suite.scenarios.size()) {
+    for (const std::string& name : suite.scenarios) {
+      ownScenarios.push_back(environments::resolveScenario(registries.environments, name));
     }
+  }
+  const std::vector<Scenario>& scenarios =
+      ownScenarios.empty() ? suite.loadedScenarios : ownScenarios;
+  std::vector<std::string> hashes;
+  for (const Scenario& scenario : scenarios) {
+    hashes.push_back(scenarioHash(scenario));
   }
 
   const std::vector<TrialSpec> matrix = expandMatrix(suite);
-  std::vector<const TrialSpec*> todo;
+  std::vector<Json> fingerprints;
+  fingerprints.reserve(matrix.size());
+  std::map<std::string, const Json*> expected;
+  for (const TrialSpec& spec : matrix) {
+    fingerprints.push_back(trialFingerprint(suite, registries, spec, scenarios[spec.scenarioIndex],
+                                            hashes[spec.scenarioIndex]));
+    expected.emplace(spec.key, &fingerprints.back());
+  }
+  const std::set<std::string> done = finishedTrials(existing, expected, suite, trialsPath);
+
+  std::vector<std::size_t> todo;
   RunStats stats;
   for (std::size_t i = 0; i < matrix.size(); ++i) {
     if (i % options.shard.count != options.shard.index) {
@@ -195,25 +273,37 @@ RunStats runSuite(const Suite& suite, const Registries& registries, const std::s
     if (done.count(matrix[i].key) != 0) {
       ++stats.skipped;
     } else {
-      todo.push_back(&matrix[i]);
+      todo.push_back(i);
     }
   }
 
-  std::ofstream out(trialsPath, std::ios::app);
-  if (!out) {
-    throw ConfigError(fmt::format("--out: cannot write '{}'", trialsPath));
-  }
+  RecordSink out(trialsPath);
   std::mutex mutex;
   std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr failure;  // the first write error; it ends the sweep
   std::size_t finished = 0;
   ProgressBar bar(options.progress, todo.size());
   bar.update(0, 0);
   const auto worker = [&] {
-    for (std::size_t i = next++; i < todo.size(); i = next++) {
-      const metrics::SuiteTrial trial = runOne(suite, registries, *todo[i]);
-      const std::string line = metrics::toJson(trial).dump();
+    for (std::size_t i = next++; i < todo.size() && !stop; i = next++) {
+      const TrialSpec& spec = matrix[todo[i]];
+      const metrics::SuiteTrial trial =
+          runOne(suite, registries, spec, scenarios[spec.scenarioIndex]);
+      Json record = metrics::toJson(trial);
+      record["fingerprint"] = fingerprints[todo[i]];
+      const std::string line = recordLine(record);
       const std::lock_guard<std::mutex> lock(mutex);
-      out << line << '\n' << std::flush;  // a killed run loses only trials in flight
+      if (stop) {
+        return;
+      }
+      try {
+        out.write(line);  // one write() per record: a kill tears at most this one
+      } catch (...) {
+        failure = std::current_exception();
+        stop = true;
+        return;
+      }
       ++finished;
       if (trial.error) {
         ++stats.errors;
@@ -230,6 +320,9 @@ RunStats runSuite(const Suite& suite, const Registries& registries, const std::s
   for (std::thread& t : threads) {
     t.join();
   }
+  if (failure) {
+    std::rethrow_exception(failure);
+  }
   out.close();
   stats.ran = finished;
 
@@ -243,67 +336,44 @@ std::size_t mergeShards(const std::vector<std::string>& shardDirs, const std::st
                         const RunOptions& options) {
   std::map<std::string, StoredTrial> byKey;
   std::set<std::string> claimSets;  // of every record: shards of one suite name the same
+  std::set<std::string> suites;
+  MergeConsistency consistency;
+  createFolder(outDir, "merge --out");
+  const DirectoryLock folderLock(outDir, "merge --out");
   for (const std::string& dir : shardDirs) {
     const std::string path = (fs::path(dir) / "trials.jsonl").string();
     if (!fs::exists(path)) {
       throw ConfigError(fmt::format("merge: '{}' has no trials.jsonl", dir));
     }
+    std::size_t line = 0;
     for (StoredTrial& stored : readTrials(path)) {
+      ++line;
       if (!stored.trial.identity) {
         throw ConfigError(fmt::format("merge: a record in '{}' has no key", path));
+      }
+      consistency.add(stored.json, fmt::format("{} record {}", path, line));
+      suites.insert(stored.trial.identity->suite);
+      if (suites.size() > 1) {
+        throw ConfigError(fmt::format("merge: the folders hold trials of more than one suite ({})",
+                                      fmt::join(suites, ", ")));
       }
       claimSets.insert(stored.trial.identity->claimSets.begin(),
                        stored.trial.identity->claimSets.end());
       byKey.emplace(stored.trial.identity->key, std::move(stored));
     }
   }
-  fs::create_directories(outDir);
   std::vector<StoredTrial> trials;
-  std::ofstream out(fs::path(outDir) / "trials.jsonl", std::ios::trunc);
+  std::string text;
   for (auto& [key, stored] : byKey) {
-    out << stored.json.dump() << '\n';
+    text += recordLine(stored.json);
     trials.push_back(std::move(stored));
   }
-  out.close();
+  // Written whole and renamed: a killed merge leaves the old trials.jsonl or the new one.
+  writeFileAtomically((fs::path(outDir) / "trials.jsonl").string(), text);
   if (options.writeReports) {
     writeReports(outDir, trials, {claimSets.begin(), claimSets.end()}, options);
   }
   return trials.size();
-}
-
-void writeReports(const std::string& outDir, const std::vector<StoredTrial>& trials,
-                  const std::vector<std::string>& claimSets, const RunOptions& options) {
-  const fs::path dir(outDir);
-  // Every output in the canonical order, so that none depends on the order in which the
-  // trials finished (--jobs).
-  std::vector<metrics::SuiteTrial> typed;
-  for (const StoredTrial& stored : trials) {
-    typed.push_back(stored.trial);
-  }
-  std::vector<Json> records;
-  for (const std::size_t i : metrics::canonicalOrder(typed)) {
-    records.push_back(trials[i].json);
-  }
-  writeTrialsCsv((dir / "trials.csv").string(), records);
-  const metrics::SuiteSummary summary(std::move(typed), 1);
-  std::ofstream(dir / "summary.json") << summaryDocument(summary, claimSets).dump(2) << '\n';
-  writeOmplLogs((dir / "ompl").string(), records);
-  // The caller says where the renderer is (the CLI: <share/rtplan>/scripts/report.py); no path
-  // is compiled in.
-  const std::string& script = options.reportScript;
-  if (script.empty() || !fs::exists(script) || !fs::exists("/usr/bin/python3")) {
-    if (options.progress != nullptr) {
-      *options.progress << fmt::format("report: {} or /usr/bin/python3 not found; no report.html\n",
-                                       script.empty() ? "(no report script given)" : script);
-    }
-    return;
-  }
-  // An argument vector, no shell: the paths reach the script as they are, quotes and all.
-  const std::string failure = runProgram({"/usr/bin/python3", script, outDir});
-  if (!failure.empty() && options.progress != nullptr) {
-    *options.progress << fmt::format("report: {} {} failed ({}); the data files are complete\n",
-                                     script, outDir, failure);
-  }
 }
 
 }  // namespace rtplan::experiments

@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <map>
 #include <set>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -14,6 +13,8 @@
 #include "rtplan/environments/scenario_io.hpp"
 #include "rtplan/experiments/claims.hpp"
 #include "rtplan/framework/errors.hpp"
+#include "rtplan/framework/file_io.hpp"
+#include "rtplan/framework/json_document.hpp"
 
 namespace rtplan::experiments {
 namespace {
@@ -73,6 +74,10 @@ class Reader {
     if (!value.is_number_integer()) {
       fail(pointer, fmt::format("expected an integer, found {}", value.dump()));
     }
+    if (value.is_number_unsigned() &&
+        value.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)) {
+      fail(pointer, fmt::format("must be in [{}, {}], got {}", min, max, value.dump()));
+    }
     const auto x = value.get<std::int64_t>();
     if (x < min || x > max) {
       fail(pointer, fmt::format("must be in [{}, {}], got {}", min, max, x));
@@ -92,23 +97,39 @@ class Reader {
 
   std::vector<int> experiments(const Json& value, const std::string& pointer) const {
     std::vector<int> out;
-    const Json& list = array(value, pointer, true);
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      out.push_back(static_cast<int>(integer(list[i], fmt::format("{}/{}", pointer, i), 1, 3)));
+    for (const std::int64_t x : distinctIntegers(value, pointer, 1, 3)) {
+      out.push_back(static_cast<int>(x));
     }
     return out;
   }
 
   std::vector<std::size_t> samples(const Json& value, const std::string& pointer) const {
     std::vector<std::size_t> out;
-    const Json& list = array(value, pointer, true);
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      out.push_back(static_cast<std::size_t>(
-          integer(list[i], fmt::format("{}/{}", pointer, i), 1, 10000000)));
+    for (const std::int64_t x : distinctIntegers(value, pointer, 1, 10000000)) {
+      out.push_back(static_cast<std::size_t>(x));
     }
     return out;
   }
 
+ private:
+  /// A non-empty list without repeats: a value given twice would run, and count, its trials
+  /// twice.
+  std::vector<std::int64_t> distinctIntegers(const Json& value, const std::string& pointer,
+                                             std::int64_t min, std::int64_t max) const {
+    std::vector<std::int64_t> out;
+    const Json& list = array(value, pointer, true);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string itemPointer = fmt::format("{}/{}", pointer, i);
+      const std::int64_t x = integer(list[i], itemPointer, min, max);
+      if (std::find(out.begin(), out.end(), x) != out.end()) {
+        fail(itemPointer, fmt::format("{} is listed twice", x));
+      }
+      out.push_back(x);
+    }
+    return out;
+  }
+
+ public:
  private:
   std::string source_;
 };
@@ -147,23 +168,13 @@ std::vector<std::string> pluginPaths(const Reader& in, const Json& doc,
   return paths;
 }
 
+/// Duplicate keys, malformed text and non-finite literals (1e999) are errors naming the
+/// source, the field and the line, as in scenario files.
 Json parseJson(std::string_view jsonText, std::string_view source) {
-  try {
-    return Json::parse(jsonText);
-  } catch (const Json::parse_error& e) {
-    throw ConfigError(fmt::format("{}: malformed JSON: {}", source, e.what()));
-  }
+  return rtplan::detail::parseDocument(jsonText, source);
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) {
-    throw ConfigError(fmt::format("{}: cannot read the suite file", path));
-  }
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
+std::string readText(const std::string& path) { return readRegularFile(path, "the suite file"); }
 
 std::string folderOf(const std::string& path) {
   const std::string dir = std::filesystem::path(path).parent_path().string();
@@ -195,6 +206,8 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
   }
   suite.plugins = pluginPaths(in, doc, baseDir);
   const Json& scenarios = in.array(in.required(doc, "", "scenarios"), "/scenarios", true);
+  std::map<std::string, std::string> pointerOfKey;   // a trial key's scenario part
+  std::map<std::string, std::string> pointerOfName;  // the scenario's own name (records, summary)
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const std::string pointer = fmt::format("/scenarios/{}", i);
     std::string name = in.string(scenarios[i], pointer);
@@ -206,12 +219,25 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
       }
       name = path.string();
     }
+    // Read once here: the sweep runs exactly this content, however the file changes later.
+    Scenario scenario;
     try {
-      environments::resolveScenario(registries.environments, name);
+      scenario = environments::resolveScenario(registries.environments, name);
     } catch (const ConfigError& e) {
       in.fail(pointer, e.what());
     }
+    const std::string key = scenarioKey(name);
+    if (const auto [it, fresh] = pointerOfKey.emplace(key, pointer); !fresh) {
+      in.fail(pointer,
+              fmt::format("'{}' gives the trial keys of {} ('{}') again", name, it->second, key));
+    }
+    if (const auto [it, fresh] = pointerOfName.emplace(scenario.name, pointer); !fresh) {
+      in.fail(pointer, fmt::format("scenario name '{}' is also the name of {}; their trials "
+                                   "would be pooled (give the file its own \"name\")",
+                                   scenario.name, it->second));
+    }
     suite.scenarios.push_back(name);
+    suite.loadedScenarios.push_back(std::move(scenario));
   }
   suite.experiments = in.experiments(in.required(doc, "", "experiments"), "/experiments");
   suite.samples = in.samples(in.required(doc, "", "samples"), "/samples");
@@ -261,7 +287,7 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
 
   if (doc.contains("trial")) {
     const Json& t = doc["trial"];
-    in.keys(t, "/trial", {"dt", "n_e", "time_limit_s", "tick_budget_us"});
+    in.keys(t, "/trial", {"dt", "n_e", "time_limit_s", "tick_budget_us", "wall_clock_cap_s"});
     if (t.contains("dt")) suite.dt = in.number(t["dt"], "/trial/dt", 1e-4, 1.0);
     if (t.contains("n_e")) suite.iterationsPerTick = in.integer(t["n_e"], "/trial/n_e", 1, 1000000);
     if (t.contains("time_limit_s")) {
@@ -269,6 +295,15 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
     }
     if (t.contains("tick_budget_us")) {
       suite.tickBudgetUs = in.number(t["tick_budget_us"], "/trial/tick_budget_us", 0.0, 1e7);
+    }
+    if (t.contains("wall_clock_cap_s")) {
+      suite.wallClockCapS = in.number(t["wall_clock_cap_s"], "/trial/wall_clock_cap_s", 0.0, 1e7);
+    }
+    const double ticks = std::ceil(suite.timeLimitS / suite.dt);
+    if (ticks > static_cast<double>(kMaxTicks)) {
+      in.fail("/trial/time_limit_s",
+              fmt::format("time_limit_s / dt = {} ticks per trial, more than the limit of {}",
+                          ticks, kMaxTicks));
     }
   }
   if (doc.contains("claims")) {
@@ -287,6 +322,14 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
       suite.claimSets.push_back(std::move(name));
     }
   }
+  const std::size_t trials = matrixSize(suite);
+  if (trials > kMaxMatrixTrials) {
+    in.fail("/repetitions",
+            fmt::format("the matrix has {} trials (scenarios x experiments x configurations x "
+                        "samples x repetitions), more than the limit of {}",
+                        trials == SIZE_MAX ? std::string("too many") : std::to_string(trials),
+                        kMaxMatrixTrials));
+  }
   return suite;
 }
 
@@ -298,10 +341,37 @@ std::vector<std::string> readSuitePlugins(const std::string& path) {
   return pluginPaths(Reader(path), parseJson(readText(path), path), folderOf(path));
 }
 
+std::string scenarioKey(const std::string& scenario) {
+  return std::filesystem::path(scenario).stem().string();
+}
+
+std::size_t matrixSize(const Suite& suite) {
+  // Saturating: a suite written to exhaust memory must not wrap around to a small number.
+  const auto times = [](std::size_t a, std::size_t b) {
+    return a != 0 && b > SIZE_MAX / a ? SIZE_MAX : a * b;
+  };
+  std::size_t total = 0;
+  for (const int experiment : suite.experiments) {
+    for (const PlannerConfig& config : suite.planners) {
+      const auto& experiments = config.experiments.empty() ? suite.experiments : config.experiments;
+      if (std::find(experiments.begin(), experiments.end(), experiment) == experiments.end()) {
+        continue;
+      }
+      const std::size_t samples =
+          config.samples.empty() ? suite.samples.size() : config.samples.size();
+      const std::size_t cell = times(times(suite.scenarios.size(), samples),
+                                     static_cast<std::size_t>(suite.repetitions));
+      total = total > SIZE_MAX - cell ? SIZE_MAX : total + cell;
+    }
+  }
+  return total;
+}
+
 std::vector<TrialSpec> expandMatrix(const Suite& suite) {
   std::vector<TrialSpec> specs;
-  for (const std::string& scenario : suite.scenarios) {
-    const std::string scenarioKey = std::filesystem::path(scenario).stem().string();
+  for (std::size_t s = 0; s < suite.scenarios.size(); ++s) {
+    const std::string& scenario = suite.scenarios[s];
+    const std::string keyPrefix = scenarioKey(scenario);
     for (const int experiment : suite.experiments) {
       for (const PlannerConfig& config : suite.planners) {
         const auto& experiments =
@@ -312,9 +382,10 @@ std::vector<TrialSpec> expandMatrix(const Suite& suite) {
         for (const std::size_t samples : config.samples.empty() ? suite.samples : config.samples) {
           for (int rep = 0; rep < suite.repetitions; ++rep) {
             TrialSpec spec;
-            spec.key = fmt::format("{}/{}/exp{}/n{}/rep{}", scenarioKey, config.config, experiment,
+            spec.key = fmt::format("{}/{}/exp{}/n{}/rep{}", keyPrefix, config.config, experiment,
                                    samples, rep);
             spec.scenario = scenario;
+            spec.scenarioIndex = s;
             spec.config = &config;
             spec.experiment = experiment;
             spec.samples = samples;

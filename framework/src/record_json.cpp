@@ -170,6 +170,13 @@ ParamValue paramValue(const RecordReader& in, const std::string& key, const json
 
 }  // namespace
 
+std::string toValidUtf8(std::string_view text) {
+  // nlohmann's own UTF-8 decoder decides, so that whatever it accepts here it will also write.
+  const nlohmann::json value = std::string(text);
+  const std::string quoted = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return nlohmann::json::parse(quoted).get<std::string>();
+}
+
 nlohmann::json toJson(const TrialRecord& r) {
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [key, value] : r.params) {
@@ -180,7 +187,7 @@ nlohmann::json toJson(const TrialRecord& r) {
     resolved[key] = value;
   }
   return {
-      {"scenario", r.scenario},
+      {"scenario", toValidUtf8(r.scenario)},
       {"planner", r.planner},
       {"planner_origin", r.plannerOrigin},
       {"planner_version", r.plannerVersion},
@@ -190,7 +197,7 @@ nlohmann::json toJson(const TrialRecord& r) {
       {"planner_seed", r.plannerSeed},
       {"obstacle_seeds", r.obstacleSeeds},
       {"status", toString(r.status)},
-      {"failure_reason", r.failureReason},
+      {"failure_reason", toValidUtf8(r.failureReason)},
       {"planned_cost", orNull(r.plannedCost)},
       {"executed_cost", r.executedCost},
       {"planning_time_s", orNull(r.planningTimeS)},

@@ -61,6 +61,12 @@ void validate(const TrialConfig& config) {
       "tick_budget_us", "must be in (0, 1e7] microseconds");
   require(std::isfinite(config.timeLimitS) && config.timeLimitS > 0.0 && config.timeLimitS <= 1e6,
           "time_limit_s", "must be in (0, 1e6] seconds");
+  // Each tick keeps its CPU time for the percentiles: 10^10 ticks (1e6 s at dt 1e-4) would be
+  // 80 GB before the trial ends.
+  require(config.timeLimitS / config.dt <= 1e7, "time_limit_s",
+          "time_limit_s / dt must be at most 1e7 ticks");
+  require(std::isfinite(config.wallClockCapS) && config.wallClockCapS >= 0.0, "wall_clock_cap_s",
+          "must be >= 0 seconds");
 }
 
 PlanningProblem planningProblem(const Scenario& scenario, std::size_t samples) {

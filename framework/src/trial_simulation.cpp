@@ -20,6 +20,7 @@ TrialSimulation::TrialSimulation(const Scenario& scenario, const PlannerEntry& p
       robot_(scenario.start),
       minClearance_(std::numeric_limits<double>::infinity()) {
   validate(config_);
+  wallStart_ = config_.wallClockCapS > 0.0 ? wallNow() : 0.0;
   if (!scenario_.world) {
     throw ConfigError(fmt::format("scenario '{}' has no world", scenario_.name));
   }
@@ -172,6 +173,9 @@ bool TrialSimulation::step() {
     record.arrivalTimeS = endTime;
     finished_ = true;
   } else if (record.ticks >= maxTicks_) {
+    finished_ = true;  // status stays timeout
+  } else if (config_.wallClockCapS > 0.0 && wallNow() - wallStart_ >= config_.wallClockCapS) {
+    record.failureReason = fmt::format("wall-clock cap of {} s reached", config_.wallClockCapS);
     finished_ = true;  // status stays timeout
   }
   return !finished_;

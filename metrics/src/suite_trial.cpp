@@ -119,9 +119,13 @@ json toJson(const SuiteTrial& trial) {
   json out;
   if (trial.error) {
     const TrialRecord& r = trial.record;
-    out = {{"scenario", r.scenario}, {"planner", r.planner}, {"experiment", r.experiment},
-           {"samples", r.samples},   {"seed", r.seed},       {"status", kErrorStatus},
-           {"error", *trial.error}};
+    out = {{"scenario", r.scenario},
+           {"planner", r.planner},
+           {"experiment", r.experiment},
+           {"samples", r.samples},
+           {"seed", r.seed},
+           {"status", kErrorStatus},
+           {"error", toValidUtf8(*trial.error)}};
   } else {
     out = toJson(trial.record);
   }

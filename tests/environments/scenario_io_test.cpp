@@ -288,7 +288,8 @@ TEST(ScenarioIo, RejectsUnreadableFile) {
     loadScenarioFile(path);
     FAIL() << "loaded a file that does not exist";
   } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(path + ": cannot read the file"));
+    EXPECT_THAT(e.what(),
+                HasSubstr(path + ": cannot read the scenario file: No such file or directory"));
   }
   EXPECT_THROW(loadScenarioFile(std::filesystem::temp_directory_path().string()), ConfigError);
 }

@@ -70,7 +70,7 @@ TEST(Suite, BadSuitesNameTheFieldAndTheProblem) {
   const std::string base = R"("format": "rtplan-suite/1", "name": "x", "scenarios": ["wall"],
       "experiments": [1], "samples": [100], "repetitions": 1)";
   const std::string fmtPlanner = R"("planners": [{"planner": "fmt_star"}])";
-  EXPECT_THAT(suiteError("{"), HasSubstr("s.json: malformed JSON"));
+  EXPECT_THAT(suiteError("{"), HasSubstr("s.json: /: malformed JSON"));
   EXPECT_THAT(suiteError("{" + base + ", " + fmtPlanner + R"(, "extra": 1})"),
               HasSubstr("/extra: unknown key"));
   EXPECT_THAT(suiteError("{" + base + R"(, "planners": [{"planner": "fmt"}]})"),

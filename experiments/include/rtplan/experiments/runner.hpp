@@ -37,12 +37,19 @@ struct RunStats {
 /// Runs every trial of the suite's matrix (or of one shard) that `outDir/trials.jsonl` does not
 /// hold yet, on `jobs` threads, appending each record as soon as it is done; then writes the
 /// reports. Results do not depend on the number of jobs or on the order of completion.
+/// Holds an exclusive lock on `outDir`; repairs a torn tail; refuses (ConfigError) records of
+/// another suite, of trials not in the matrix, or whose fingerprint differs from what the
+/// suite gives now. A failed write ends the run with a ConfigError; the records written
+/// before it stay whole.
 RunStats runSuite(const Suite& suite, const Registries& registries, const std::string& outDir,
                   const RunOptions& options);
 
 /// Runs one trial and returns its record with the suite's identity (suite, key, config, label,
 /// repetition, claim sets). An exception becomes a trial with `error` set to its message.
 metrics::SuiteTrial runOne(const Suite& suite, const Registries& registries, const TrialSpec& spec);
+/// The same on a scenario already read (a sweep reads each scenario once).
+metrics::SuiteTrial runOne(const Suite& suite, const Registries& registries, const TrialSpec& spec,
+                           const Scenario& scenario);
 
 /// One line of trials.jsonl, as written (kept whole, so that merge copies even fields this
 /// version does not know) and as read into the typed form everything downstream uses.
@@ -55,6 +62,11 @@ struct StoredTrial {
 /// malformed line, or a record with a missing field or a wrong type, is a ConfigError naming
 /// the file, the line and the field.
 std::vector<StoredTrial> readTrials(const std::string& path);
+
+/// Repairs trials.jsonl after a crash: cuts an unterminated last record, then a last line that
+/// does not parse, each with one ftruncate (never a rewrite: a kill during the repair loses no
+/// finished trial). Returns the bytes removed; a missing file is left alone.
+std::size_t repairTrialsFile(const std::string& path);
 
 /// Combines the trials of shard directories into `outDir` (sorted by key, duplicates of a key
 /// dropped), then writes the reports. Every record carries its suite name, key, configuration

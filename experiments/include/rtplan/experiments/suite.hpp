@@ -7,6 +7,7 @@
 
 #include "rtplan/framework/params.hpp"
 #include "rtplan/framework/registry.hpp"
+#include "rtplan/framework/scenario.hpp"
 #include "rtplan/framework/trial.hpp"
 
 namespace rtplan::experiments {
@@ -29,6 +30,10 @@ struct Suite {
   std::string description;
   std::uint64_t seed = 1;
   std::vector<std::string> scenarios;  ///< registered names or scenario files
+  /// The scenarios as read at load time, one per entry of `scenarios`: the sweep runs these,
+  /// so editing a file mid-sweep changes nothing. Empty for a hand-made Suite (the runner then
+  /// reads each scenario once itself).
+  std::vector<Scenario> loadedScenarios;
   std::vector<int> experiments;
   std::vector<std::size_t> samples;
   int repetitions = 1;
@@ -37,11 +42,19 @@ struct Suite {
   std::int64_t iterationsPerTick = 32;
   double timeLimitS = 300.0;
   double tickBudgetUs = 0.0;  ///< > 0: real-time (wall-clock) mode
+  /// > 0: a trial still running after this much wall-clock time ends as `timeout`. The wall
+  /// clock then decides where such a trial stops, so its record is not reproducible.
+  double wallClockCapS = 0.0;
   /// Claim sets checked in summary.json (experiments/claims.hpp); none unless named.
   std::vector<std::string> claimSets;
   /// The plugin libraries the suite names ("plugins"), resolved against its folder.
   std::vector<std::string> plugins;
 };
+
+/// Trials a suite may have, and ticks per trial: beyond these a suite (a typo, or a hostile
+/// file) would exhaust memory before the first trial ends.
+inline constexpr std::size_t kMaxMatrixTrials = 1000000;
+inline constexpr std::int64_t kMaxTicks = 10000000;
 
 /// Parses and validates a suite document against the registries: unknown keys, wrong types,
 /// unknown planners or scenarios and invalid parameters are ConfigErrors naming the source
@@ -59,6 +72,7 @@ std::vector<std::string> readSuitePlugins(const std::string& path);
 struct TrialSpec {
   std::string key;  ///< unique: scenario/config/exp<e>/n<samples>/rep<r>
   std::string scenario;
+  std::size_t scenarioIndex = 0;  ///< in Suite::scenarios
   const PlannerConfig* config = nullptr;
   int experiment = 1;
   std::size_t samples = 0;
@@ -70,5 +84,10 @@ struct TrialSpec {
 /// repetition, so every configuration, experiment and sample count of repetition r sees the
 /// same obstacle motion: comparisons are paired.
 std::vector<TrialSpec> expandMatrix(const Suite& suite);
+/// The number of trials expandMatrix would give (SIZE_MAX when that overflows).
+std::size_t matrixSize(const Suite& suite);
+/// The scenario part of the trial keys of a `scenarios` entry: "wall" for "wall" and for
+/// "dir/wall.json".
+std::string scenarioKey(const std::string& scenario);
 
 }  // namespace rtplan::experiments

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
@@ -7,6 +8,12 @@
 #include "rtplan/framework/trial.hpp"
 
 namespace rtplan {
+
+/// `text` with every byte sequence that is not valid UTF-8 replaced by U+FFFD. Strings that
+/// come from outside (exception messages, plugin failure reasons, file names) go through it
+/// before they enter a JSON value: serializing invalid UTF-8 throws, and a throw while writing
+/// a record would end the whole sweep.
+std::string toValidUtf8(std::string_view text);
 
 /// The trial record as one JSON object (docs/trial-record.md lists the fields).
 nlohmann::json toJson(const TrialRecord& record);

@@ -40,6 +40,10 @@ struct TrialConfig {
   std::int64_t iterationsPerTick = 32;  ///< N_e
   double tickBudgetUs = 1000.0;         ///< wall-clock budget per tick in kWallClock mode
   double timeLimitS = 300.0;            ///< simulated time after which the trial times out
+  /// > 0: wall-clock seconds after which a trial still running ends as timeout (checked after
+  /// each tick). Only a guard against runaway trials: where such a trial stops depends on the
+  /// machine, so its record is not reproducible. 0 = no cap.
+  double wallClockCapS = 0.0;
   ParamOverrides plannerParams;
   /// The clock of wall-clock mode [s]; empty = the monotonic wall clock. Tests inject a fake
   /// clock to check the budget logic deterministically.

@@ -55,6 +55,7 @@ class TrialSimulation {
   Scenario scenario_;  // a copy: the world itself is shared
   TrialConfig config_;
   std::int64_t maxTicks_ = 0;
+  double wallStart_ = 0.0;  // for TrialConfig::wallClockCapS
   std::unique_ptr<Planner> planner_;
   std::vector<DynamicObstacle> obstacles_;
   TrialResult result_;

@@ -16,7 +16,7 @@
 
 #include "rtplan/framework/errors.hpp"
 
-namespace rtplan::environments::detail {
+namespace rtplan::detail {
 
 class PathTrackingSax : public nlohmann::json_sax<nlohmann::json> {
  public:
@@ -133,4 +133,4 @@ inline nlohmann::json parseDocument(std::string_view text, std::string_view sour
   }
 }
 
-}  // namespace rtplan::environments::detail
+}  // namespace rtplan::detail
