@@ -126,7 +126,8 @@ int main(int argc, char** argv) {
       ->required();
   runCmd->add_option("--planner", run.planner, "planner name (see 'rtplan list')")->required();
   runCmd->add_option("--samples", run.samples, "sample budget")
-      ->check(kUnsigned64 & CLI::Range(1, 10000000));
+      ->check(kUnsigned64)
+      ->check(CLI::Range(1, 10000000));
   runCmd->add_option("--seed", run.seed, "trial seed")->check(kUnsigned64);
   runCmd->add_option("--experiment", run.experiment, "1, 2 or 3")->check(CLI::Range(1, 3));
   runCmd->add_option("--set", run.plannerSets, "planner parameter key=value (repeatable)");
@@ -134,17 +135,22 @@ int main(int argc, char** argv) {
                      "generator parameter key=value (repeatable)");
   runCmd->add_option("--n-e", run.iterationsPerTick, "planner iterations per tick (N_e)")
       ->check(CLI::Range(1, 1000000));
-  runCmd->add_option("--dt", run.dt, "tick length [s]")->check(kFinite & CLI::Range(1e-4, 1.0));
+  runCmd->add_option("--dt", run.dt, "tick length [s]")
+      ->check(kFinite)
+      ->check(CLI::Range(1e-4, 1.0));
   runCmd->add_option("--time-limit", run.timeLimitS, "simulated time limit [s]")
-      ->check(kFinite & CLI::Range(1e-3, 1e6));
+      ->check(kFinite)
+      ->check(CLI::Range(1e-3, 1e6));
   runCmd
       ->add_option("--tick-budget-us", run.tickBudgetUs,
                    "real-time mode: wall-clock planning budget per tick [us]")
-      ->check(kFinite & CLI::Range(1.0, 1e7));
+      ->check(kFinite)
+      ->check(CLI::Range(1.0, 1e7));
   runCmd
       ->add_option("--wall-clock-cap-s", run.wallClockCapS,
                    "end the trial as timeout after this much wall-clock time (not reproducible)")
-      ->check(kFinite & CLI::Range(0.0, 1e7));
+      ->check(kFinite)
+      ->check(CLI::Range(0.0, 1e7));
   runCmd->add_flag("--json", run.json, "print the trial record as one JSON object");
   runCmd->add_option("--svg", run.svgPath, "draw the trial to this SVG file");
 
@@ -154,10 +160,12 @@ int main(int argc, char** argv) {
   compareCmd->add_option("--scenarios", compare.scenarios, "scenario names")->delimiter(',');
   compareCmd->add_option("--planners", compare.planners, "planner names")->delimiter(',');
   compareCmd->add_option("--samples", compare.samples, "sample budget")
-      ->check(kUnsigned64 & CLI::Range(1, 10000000));
+      ->check(kUnsigned64)
+      ->check(CLI::Range(1, 10000000));
   compareCmd->add_option("--experiment", compare.experiment, "1, 2 or 3")->check(CLI::Range(1, 3));
   compareCmd->add_option("--seeds", compare.seeds, "trials per cell (seeds 1..N)")
-      ->check(kUnsigned64 & CLI::Range(1, 100000));
+      ->check(kUnsigned64)
+      ->check(CLI::Range(1, 100000));
 
   std::string suitePath;
   std::string outDir;
@@ -171,7 +179,8 @@ int main(int argc, char** argv) {
       ->required();
   experimentCmd->add_option("--out", outDir, "output directory (resumed if it exists)")->required();
   experimentCmd->add_option("--jobs", jobs, "parallel trials (default: all cores)")
-      ->check(kUnsigned64 & CLI::Range(1, 1024));
+      ->check(kUnsigned64)
+      ->check(CLI::Range(1, 1024));
   experimentCmd->add_option("--shard", shard, "run only shard I of N (0-based), e.g. 3/16");
   experimentCmd->add_flag("--quiet", quiet, "no progress bar");
 
