@@ -4,3 +4,6 @@ add_test(NAME robustness.cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/robustness_test.sh $<TARGET_FILE:rtplan>
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(robustness.cli PROPERTIES LABELS robustness TIMEOUT 120)
+
+rtplan_add_test(rtplan_robustness_test SOURCES durability_test.cpp
+  LIBS rtplan::experiments rtplan::builtin)
