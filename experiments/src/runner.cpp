@@ -321,6 +321,10 @@ RunStats runSuite(const Suite& suite, const Registries& registries, const std::s
     t.join();
   }
   if (failure) {
+    try {
+      out.close();  // keep what was written durable; the write error is the news
+    } catch (const ConfigError&) {
+    }
     std::rethrow_exception(failure);
   }
   out.close();
