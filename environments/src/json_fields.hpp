@@ -33,7 +33,7 @@ inline std::string childPath(const std::string& parent, std::size_t index) {
 inline std::string describeValue(const Json& value) {
   constexpr std::size_t kMaxShown = 40;
   auto shown = [&] {
-    std::string text = value.dump();
+    std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     if (text.size() > kMaxShown) {
       text = text.substr(0, kMaxShown) + "...";
     }

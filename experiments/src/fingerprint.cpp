@@ -48,7 +48,8 @@ std::string scopeOf(const std::string& field, const Json& record) {
 
 std::string scenarioHash(const Scenario& scenario) {
   // FNV-1a over the canonical document: any change to the scene changes the document.
-  const std::string text = environments::toJson(scenario).dump();
+  const std::string text =
+      environments::toJson(scenario).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   std::uint64_t hash = 14695981039346656037ULL;
   for (const char c : text) {
     hash ^= static_cast<unsigned char>(c);

@@ -34,7 +34,7 @@ std::string scalarText(const Json& value) {
     }
     return out;
   }
-  return value.dump();
+  return value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string csvCell(const std::string& text) {

@@ -72,11 +72,15 @@ class Reader {
   std::int64_t integer(const Json& value, const std::string& pointer, std::int64_t min,
                        std::int64_t max) const {
     if (!value.is_number_integer()) {
-      fail(pointer, fmt::format("expected an integer, found {}", value.dump()));
+      fail(pointer,
+           fmt::format("expected an integer, found {}",
+                       value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
     }
     if (value.is_number_unsigned() &&
         value.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)) {
-      fail(pointer, fmt::format("must be in [{}, {}], got {}", min, max, value.dump()));
+      fail(pointer,
+           fmt::format("must be in [{}, {}], got {}", min, max,
+                       value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
     }
     const auto x = value.get<std::int64_t>();
     if (x < min || x > max) {

@@ -67,7 +67,8 @@ class RecordReader {
     if (!v.is_number_integer() ||
         (v.is_number_unsigned() &&
          v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))) {
-      fail(field, fmt::format("expected an integer, found {}", v.dump()));
+      fail(field, fmt::format("expected an integer, found {}",
+                              v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
     }
     const auto x = v.get<std::int64_t>();
     if (x < min || x > max) {
@@ -124,7 +125,8 @@ class RecordReader {
   std::uint64_t unsignedValue(std::string_view field, const json& v) const {
     // A parsed non-negative integer is unsigned; one built in memory from an int is not.
     if (!v.is_number_integer() || (!v.is_number_unsigned() && v.get<std::int64_t>() < 0)) {
-      fail(field, fmt::format("expected a non-negative integer, found {}", v.dump()));
+      fail(field, fmt::format("expected a non-negative integer, found {}",
+                              v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
     }
     return v.get<std::uint64_t>();
   }
@@ -155,7 +157,8 @@ ParamValue paramValue(const RecordReader& in, const std::string& key, const json
   }
   if (v.is_number_integer()) {
     if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)) {
-      in.fail(field, fmt::format("integer {} does not fit a 64-bit signed integer", v.dump()));
+      in.fail(field, fmt::format("integer {} does not fit a 64-bit signed integer",
+                                 v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
     }
     return v.get<std::int64_t>();
   }

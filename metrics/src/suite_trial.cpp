@@ -52,7 +52,8 @@ class FieldReader {
     if (!v.is_number_integer() ||
         (v.is_number_unsigned() &&
          v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))) {
-      fail(field, fmt::format("expected an integer, found {}", v.dump()));
+      fail(field, fmt::format("expected an integer, found {}",
+                              v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
     }
     const auto x = v.get<std::int64_t>();
     if (x < min || x > max) {
@@ -64,7 +65,8 @@ class FieldReader {
   std::uint64_t unsignedInteger(std::string_view field) const {
     const json& v = required(field);
     if (!v.is_number_integer() || (!v.is_number_unsigned() && v.get<std::int64_t>() < 0)) {
-      fail(field, fmt::format("expected a non-negative integer, found {}", v.dump()));
+      fail(field, fmt::format("expected a non-negative integer, found {}",
+                              v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
     }
     return v.get<std::uint64_t>();
   }
@@ -77,7 +79,9 @@ class FieldReader {
     std::vector<std::string> out;
     for (const json& item : v) {
       if (!item.is_string()) {
-        fail(field, fmt::format("expected an array of strings, found an element {}", item.dump()));
+        fail(field,
+             fmt::format("expected an array of strings, found an element {}",
+                         item.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
       }
       out.push_back(item.get<std::string>());
     }
@@ -170,7 +174,8 @@ std::vector<std::size_t> canonicalOrder(const std::vector<SuiteTrial>& trials) {
   std::vector<std::pair<std::string, std::string>> sortKeys;
   sortKeys.reserve(trials.size());
   for (const SuiteTrial& t : trials) {
-    sortKeys.emplace_back(t.identity ? t.identity->key : std::string(), toJson(t).dump());
+    sortKeys.emplace_back(t.identity ? t.identity->key : std::string(),
+                          toJson(t).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   }
   std::vector<std::size_t> order(trials.size());
   std::iota(order.begin(), order.end(), std::size_t{0});

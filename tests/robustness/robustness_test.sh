@@ -261,6 +261,33 @@ fi
 expect_error "was run with other settings: scenario was \"fnv1a64:" \
   experiment "$tmp/edit/edited_scenario_suite.json" --out "$tmp/edit/out"
 
+# A scenario overwritten mid-sweep with bytes that are not UTF-8 (the sweep used to abort with
+# SIGABRT writing an error record): the sweep runs the content it read at load, to the end.
+mkdir -p "$tmp/edit8"
+cp "$inputs/edited_utf8_suite.json" "$inputs/editable.json" "$tmp/edit8/"
+"$rtplan" experiment "$tmp/edit8/edited_utf8_suite.json" --out "$tmp/edit8/out" --quiet --jobs 2 >/dev/null 2>&1 &
+pid=$!
+sleep 0.2
+printf '{"format": "rtplan-scenario/1", "name": "a\xff"}' >"$tmp/edit8/editable.json"
+wait "$pid"
+code=$?
+if [[ $code -eq 0 && $(lines "$tmp/edit8/out/trials.jsonl") -eq 80 ]] && records_parse "$tmp/edit8/out/trials.jsonl"; then
+  pass
+else
+  fail "a scenario overwritten with non-UTF-8 bytes mid-sweep: exit $code"
+fi
+# A scenario whose name (from its file name) is not UTF-8: the record is still valid JSON.
+python3 -c 'import json, sys
+scene = json.load(open(sys.argv[1]))
+del scene["name"]
+json.dump(scene, open(sys.argv[2], "w"))' "$inputs/wall.json" "$tmp/"$'\xff'"x.json"
+if "$rtplan" run --scenario "$tmp/"$'\xff'"x.json" --planner fmt_star --samples 200 --json >"$tmp/out" &&
+  python3 -c 'import json, sys; json.load(open(sys.argv[1], encoding="utf-8"))' "$tmp/out"; then
+  pass
+else
+  fail "a scenario file name that is not UTF-8 broke the record"
+fi
+
 # --- end
 echo "robustness: $passed passed, $failures failed"
 [[ $failures -eq 0 ]]
