@@ -349,6 +349,13 @@ std::size_t mergeShards(const std::vector<std::string>& shardDirs, const std::st
     if (!fs::exists(path)) {
       throw ConfigError(fmt::format("merge: '{}' has no trials.jsonl", dir));
     }
+    // Inputs are only read: a torn last record (an interrupted shard) is skipped, and said so.
+    if (const std::string last = readLastLine(path);
+        !last.empty() && !Json::accept(last) && options.progress != nullptr) {
+      *options.progress << fmt::format(
+          "merge: {}: skipped a torn last record (an interrupted shard: rerun it to complete it)\n",
+          path);
+    }
     std::size_t line = 0;
     for (StoredTrial& stored : readTrials(path)) {
       ++line;

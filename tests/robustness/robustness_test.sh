@@ -288,6 +288,17 @@ else
   fail "a scenario file name that is not UTF-8 broke the record"
 fi
 
+# merge only reads its inputs: a shard's torn last record is skipped, and said so.
+mkdir -p "$tmp/torn-shard"
+head -n 3 "$tmp/ref/trials.jsonl" >"$tmp/torn-shard/trials.jsonl"
+printf '{"key":' >>"$tmp/torn-shard/trials.jsonl"
+if "$rtplan" merge --out "$tmp/torn-shard-merged" "$tmp/torn-shard" >"$tmp/out" 2>"$tmp/err" &&
+  grep -q "merged 3 trials" "$tmp/out" && grep -q "skipped a torn last record" "$tmp/err"; then
+  pass
+else
+  fail "merge of a shard with a torn tail: $(cat "$tmp/out" "$tmp/err")"
+fi
+
 # --- end
 echo "robustness: $passed passed, $failures failed"
 [[ $failures -eq 0 ]]
