@@ -67,7 +67,8 @@ class RecordReader {
     if (!v.is_number_integer() ||
         (v.is_number_unsigned() &&
          v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))) {
-      fail(field, fmt::format("expected an integer, found {}", v.dump()));
+      fail(field, fmt::format("expected an integer, found {}",
+                              v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
     }
     const auto x = v.get<std::int64_t>();
     if (x < min || x > max) {
@@ -124,7 +125,8 @@ class RecordReader {
   std::uint64_t unsignedValue(std::string_view field, const json& v) const {
     // A parsed non-negative integer is unsigned; one built in memory from an int is not.
     if (!v.is_number_integer() || (!v.is_number_unsigned() && v.get<std::int64_t>() < 0)) {
-      fail(field, fmt::format("expected a non-negative integer, found {}", v.dump()));
+      fail(field, fmt::format("expected a non-negative integer, found {}",
+                              v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
     }
     return v.get<std::uint64_t>();
   }
@@ -155,7 +157,8 @@ ParamValue paramValue(const RecordReader& in, const std::string& key, const json
   }
   if (v.is_number_integer()) {
     if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)) {
-      in.fail(field, fmt::format("integer {} does not fit a 64-bit signed integer", v.dump()));
+      in.fail(field, fmt::format("integer {} does not fit a 64-bit signed integer",
+                                 v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
     }
     return v.get<std::int64_t>();
   }
@@ -170,6 +173,13 @@ ParamValue paramValue(const RecordReader& in, const std::string& key, const json
 
 }  // namespace
 
+std::string toValidUtf8(std::string_view text) {
+  // nlohmann's own UTF-8 decoder decides, so that whatever it accepts here it will also write.
+  const nlohmann::json value = std::string(text);
+  const std::string quoted = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return nlohmann::json::parse(quoted).get<std::string>();
+}
+
 nlohmann::json toJson(const TrialRecord& r) {
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [key, value] : r.params) {
@@ -180,7 +190,7 @@ nlohmann::json toJson(const TrialRecord& r) {
     resolved[key] = value;
   }
   return {
-      {"scenario", r.scenario},
+      {"scenario", toValidUtf8(r.scenario)},
       {"planner", r.planner},
       {"planner_origin", r.plannerOrigin},
       {"planner_version", r.plannerVersion},
@@ -190,7 +200,7 @@ nlohmann::json toJson(const TrialRecord& r) {
       {"planner_seed", r.plannerSeed},
       {"obstacle_seeds", r.obstacleSeeds},
       {"status", toString(r.status)},
-      {"failure_reason", r.failureReason},
+      {"failure_reason", toValidUtf8(r.failureReason)},
       {"planned_cost", orNull(r.plannedCost)},
       {"executed_cost", r.executedCost},
       {"planning_time_s", orNull(r.planningTimeS)},

@@ -148,17 +148,20 @@ TEST(ScenarioIo, RejectsMissingKey) {
 // round-trip oracle of fuzz/scenario_fuzzer.cpp found the grid case).
 TEST(ScenarioIo, RejectsCenteredBoxesTooSmallForTheirPosition) {
   Json doc = validDocument();
-  doc["obstacles"]["boxes"][1]["center"] = {5, 1e33};
-  EXPECT_THAT(errorOf(doc), AllOf(HasSubstr("test.json: /obstacles/boxes/1/size: size [1, 1] at "
-                                            "center [5, 1e+33]"),
-                                  HasSubstr("not finite and ordered")));
+  doc["obstacles"]["boxes"][1]["center"] = {5, 1e9};
+  doc["obstacles"]["boxes"][1]["size"] = {1, 1e-8};
+  EXPECT_THAT(errorOf(doc), HasSubstr("test.json: /obstacles/boxes/1/size: a box of size "
+                                      "[1, 1e-08] at [5, 1000000000] is too small to represent"));
   doc = validDocument();
-  doc["obstacles"]["box_grids"][0]["centers_y"] = {2, 1e33};
-  EXPECT_THAT(errorOf(doc), HasSubstr("test.json: /obstacles/box_grids/0/size: size [0.5, 0.5]"));
+  doc["obstacles"]["box_grids"][0]["centers_y"] = {2, 1e9};
+  doc["obstacles"]["box_grids"][0]["size"] = {0.5, 1e-8};
+  EXPECT_THAT(errorOf(doc), HasSubstr("test.json: /obstacles/box_grids/0"));
+  EXPECT_THAT(errorOf(doc), HasSubstr("too small to represent"));
+  // Corners past the largest double are out of the coordinate range before that.
   doc = validDocument();
   doc["obstacles"]["boxes"][1]["center"] = {1.7e308, -3};
   doc["obstacles"]["boxes"][1]["size"] = {1e308, 1};
-  EXPECT_THAT(errorOf(doc), HasSubstr("/obstacles/boxes/1/size: "));
+  EXPECT_THAT(errorOf(doc), HasSubstr("/obstacles/boxes/1/"));
 }
 
 TEST(ScenarioIo, RejectsUnknownTopLevelKey) {
@@ -305,7 +308,8 @@ TEST(ScenarioIo, RejectsUnreadableFile) {
     loadScenarioFile(path);
     FAIL() << "loaded a file that does not exist";
   } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(path + ": cannot read the file"));
+    EXPECT_THAT(e.what(),
+                HasSubstr(path + ": cannot read the scenario file: No such file or directory"));
   }
   EXPECT_THROW(loadScenarioFile(std::filesystem::temp_directory_path().string()), ConfigError);
 }
