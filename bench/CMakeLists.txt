@@ -18,5 +18,25 @@ foreach(name IN LISTS RTPLAN_MICRO_BENCHMARKS)
   endif()
 endforeach()
 
+# rtplan's FMT* and RRT* against OMPL's, only when OMPL is installed (libompl-dev). OMPL's
+# headers come in as system headers: they do not pass our warning flags.
+# OMPL_LIBRARIES also names Boost's development libraries, which Debian's libompl-dev does not
+# pull in; libompl itself brings the Boost run-time libraries it needs.
+find_package(ompl QUIET)
+if(OMPL_FOUND)
+  list(GET OMPL_LIBRARIES 0 RTPLAN_OMPL_LIBRARY)
+  add_executable(rtplan_ompl_compare_bench micro/ompl_compare_bench.cpp)
+  rtplan_target_defaults(rtplan_ompl_compare_bench)
+  target_include_directories(rtplan_ompl_compare_bench SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(rtplan_ompl_compare_bench
+    PRIVATE rtplan::builtin fmt::fmt benchmark::benchmark ${RTPLAN_OMPL_LIBRARY})
+  list(APPEND RTPLAN_MICRO_BENCH_TARGETS rtplan_ompl_compare_bench)
+  if(RTPLAN_BUILD_TESTS)
+    add_test(NAME bench_smoke_ompl_compare
+      COMMAND rtplan_ompl_compare_bench --benchmark_filter=samples=4500$)
+    set_tests_properties(bench_smoke_ompl_compare PROPERTIES LABELS bench TIMEOUT 300)
+  endif()
+endif()
+
 # `cmake --build <dir> --target rtplan_bench` builds every benchmark program.
 add_custom_target(rtplan_bench DEPENDS ${RTPLAN_MICRO_BENCH_TARGETS})

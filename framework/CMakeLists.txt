@@ -12,6 +12,7 @@ add_library(rtplan_framework SHARED
   src/free_space.cpp
   src/obstacles.cpp
   src/kd_tree_index.cpp
+  src/cell_ordered_points.cpp
   src/planner.cpp
   src/robot_motion.cpp
   src/trial_simulation.cpp

@@ -6,6 +6,8 @@ add_library(rtplan_planners SHARED
   rt_fmt/rt_fmt.cpp
   rt_fmt/rt_fmt_params.cpp
   rt_rrt_star/rt_rrt_star.cpp
+  rt_rrt_star/rt_rrt_star_replan.cpp
+  rt_rrt_star/rt_rrt_star_checks.cpp
   rt_rrt_star/rt_rrt_star_params.cpp
   rt_rrt_star/tree_index.cpp
   src/register.cpp

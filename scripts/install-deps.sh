@@ -6,6 +6,7 @@ packages=(
   build-essential cmake ninja-build clang-format clang-tidy
   libeigen3-dev libnanoflann-dev libfmt-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libompl-dev  # only for bench/micro/ompl_compare_bench.cpp (rtplan against OMPL)
   python3-matplotlib python3-numpy
 )
 missing=()

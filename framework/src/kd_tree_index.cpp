@@ -8,6 +8,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -40,6 +41,58 @@ using DynamicTree =
     nanoflann::KDTreeSingleIndexDynamicAdaptor<Metric, PointCloud, 2, NeighborIndex::Id>;
 
 constexpr std::size_t kLeafSize = 10;
+
+/// A nanoflann result set for the k nearest: a bounded max-heap on (squared distance, id),
+/// so an insertion costs O(log k) instead of KNNResultSet's O(k) insertion sort (k is about
+/// 385 for k-nearest RRT* at 45 000 nodes). worstDist() is the next double above the k-th
+/// distance, so a point tied with the k-th is still offered and the tie goes to the lower id.
+/// One set serves both trees (ids offset by `offset`), so the second search prunes with the
+/// first one's bound.
+class HeapKnnResultSet {
+ public:
+  using DistanceType = double;
+  using IndexType = NeighborIndex::Id;
+  struct Candidate {
+    double distanceSquared;
+    NeighborIndex::Id id;
+    bool operator<(const Candidate& other) const {
+      return distanceSquared < other.distanceSquared ||
+             (distanceSquared == other.distanceSquared && id < other.id);
+    }
+  };
+
+  HeapKnnResultSet(std::size_t k, std::vector<Candidate>& heap) : k_(k), heap_(heap) {
+    heap_.clear();
+  }
+
+  void setOffset(NeighborIndex::Id offset) { offset_ = offset; }
+  bool full() const { return heap_.size() == k_; }
+  double worstDist() const { return worst_; }
+  bool addPoint(double distanceSquared, NeighborIndex::Id index) {
+    const Candidate candidate{distanceSquared, offset_ + index};
+    if (heap_.size() < k_) {
+      heap_.push_back(candidate);
+      std::push_heap(heap_.begin(), heap_.end());
+    } else if (candidate < heap_.front()) {
+      std::pop_heap(heap_.begin(), heap_.end());
+      heap_.back() = candidate;
+      std::push_heap(heap_.begin(), heap_.end());
+    } else {
+      return true;
+    }
+    if (full()) {
+      worst_ =
+          std::nextafter(heap_.front().distanceSquared, std::numeric_limits<double>::infinity());
+    }
+    return true;  // keep searching
+  }
+
+ private:
+  std::size_t k_;
+  std::vector<Candidate>& heap_;
+  NeighborIndex::Id offset_ = 0;
+  double worst_ = std::numeric_limits<double>::infinity();
+};
 constexpr std::size_t kMaxDynamicPoints = std::size_t{1} << 24U;
 
 /// Points given to build() live in a static tree built in one batch; points added later live
@@ -78,12 +131,11 @@ class KdTreeIndex final : public NeighborIndex {
   }
 
   std::optional<Neighbor> nearest(const Vec2& query) const override {
-    std::vector<Neighbor> one;
-    nearestK(query, 1, one);
-    if (one.empty()) {
+    searchK(query, 1);
+    if (knnHeap_.empty()) {
       return std::nullopt;
     }
-    return one.front();
+    return Neighbor{knnHeap_.front().id, std::sqrt(knnHeap_.front().distanceSquared)};
   }
 
   void nearestK(const Vec2& query, std::size_t k, std::vector<Neighbor>& out) const override {
@@ -91,33 +143,28 @@ class KdTreeIndex final : public NeighborIndex {
     if (k == 0 || size() == 0) {
       return;
     }
-    // The k best of the union of each tree's k best are the k best overall. One extra
-    // candidate per tree lets a tie at the k-th place be broken by id.
-    collectK(staticTree_.get(), 0, query, k + 1, out);
-    if (!dynamicCloud_.points.empty()) {
-      collectK(dynamicTree_.get(), staticOffset(), query, k + 1, out);
+    searchK(query, k);
+    for (const auto& candidate : knnHeap_) {
+      out.push_back({candidate.id, std::sqrt(candidate.distanceSquared)});
     }
     detail::sortByDistance(out);
-    if (out.size() > k) {
-      out.resize(k);
-    }
   }
 
   void withinRadius(const Vec2& query, double radius, std::vector<Neighbor>& out) const override {
     out.clear();
     const double radiusSquared = radius * radius;  // nanoflann's L2 works on squared distances
     const double q[2] = {query.x(), query.y()};
-    std::vector<std::pair<Id, double>> hits;
     if (staticTree_) {
-      nanoflann::RadiusResultSet<double, Id> result(radiusSquared, hits);
+      radiusHits_.clear();
+      nanoflann::RadiusResultSet<double, Id> result(radiusSquared, radiusHits_);
       staticTree_->findNeighbors(result, q, nanoflann::SearchParams(32, 0.0F, false));
-      append(hits, 0, out);
+      append(radiusHits_, 0, out);
     }
     if (!dynamicCloud_.points.empty()) {
-      hits.clear();
-      nanoflann::RadiusResultSet<double, Id> result(radiusSquared, hits);
+      radiusHits_.clear();
+      nanoflann::RadiusResultSet<double, Id> result(radiusSquared, radiusHits_);
       dynamicTree_->findNeighbors(result, q, nanoflann::SearchParams(32, 0.0F, false));
-      append(hits, staticOffset(), out);
+      append(radiusHits_, staticOffset(), out);
     }
     detail::sortById(out);
   }
@@ -125,20 +172,16 @@ class KdTreeIndex final : public NeighborIndex {
  private:
   Id staticOffset() const { return static_cast<Id>(staticCloud_.points.size()); }
 
-  template <typename Tree>
-  static void collectK(const Tree* tree, Id offset, const Vec2& query, std::size_t k,
-                       std::vector<Neighbor>& out) {
-    if (tree == nullptr) {
-      return;
-    }
-    std::vector<Id> ids(k);
-    std::vector<double> distancesSquared(k);
-    nanoflann::KNNResultSet<double, Id> result(k);
-    result.init(ids.data(), distancesSquared.data());
+  /// The k nearest of both trees into knnHeap_ (a heap, not sorted).
+  void searchK(const Vec2& query, std::size_t k) const {
+    HeapKnnResultSet result(k, knnHeap_);
     const double q[2] = {query.x(), query.y()};
-    tree->findNeighbors(result, q, nanoflann::SearchParams());
-    for (std::size_t i = 0; i < result.size(); ++i) {
-      out.push_back({offset + ids[i], std::sqrt(distancesSquared[i])});
+    if (staticTree_) {
+      staticTree_->findNeighbors(result, q, nanoflann::SearchParams());
+    }
+    if (!dynamicCloud_.points.empty()) {
+      result.setOffset(staticOffset());
+      dynamicTree_->findNeighbors(result, q, nanoflann::SearchParams());
     }
   }
 
@@ -153,6 +196,10 @@ class KdTreeIndex final : public NeighborIndex {
   PointCloud dynamicCloud_;
   std::unique_ptr<StaticTree> staticTree_;
   std::unique_ptr<DynamicTree> dynamicTree_;
+  // Query scratch, reused so that a query allocates nothing once warmed up (the index belongs
+  // to one planner: queries are not meant to run concurrently).
+  mutable std::vector<HeapKnnResultSet::Candidate> knnHeap_;
+  mutable std::vector<std::pair<Id, double>> radiusHits_;
 };
 
 }  // namespace

@@ -94,8 +94,15 @@ bool TrialSimulation::step() {
     }
   }
 
-  // The planner's share of the tick: UpdateContext, the iterations, GeneratePath.
+  // The planner's share of the tick, between two thread-CPU clock reads (a system call here,
+  // 1.4 to 1.7 us): the previous tick's root hand-over (deferred to here, see below),
+  // UpdateContext, the iterations, GeneratePath. The planner sees the same calls in the same
+  // order as with the hand-over at the end of its own tick.
   const double planStart = threadCpuSeconds();
+  if (handOverPending_) {
+    planner_->handOverRoot(robot_);
+    handOverPending_ = false;
+  }
   planner_->updateContext(context);
   if (config_.budgetMode == BudgetMode::kIterations) {
     for (std::int64_t i = 0; i < config_.iterationsPerTick; ++i) {
@@ -104,16 +111,11 @@ bool TrialSimulation::step() {
       }
     }
   } else {
-    const double deadline = wallNow() + 1e-6 * config_.tickBudgetUs;
-    do {
-      if (planner_->iterate() == IterationResult::kIdle) {
-        break;
-      }
-    } while (wallNow() < deadline);
+    iterateUntilDeadline();
   }
   planner_->generatePath();  // GeneratePath runs exactly once per tick
   const Plan& plan = planner_->currentPlan();
-  double tickCpu = threadCpuSeconds() - planStart;
+  const double tickCpu = threadCpuSeconds() - planStart;
 
   record.ticks = tick + 1;
   if (!record.planningTimeS && plan.status == PlanStatus::kSolved) {
@@ -149,11 +151,10 @@ bool TrialSimulation::step() {
       }
     }
   }
-  if (mayMove) {  // the root follows the robot only while the robot may move
-    const double handOverStart = threadCpuSeconds();
-    planner_->handOverRoot(robot_);
-    tickCpu += threadCpuSeconds() - handOverStart;
-  }
+  // The root follows the robot only while the robot may move. The hand-over runs at the start
+  // of the next tick's measured share (nothing reads the planner in between), or below when
+  // the trial ends here.
+  handOverPending_ = mayMove;
   plannerCpuS_ += tickCpu;
   lastTickCpuS_ = tickCpu;
   tickCpuUs_.push_back(1e6 * tickCpu);
@@ -174,7 +175,51 @@ bool TrialSimulation::step() {
   } else if (record.ticks >= maxTicks_) {
     finished_ = true;  // status stays timeout
   }
+  if (finished_ && handOverPending_) {
+    // The last tick's hand-over, so that the final tree and counters are as before; its CPU
+    // time belongs to this tick (two more clock reads, once per trial).
+    const double handOverStart = threadCpuSeconds();
+    planner_->handOverRoot(robot_);
+    handOverPending_ = false;
+    const double handOverCpu = threadCpuSeconds() - handOverStart;
+    plannerCpuS_ += handOverCpu;
+    lastTickCpuS_ += handOverCpu;
+    tickCpuUs_.back() += 1e6 * handOverCpu;
+  }
   return !finished_;
+}
+
+void TrialSimulation::iterateUntilDeadline() {
+  // Wall-clock budget. Reading the clock after every iteration would cost as much as a short
+  // iteration, so the clock is read every k iterations, k chosen from the iteration cost
+  // measured so far in this tick: k iterations at that cost fill at most half of the time left
+  // (k >= 1). With iterations of even cost the loop stops at the first check past the
+  // deadline, as a check after every iteration would, with O(log(budget / cost)) reads instead
+  // of budget / cost. An iteration much dearer than those before it can overrun the deadline
+  // by up to the ones scheduled with it: k is capped to bound that.
+  constexpr std::int64_t kMaxIterationsPerCheck = 64;
+  const double start = wallNow();
+  const double deadline = start + 1e-6 * config_.tickBudgetUs;
+  std::int64_t done = 0;
+  std::int64_t nextCheck = 1;
+  while (true) {
+    if (planner_->iterate() == IterationResult::kIdle) {
+      return;
+    }
+    ++done;
+    if (done < nextCheck) {
+      continue;
+    }
+    const double now = wallNow();
+    if (now >= deadline) {
+      return;
+    }
+    const double perIteration = (now - start) / static_cast<double>(done);
+    const double fit = perIteration > 0.0 ? 0.5 * (deadline - now) / perIteration
+                                          : static_cast<double>(kMaxIterationsPerCheck);
+    nextCheck = done + std::clamp(static_cast<std::int64_t>(std::min(fit, 1e9)), std::int64_t{1},
+                                  kMaxIterationsPerCheck);
+  }
 }
 
 TrialResult TrialSimulation::result() const {

@@ -1,6 +1,8 @@
 #include "fmt_star/fmt_star.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include <fmt/format.h>
@@ -45,10 +47,7 @@ PlannerEntry FmtStar::entry() {
 }
 
 FmtStar::FmtStar(const PlanningProblem& problem, const FmtStarParams& params, Rng rng)
-    : BatchPlanner(problem.robotRadius),
-      problem_(problem),
-      params_(params),
-      index_(makeKdTreeIndex()) {
+    : BatchPlanner(problem.robotRadius), problem_(problem), params_(params) {
   // V <- {x_init} ∪ SampleFree(n) ∪ {x_goal}; ids: samples in draw order, then start, goal.
   const auto maxTrials = static_cast<std::uint64_t>(problem.samples) *
                          static_cast<std::uint64_t>(params.maxTrialsPerSample);
@@ -57,19 +56,28 @@ FmtStar::FmtStar(const PlanningProblem& problem, const FmtStarParams& params, Rn
   freeMeasure_ = estimateFreeMeasure(samples.trials, samples.points.size(),
                                      problem.world->bounds().area(), params.freeMeasure);
   radius_ = prmStarRadius(samples.points.size(), freeMeasure_, params.gammaS, params.radiusLog);
-  positions_ = std::move(samples.points);
-  start_ = static_cast<Id>(positions_.size());
-  positions_.push_back(problem.start);
-  goal_ = static_cast<Id>(positions_.size());
-  positions_.push_back(problem.goal);
-  index_->build(positions_);
+  std::vector<Vec2> drawn = std::move(samples.points);
+  const auto startDrawId = static_cast<Id>(drawn.size());
+  drawn.push_back(problem.start);
+  drawn.push_back(problem.goal);
+  // Cells of r_n / 2: a query scans about 5 x 5 cells, 2 x the disc's area (r_n cells: 3 x 3,
+  // 2.9 x); rows of cells are contiguous id ranges.
+  grid_.emplace(drawn, radius_ > 0.0 ? 0.5 * radius_ : 1.0);
+  const std::size_t n = drawn.size();
+  positions_.resize(n);
+  drawId_.resize(n);
+  for (Id id = 0; id < n; ++id) {
+    drawId_[id] = grid_->originalId(id);
+    positions_[id] = drawn[drawId_[id]];
+  }
+  start_ = grid_->cellOrderId(startDrawId);
+  goal_ = grid_->cellOrderId(startDrawId + 1);
 
-  const std::size_t n = positions_.size();
   state_.assign(n, State::kUnvisited);
   cost_.assign(n, std::numeric_limits<double>::infinity());
   parent_.assign(n, TreeSnapshot::kNoParent);
-  neighbors_.resize(n);
-  neighborsKnown_.assign(n, false);
+  neighborStart_.assign(n, 0);
+  neighborCount_.assign(n, kUnknown);
   state_[start_] = State::kOpen;
   cost_[start_] = 0.0;
   z_ = start_;
@@ -79,20 +87,21 @@ FmtStar::FmtStar(const PlanningProblem& problem, const FmtStarParams& params, Rn
   }
 }
 
-const std::vector<FmtStar::Id>& FmtStar::near(Id node) {
-  if (!neighborsKnown_[node]) {
-    std::vector<NeighborIndex::Neighbor> found;
-    index_->withinRadius(positions_[node], radius_, found);
+FmtStar::NeighborRange FmtStar::near(Id node) {
+  if (neighborCount_[node] == kUnknown) {
+    const std::size_t first = neighborArena_.size();
+    grid_->appendWithinRadius(positions_[node], radius_, neighborArena_);
     ++counters_.neighborQueries;
-    auto& list = neighbors_[node];
-    for (const auto& neighbor : found) {
-      if (neighbor.id != node) {
-        list.push_back(neighbor.id);
-      }
+    const auto self = std::find(neighborArena_.begin() + static_cast<std::ptrdiff_t>(first),
+                                neighborArena_.end(), node);
+    if (self != neighborArena_.end()) {
+      neighborArena_.erase(self);  // the node itself, near the end of its own cell's run
     }
-    neighborsKnown_[node] = true;
+    neighborStart_[node] = static_cast<std::uint32_t>(first);
+    neighborCount_[node] = static_cast<std::uint32_t>(neighborArena_.size() - first);
   }
-  return neighbors_[node];
+  const Id* base = neighborArena_.data() + neighborStart_[node];
+  return {base, base + neighborCount_[node]};
 }
 
 bool FmtStar::collisionFree(Id from, Id to) {
@@ -145,7 +154,9 @@ void FmtStar::expand(Id x) {
       continue;
     }
     const double candidate = cost_[y] + (positions_[y] - positions_[x]).norm();
-    if (candidate < best) {
+    // Ties go to the lower draw-order id, as a scan in draw order would give.
+    if (candidate < best || (candidate == best && yMin != TreeSnapshot::kNoParent &&
+                             drawId_[y] < drawId_[static_cast<std::size_t>(yMin)])) {
       best = candidate;
       yMin = static_cast<std::int32_t>(y);
     }
@@ -164,7 +175,7 @@ void FmtStar::closeZ() {
   // V_open <- (V_open ∪ V_open,new) \ {z};  V_closed <- V_closed ∪ {z}
   for (Id x : openNew_) {
     state_[x] = State::kOpen;
-    open_.push({cost_[x], x});
+    open_.push({cost_[x], drawId_[x], x});
   }
   openNew_.clear();
   state_[z_] = State::kClosed;
@@ -233,16 +244,19 @@ std::vector<std::string> FmtStar::checkInvariants() const {
 }
 
 TreeSnapshot FmtStar::tree() const {
+  // In draw order, as before the nodes were renumbered in cell order.
   TreeSnapshot snapshot;
   std::vector<std::int32_t> remap(positions_.size(), TreeSnapshot::kNoParent);
-  for (std::size_t i = 0; i < positions_.size(); ++i) {
+  for (Id d = 0; d < positions_.size(); ++d) {
+    const Id i = grid_->cellOrderId(d);
     if (state_[i] != State::kUnvisited) {
       remap[i] = static_cast<std::int32_t>(snapshot.positions.size());
       snapshot.positions.push_back(positions_[i]);
       snapshot.costs.push_back(cost_[i]);
     }
   }
-  for (std::size_t i = 0; i < positions_.size(); ++i) {
+  for (Id d = 0; d < positions_.size(); ++d) {
+    const Id i = grid_->cellOrderId(d);
     if (state_[i] != State::kUnvisited) {
       const std::int32_t p = parent_[i];
       snapshot.parents.push_back(p == TreeSnapshot::kNoParent ? TreeSnapshot::kNoParent

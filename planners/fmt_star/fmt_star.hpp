@@ -7,12 +7,13 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <queue>
 #include <unordered_set>
 #include <vector>
 
+#include "rtplan/framework/cell_ordered_points.hpp"
 #include "rtplan/framework/free_space.hpp"
-#include "rtplan/framework/neighbor_index.hpp"
 #include "rtplan/framework/params.hpp"
 #include "rtplan/framework/planner.hpp"
 #include "rtplan/framework/registry.hpp"
@@ -47,32 +48,49 @@ class FmtStar final : public planner_kit::BatchPlanner {
 
   double radius() const { return radius_; }
   double freeMeasure() const { return freeMeasure_; }
+  /// Points whose distance the neighbour queries computed (the work measure of the grid).
+  std::uint64_t pointsScanned() const { return grid_ ? grid_->pointsScanned() : 0; }
 
  private:
-  using Id = NeighborIndex::Id;
+  // Nodes are numbered in the grid's cell order (spatial neighbours close in memory). Every
+  // order that decides a result uses the draw-order id instead (`drawId_`: samples in draw
+  // order, then start, goal), so the plans are those of a planner numbered in draw order.
+  using Id = CellOrderedPoints::Id;
   enum class State : std::uint8_t { kUnvisited, kOpen, kOpenNew, kClosed };
   struct OpenEntry {
     double cost;
+    Id drawId;  ///< the tie-break: lower draw-order id first
     Id id;
     bool operator>(const OpenEntry& other) const {
-      return cost > other.cost || (cost == other.cost && id > other.id);
+      return cost > other.cost || (cost == other.cost && drawId > other.drawId);
     }
   };
+  struct NeighborRange {
+    const Id* first;
+    const Id* last;
+    const Id* begin() const { return first; }
+    const Id* end() const { return last; }
+  };
+  static constexpr std::uint32_t kUnknown = 0xFFFFFFFFU;
 
-  const std::vector<Id>& near(Id node);
+  NeighborRange near(Id node);
   bool collisionFree(Id from, Id to);
   void expand(Id x);
   void closeZ();
 
   PlanningProblem problem_;
   FmtStarParams params_;
-  std::unique_ptr<NeighborIndex> index_;
-  std::vector<Vec2> positions_;
+  std::optional<CellOrderedPoints> grid_;
+  std::vector<Vec2> positions_;  ///< by node id (cell order)
+  std::vector<Id> drawId_;
   std::vector<State> state_;
   std::vector<double> cost_;
   std::vector<std::int32_t> parent_;
-  std::vector<std::vector<Id>> neighbors_;
-  std::vector<bool> neighborsKnown_;
+  // Near(v) of every queried node, packed: neighborStart_[v] into neighborArena_, and
+  // neighborCount_[v] = kUnknown until queried (no per-node allocation).
+  std::vector<Id> neighborArena_;
+  std::vector<std::uint32_t> neighborStart_;
+  std::vector<std::uint32_t> neighborCount_;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open_;
   std::vector<Id> openNew_;
   std::vector<Id> xNear_;

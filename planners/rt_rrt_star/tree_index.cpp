@@ -25,12 +25,19 @@ std::int64_t squaredIndexDistance(std::int32_t dRow, std::int32_t dColumn) {
 }
 }  // namespace
 
-GridTreeIndex::GridTreeIndex(const Box& bounds, double cellSize)
-    : bounds_(bounds), cellSize_(cellSize) {
+GridTreeIndex::GridTreeIndex(const Box& bounds, double cellSize, std::int32_t subdivisions)
+    : bounds_(bounds),
+      cellSize_(cellSize),
+      subdivisions_(std::max(1, subdivisions)),
+      subSize_(cellSize / subdivisions_) {
   columns_ = std::max(1, static_cast<std::int32_t>(std::ceil(bounds.size().x() / cellSize - 1e-9)));
   rows_ = std::max(1, static_cast<std::int32_t>(std::ceil(bounds.size().y() / cellSize - 1e-9)));
   const auto cells = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
-  cellNodes_.resize(cells);
+  cellCount_.assign(cells, 0);
+  const auto subs = cells * static_cast<std::size_t>(subdivisions_ * subdivisions_);
+  subNodes_.resize(subs);
+  const double inf = std::numeric_limits<double>::infinity();
+  subBounds_.assign(subs, Bounds{inf, inf, -inf, -inf});
   std::array<std::int32_t, kDirections> none{};
   none.fill(kNone);
   links_.assign(cells, none);
@@ -70,15 +77,71 @@ void GridTreeIndex::linkNewlyPopulated(std::int32_t cell) {
   }
 }
 
+std::int32_t GridTreeIndex::subIndex(double offset) const {
+  // floor(offset / sub-cell size), clamped into the cell: monotone in the offset, so the
+  // sub-cell of a node and the sub-cell range of an interval around a query agree.
+  const double f = std::floor(offset / subSize_);
+  if (!(f >= 0.0)) {
+    return 0;
+  }
+  return f >= static_cast<double>(subdivisions_ - 1) ? subdivisions_ - 1
+                                                     : static_cast<std::int32_t>(f);
+}
+
+GridTreeIndex::SubRange GridTreeIndex::subRange(std::int32_t cell, double qx, double qy,
+                                                double radius) const {
+  const double originX = bounds_.min.x() + cellSize_ * (cell % columns_);
+  const double originY = bounds_.min.y() + cellSize_ * (cell / columns_);
+  return {subIndex(qx - radius - originX), subIndex(qx + radius - originX),
+          subIndex(qy - radius - originY), subIndex(qy + radius - originY)};
+}
+
 void GridTreeIndex::add(Id id, const Vec2& p) {
   (void)id;
   const std::int32_t cell = cellOf(p);
   points_.push_back({p.x(), p.y()});
   nodeCell_.push_back(cell);
-  auto& nodes = cellNodes_[static_cast<std::size_t>(cell)];
-  nodes.push_back(static_cast<Id>(points_.size() - 1));
-  if (nodes.size() == 1) {
+  const double originX = bounds_.min.x() + cellSize_ * (cell % columns_);
+  const double originY = bounds_.min.y() + cellSize_ * (cell / columns_);
+  const auto sub =
+      static_cast<std::size_t>(cell) * static_cast<std::size_t>(subdivisions_ * subdivisions_) +
+      static_cast<std::size_t>(subIndex(p.y() - originY) * subdivisions_ +
+                               subIndex(p.x() - originX));
+  subNodes_[sub].push_back(static_cast<Id>(points_.size() - 1));
+  Bounds& b = subBounds_[sub];
+  b = {std::min(b.x0, p.x()), std::min(b.y0, p.y()), std::max(b.x1, p.x()), std::max(b.y1, p.y())};
+  if (++cellCount_[static_cast<std::size_t>(cell)] == 1) {
     linkNewlyPopulated(cell);
+  }
+}
+
+void GridTreeIndex::appendInBall(std::int32_t cell, double qx, double qy, double radius,
+                                 std::vector<Id>& out) const {
+  if (cellCount_[static_cast<std::size_t>(cell)] == 0) {
+    return;
+  }
+  const SubRange range = subRange(cell, qx, qy, radius);
+  const Point query{qx, qy};
+  const double r2 = radius * radius;
+  const std::size_t first = out.size();
+  const auto base =
+      static_cast<std::size_t>(cell) * static_cast<std::size_t>(subdivisions_ * subdivisions_);
+  std::int32_t runs = 0;
+  for (std::int32_t sy = range.y0; sy <= range.y1; ++sy) {
+    for (std::int32_t sx = range.x0; sx <= range.x1; ++sx) {
+      const auto& nodes = subNodes_[base + static_cast<std::size_t>(sy * subdivisions_ + sx)];
+      pointsScanned_ += nodes.size();
+      const std::size_t before = out.size();
+      for (Id id : nodes) {
+        if (squaredDistance(points_[id], query) < r2) {
+          out.push_back(id);
+        }
+      }
+      runs += out.size() > before ? 1 : 0;
+    }
+  }
+  if (runs > 1) {  // the whole cell scanned in id order would give the hits in id order
+    std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
   }
 }
 
@@ -96,14 +159,47 @@ std::optional<TreeIndex::Id> GridTreeIndex::closest(const Vec2& q) const {
   ++queries_;
   window(cellOf(q), scratchCells_);
   const Point query{q.x(), q.y()};
+  // The winner of a scan of the window's cells in order, each in id order, keeping the first
+  // strict minimum: the least (distance, window position, id). Sub-cells may then be visited
+  // in any order, and skipped when even their bounding box is farther than the best so far.
   std::optional<Id> best;
+  std::size_t bestPosition = 0;
   double bestDistance = std::numeric_limits<double>::infinity();
-  for (std::int32_t cell : scratchCells_) {
-    for (Id id : cellNodes_[static_cast<std::size_t>(cell)]) {
+  const auto scan = [&](std::size_t position, std::size_t sub) {
+    const Bounds& b = subBounds_[sub];
+    const double dx = std::max({0.0, b.x0 - query.x, query.x - b.x1});
+    const double dy = std::max({0.0, b.y0 - query.y, query.y - b.y1});
+    if (dx * dx + dy * dy > bestDistance) {
+      return;  // also skips empty sub-cells (infinite box)
+    }
+    const auto& nodes = subNodes_[sub];
+    pointsScanned_ += nodes.size();
+    for (Id id : nodes) {
       const double d = squaredDistance(points_[id], query);
-      if (d < bestDistance) {
+      if (d < bestDistance || (d == bestDistance && (position < bestPosition ||
+                                                     (position == bestPosition && id < *best)))) {
         bestDistance = d;
+        bestPosition = position;
         best = id;
+      }
+    }
+  };
+  const auto perCell = static_cast<std::size_t>(subdivisions_ * subdivisions_);
+  // The query's own sub-cell first (when q is in its window's first cell), for a tight bound.
+  const std::int32_t own = scratchCells_.front();
+  const SubRange home = subRange(own, q.x(), q.y(), 0.0);
+  const std::size_t homeSub = static_cast<std::size_t>(own) * perCell +
+                              static_cast<std::size_t>(home.y0 * subdivisions_ + home.x0);
+  scan(0, homeSub);
+  for (std::size_t position = 0; position < scratchCells_.size(); ++position) {
+    const std::int32_t cell = scratchCells_[position];
+    if (cellCount_[static_cast<std::size_t>(cell)] == 0) {
+      continue;
+    }
+    const std::size_t base = static_cast<std::size_t>(cell) * perCell;
+    for (std::size_t sub = base; sub < base + perCell; ++sub) {
+      if (sub != homeSub) {
+        scan(position, sub);
       }
     }
   }
@@ -114,14 +210,8 @@ void GridTreeIndex::near(const Vec2& q, double radius, std::vector<Id>& out) con
   ++queries_;
   out.clear();
   window(cellOf(q), scratchCells_);
-  const Point query{q.x(), q.y()};
-  const double r2 = radius * radius;
   for (std::int32_t cell : scratchCells_) {
-    for (Id id : cellNodes_[static_cast<std::size_t>(cell)]) {
-      if (squaredDistance(points_[id], query) < r2) {
-        out.push_back(id);
-      }
-    }
+    appendInBall(cell, q.x(), q.y(), radius, out);
   }
 }
 
@@ -153,11 +243,7 @@ void GridTreeIndex::nodesInRegion(const BlockRegion& region, const Vec2& center,
     return;
   }
   for (std::int32_t cell : region.cells) {
-    for (Id id : cellNodes_[static_cast<std::size_t>(cell)]) {
-      if (squaredDistance(points_[id], c) < r2) {
-        out.push_back(id);
-      }
-    }
+    appendInBall(cell, c.x, c.y, radius, out);
   }
 }
 

@@ -59,9 +59,15 @@ class TreeIndex {
 /// diagonals, nearest by index distance, the first-populated cell winning ties), as [A]'s
 /// regionManager does. [A] refreshes the links of every cell on every insertion; we do it only
 /// when a cell becomes populated, which gives the same links: O(#cells) at most #cells times.
+///
+/// Inside each cell the nodes are also bucketed into `subdivisions` x `subdivisions` sub-cells,
+/// so that a query visits only the sub-cells of its window cells that its ball (or, for
+/// closest, the best distance so far) can reach. The results are exactly those of scanning
+/// whole cells: the same nodes in the same order (window order, then id order in each cell)
+/// and the same ties (the first in that order wins).
 class GridTreeIndex final : public TreeIndex {
  public:
-  GridTreeIndex(const Box& bounds, double cellSize);
+  GridTreeIndex(const Box& bounds, double cellSize, std::int32_t subdivisions = 4);
 
   void add(Id id, const Vec2& p) override;
   std::optional<Id> closest(const Vec2& q) const override;
@@ -76,10 +82,21 @@ class GridTreeIndex final : public TreeIndex {
   void window(std::int32_t cell, std::vector<std::int32_t>& out) const;
   std::int32_t columns() const { return columns_; }
   std::int32_t rows() const { return rows_; }
+  /// Nodes whose distance the queries computed so far (the work measure of the sub-cells).
+  std::uint64_t pointsScanned() const { return pointsScanned_; }
 
  private:
   static constexpr int kDirections = 8;
   void linkNewlyPopulated(std::int32_t cell);
+  /// The sub-cell range of `cell` that can hold nodes within `radius` of q on each axis.
+  struct SubRange {
+    std::int32_t x0, x1, y0, y1;
+  };
+  SubRange subRange(std::int32_t cell, double qx, double qy, double radius) const;
+  std::int32_t subIndex(double offset) const;
+  /// Appends the nodes of `cell` within the open ball, in id order.
+  void appendInBall(std::int32_t cell, double qx, double qy, double radius,
+                    std::vector<Id>& out) const;
 
   struct Point {  // plain doubles: the scans below are the hot loop, also in Debug builds
     double x;
@@ -97,9 +114,17 @@ class GridTreeIndex final : public TreeIndex {
   std::int32_t rows_ = 0;
   std::vector<Point> points_;
   std::vector<std::int32_t> nodeCell_;
-  std::vector<std::vector<Id>> cellNodes_;
+  std::int32_t subdivisions_;
+  double subSize_;
+  std::vector<std::size_t> cellCount_;
+  std::vector<std::vector<Id>> subNodes_;  ///< cell * subdivisions^2 + sub-row * s + sub-column
+  struct Bounds {  // of a sub-cell's nodes: the lower bound on their distance to a query
+    double x0, y0, x1, y1;
+  };
+  std::vector<Bounds> subBounds_;
   std::vector<std::array<std::int32_t, kDirections>> links_;
   mutable std::vector<std::int32_t> scratchCells_;
+  mutable std::uint64_t pointsScanned_ = 0;
 };
 
 /// The shared kd-tree (rtplan::makeKdTreeIndex): exact queries; an obstacle may block any node.

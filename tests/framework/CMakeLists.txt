@@ -1,6 +1,7 @@
 rtplan_add_test(rtplan_framework_test SOURCES
   geometry_test.cpp
   neighbor_index_test.cpp
+  cell_ordered_points_test.cpp
   params_test.cpp
   record_json_test.cpp
   registry_test.cpp

@@ -2,6 +2,7 @@
 // loop is checked in isolation: budgets, experiments, end conditions, records.
 #include "rtplan/framework/trial.hpp"
 
+#include <functional>
 #include <memory>
 
 #include <gmock/gmock.h>
@@ -109,26 +110,70 @@ TEST(Trial, IterationBudgetIsExactlyNePerTick) {
   EXPECT_EQ(log->planCalls, r.ticks);
 }
 
+/// A fake wall clock in which every iteration takes exactly 1 us; it counts its readings.
+std::function<double()> iterationClock(const std::shared_ptr<ScriptedPlanner::Log>& log,
+                                       const std::shared_ptr<std::int64_t>& readings) {
+  return [log, readings] {
+    ++*readings;
+    std::int64_t iterations = 0;
+    for (int n : log->iterationsPerTick) {
+      iterations += n;
+    }
+    return 1e-6 * static_cast<double>(iterations);
+  };
+}
+
 TEST(Trial, WallClockBudgetStopsIteratingAtTheDeadline) {
-  // A fake clock that advances 1 us per reading: a 10.5 us budget then allows exactly 11
-  // iterations per tick (the deadline is read once, then once after every iteration; the half
-  // microsecond keeps rounding away from the comparison).
+  // Iterations of 1 us and a 10.5 us budget: exactly 11 iterations per tick, as a clock check
+  // after every iteration would give (the half microsecond keeps rounding away from the
+  // comparison), but the clock is read only every k iterations, k fitted to the time left.
   auto log = std::make_shared<ScriptedPlanner::Log>();
-  auto now = std::make_shared<double>(0.0);
+  auto readings = std::make_shared<std::int64_t>(0);
   TrialConfig config;
   config.budgetMode = BudgetMode::kWallClock;
   config.tickBudgetUs = 10.5;
-  config.wallClock = [now] { return *now += 1e-6; };
-  const TrialRecord r = runTrial(openRoom(), scriptedEntry(104, false, log), config).record;
+  config.wallClock = iterationClock(log, readings);
+  TrialSimulation simulation(openRoom(), scriptedEntry(104, false, log), config);
+  for (int t = 0; t < 10; ++t) {
+    simulation.step();
+  }
+  const std::int64_t readingsInTenTicks = *readings;
+  while (simulation.step()) {
+  }
+  const TrialRecord r = simulation.result().record;
   ASSERT_GE(log->iterationsPerTick.size(), 10U);
   for (std::size_t t = 0; t < 9; ++t) {
     EXPECT_EQ(log->iterationsPerTick[t], 11) << "tick " << t;
   }
   EXPECT_EQ(log->iterationsPerTick[9], 6);  // 5 of work, then the idle one
+  // 1 reading for the deadline and 7 checks (after 1, 5, 7, 8, 9, 10, 11 iterations) per full
+  // tick, instead of 12; the last tick ends idle after 2 checks.
+  EXPECT_EQ(readingsInTenTicks, 9 * 8 + 3);
   EXPECT_EQ(r.budgetMode, "wall_clock");
   EXPECT_DOUBLE_EQ(r.tickBudgetUs, 10.5);
   EXPECT_DOUBLE_EQ(*r.planningTimeS, 10 * 0.02);
   EXPECT_EQ(r.status, TrialStatus::kReachedGoal);
+}
+
+TEST(Trial, WallClockBudgetReadsTheClockLogarithmicallyOften) {
+  // A 1000.5 us budget of 1 us iterations: 1001 iterations per tick with a few dozen clock
+  // readings (k is capped at 64 iterations), not 1002.
+  auto log = std::make_shared<ScriptedPlanner::Log>();
+  auto readings = std::make_shared<std::int64_t>(0);
+  TrialConfig config;
+  config.budgetMode = BudgetMode::kWallClock;
+  config.tickBudgetUs = 1000.5;
+  config.wallClock = iterationClock(log, readings);
+  TrialSimulation simulation(openRoom(), scriptedEntry(3 * 1001, false, log), config);
+  for (int t = 0; t < 3; ++t) {
+    simulation.step();
+  }
+  ASSERT_EQ(log->iterationsPerTick.size(), 3U);
+  for (std::size_t t = 0; t < 3; ++t) {
+    EXPECT_EQ(log->iterationsPerTick[t], 1001) << "tick " << t;
+  }
+  EXPECT_LT(*readings, 3 * 40);
+  EXPECT_GT(*readings, 3 * 10);
 }
 
 TEST(Trial, SteppingTheSimulationGivesTheSameTrialAsRunTrial) {

@@ -12,6 +12,7 @@
 
 #include "rt_rrt_star/tree_index.hpp"
 #include "rtplan/framework/record_json.hpp"
+#include "rtplan/framework/rng.hpp"
 #include "test_support.hpp"
 
 namespace rtplan {
@@ -414,6 +415,61 @@ TEST(GridTreeIndex, WindowIsTheCellAndTheNearestPopulatedCellInEachDirection) {
   const planners::BlockRegion region = grid.blockRegion(Vec2(5.5, 5.5));
   EXPECT_TRUE(grid.inRegion(region, 2));
   EXPECT_FALSE(grid.inRegion(region, 1));
+}
+
+TEST(GridTreeIndex, SubCellsGiveWholeCellScanResultsWithAFractionOfTheScans) {
+  // The same nodes into a grid of whole cells (1 sub-cell) and one of 4 x 4 sub-cells: every
+  // query must give the same ids in the same order; the sub-cells scan far fewer nodes.
+  const Box bounds{Vec2(0.0, 0.0), Vec2(30.0, 30.0)};
+  GridTreeIndex whole(bounds, 2.0, 1);
+  GridTreeIndex sub(bounds, 2.0, 4);
+  Rng rng(11);
+  std::vector<Vec2> points;
+  for (GridTreeIndex::Id id = 0; id < 4000; ++id) {
+    // Some nodes on the sub-cell lattice (boundaries, duplicates), a few outside the bounds.
+    const Vec2 p = id % 7 == 0 ? Vec2(0.5 * static_cast<double>(rng.uniformInt(-1, 61)),
+                                      0.5 * static_cast<double>(rng.uniformInt(0, 60)))
+                               : Vec2(rng.uniform(0.0, 30.0), rng.uniform(0.0, 30.0));
+    points.push_back(p);
+    whole.add(id, p);
+    sub.add(id, p);
+  }
+  std::vector<GridTreeIndex::Id> a;
+  std::vector<GridTreeIndex::Id> b;
+  for (int q = 0; q < 2000; ++q) {
+    const Vec2 query = q % 3 == 0   ? points[static_cast<std::size_t>(rng.uniformInt(0, 3999))]
+                       : q % 3 == 1 ? Vec2(0.5 * static_cast<double>(rng.uniformInt(-2, 62)),
+                                           0.5 * static_cast<double>(rng.uniformInt(-2, 62)))
+                                    : Vec2(rng.uniform(-1.0, 31.0), rng.uniform(-1.0, 31.0));
+    const double radius =
+        q % 5 == 0 ? 0.5 * static_cast<double>(rng.uniformInt(1, 6)) : rng.uniform(0.3, 2.5);
+    ASSERT_EQ(whole.closest(query), sub.closest(query)) << "query " << q;
+    whole.near(query, radius, a);
+    sub.near(query, radius, b);
+    ASSERT_EQ(a, b) << "query " << q;
+    const planners::BlockRegion region = whole.blockRegion(query);
+    ASSERT_EQ(region.cells, sub.blockRegion(query).cells);
+    whole.nodesInRegion(region, query, radius, a);
+    sub.nodesInRegion(region, query, radius, b);
+    ASSERT_EQ(a, b) << "query " << q;
+  }
+  // A closest-node tie between two cells of the window goes to the earlier window cell.
+  GridTreeIndex tieWhole(bounds, 2.0, 1);
+  GridTreeIndex tieSub(bounds, 2.0, 4);
+  for (const Vec2& p : {Vec2(3.0, 1.0), Vec2(1.0, 1.0), Vec2(2.5, 1.0), Vec2(1.5, 1.0)}) {
+    tieWhole.add(0, p);
+    tieSub.add(0, p);
+  }
+  EXPECT_EQ(tieWhole.closest(Vec2(2.0, 1.0)), tieSub.closest(Vec2(2.0, 1.0)));
+  // The work: at the RT-RRT* ball sizes (0.5 m), under a fifth of the nodes scanned.
+  const std::uint64_t wholeBefore = whole.pointsScanned();
+  const std::uint64_t subBefore = sub.pointsScanned();
+  for (int q = 0; q < 500; ++q) {
+    const Vec2& p = points[static_cast<std::size_t>(q) * 7];
+    whole.near(p, 0.5, a);
+    sub.near(p, 0.5, b);
+  }
+  EXPECT_LT(5 * (sub.pointsScanned() - subBefore), whole.pointsScanned() - wholeBefore);
 }
 
 }  // namespace

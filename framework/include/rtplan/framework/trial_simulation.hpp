@@ -19,7 +19,8 @@ namespace rtplan {
 ///   3. updateContext, then N_e iterate() calls (or a wall-clock budget), then generatePath();
 ///   4. the robot steers toward the plan's first waypoint (steerRobot), unless Experiment 1 is
 ///      still waiting for the complete global path;
-///   5. handOverRoot(robot), only while the robot may move;
+///   5. handOverRoot(robot), only while the robot may move (run at the start of the next
+///      tick's measured planner share, or at once when the trial ends);
 ///   6. end checks: planner failure (after 3), collision, arrival; the time limit.
 class TrialSimulation {
  public:
@@ -40,7 +41,10 @@ class TrialSimulation {
   const Vec2& robot() const { return robot_; }
   const Planner& planner() const { return *planner_; }
   const std::vector<DynamicObstacle>& obstacles() const { return obstacles_; }
-  /// CPU time of the planner in the last tick [s].
+  /// CPU time of the planner in the last tick [s]: its UpdateContext, iterations and
+  /// GeneratePath, and the root hand-over of the tick before (which runs at the start of this
+  /// tick: after step() returns, the hand-over to the robot's new position is pending until
+  /// the next step(); a step() that ends the trial performs it at once).
   double lastTickCpuS() const { return lastTickCpuS_; }
   /// The record so far; complete once finished() (the summary fields are filled by result()).
   const TrialRecord& record() const { return result_.record; }
@@ -51,6 +55,7 @@ class TrialSimulation {
 
  private:
   double wallNow() const;
+  void iterateUntilDeadline();
 
   Scenario scenario_;  // a copy: the world itself is shared
   TrialConfig config_;
@@ -64,6 +69,7 @@ class TrialSimulation {
   double minClearance_;
   std::vector<double> tickCpuUs_;
   bool finished_ = false;
+  bool handOverPending_ = false;
 };
 
 }  // namespace rtplan
