@@ -33,7 +33,7 @@ if(OMPL_FOUND)
   list(APPEND RTPLAN_MICRO_BENCH_TARGETS rtplan_ompl_compare_bench)
   if(RTPLAN_BUILD_TESTS)
     add_test(NAME bench_smoke_ompl_compare
-      COMMAND rtplan_ompl_compare_bench --benchmark_filter=samples=4500$)
+      COMMAND rtplan_ompl_compare_bench --benchmark_filter=samples=4500/)
     set_tests_properties(bench_smoke_ompl_compare PROPERTIES LABELS bench TIMEOUT 300)
   endif()
 endif()

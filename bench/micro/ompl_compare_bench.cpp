@@ -15,7 +15,8 @@
 // RRT*: k-nearest on both sides, k = ceil(k_rrt log(n + 1)) with OMPL's k_rrt and the same
 // rewire factor (1.1), range (0.2 x the bounds diagonal), goal bias 0.05 and sample budget
 // (OMPL stops after that many iterations). The samples differ (each side its own random
-// stream), so the costs agree only statistically. OMPL's default delayCC stays on.
+// stream; OMPL's seeded once per process), so the costs agree only statistically. OMPL's default
+// delayCC stays on.
 //
 // The counter `path_cost` is the mean cost of the plans (so "same cost" is visible).
 #include <cmath>
@@ -60,8 +61,6 @@ namespace og = ompl::geometric;
 
 namespace rtplan {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double threadCpuNow() {
   timespec ts{};
@@ -134,11 +133,12 @@ class SweptDiscMotion final : public ob::MotionValidator {
   PlanningProblem problem_;
 };
 
-/// OMPL's FMT* with its radius readable (NNr_ is protected).
+/// OMPL's FMT* with its radius readable (NNr_ and calculateRadius are protected).
 class FmtProbe final : public og::FMT {
  public:
   using og::FMT::FMT;
   double radius() const { return NNr_; }
+  double radiusFor(unsigned int n) const { return calculateRadius(2, n); }
 };
 
 struct OmplSetup {
@@ -239,10 +239,7 @@ void omplFmtBench(benchmark::State& state, const PlanningProblem& problem) {
         samples.trials, samples.points.size(), problem.world->bounds().area(), params.freeMeasure);
     const double radius =
         prmStarRadius(samples.points.size(), freeMeasure, params.gammaS, params.radiusLog);
-    // OMPL: r = m 2 (1/d)^(1/d) (V / zeta_d)^(1/d) (log n / n)^(1/d), n = samples + 2.
-    const double n = static_cast<double>(samples.points.size() + 2);
-    const double unit =
-        2.0 * std::sqrt(0.5) * std::sqrt(freeMeasure / kPi) * std::sqrt(std::log(n) / n);
+    const auto nodes = static_cast<unsigned int>(samples.points.size() + 2);  // + start, goal
     auto replay = std::make_shared<const std::vector<Vec2>>(std::move(samples.points));
 
     const double start = threadCpuNow();
@@ -250,12 +247,17 @@ void omplFmtBench(benchmark::State& state, const PlanningProblem& problem) {
     auto fmtPlanner = std::make_shared<FmtProbe>(setup.si);
     fmtPlanner->setNumSamples(static_cast<unsigned int>(replay->size()));
     fmtPlanner->setNearestK(false);
-    fmtPlanner->setRadiusMultiplier(radius / unit);
-    fmtPlanner->setFreeSpaceVolume(freeMeasure);
     fmtPlanner->setCacheCC(true);
     fmtPlanner->setHeuristics(false);
     fmtPlanner->setProblemDefinition(setup.pdef);
     fmtPlanner->setup();
+    // OMPL's sampleFree() re-estimates the free volume as the space's measure times the
+    // fraction of valid samples, which is 1 here (the replayed samples are free): the radius
+    // multiplier absorbs the difference, so that OMPL's r for its n = samples + start + goal
+    // is rtplan's r_n.
+    fmtPlanner->setFreeSpaceVolume(setup.si->getStateSpace()->getMeasure());
+    fmtPlanner->setRadiusMultiplier(1.0);
+    fmtPlanner->setRadiusMultiplier(radius / fmtPlanner->radiusFor(nodes));
     const ob::PlannerStatus status = fmtPlanner->solve(ob::plannerNonTerminatingCondition());
     state.SetIterationTime(threadCpuNow() - start);
     const double cost = omplCost(setup, status);
@@ -291,7 +293,6 @@ void omplRrtBench(benchmark::State& state, const PlanningProblem& problem) {
   const planners::RrtStarParams params;
   for (auto _ : state) {
     ++seed;
-    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
     const double start = threadCpuNow();
     OmplSetup setup = omplSetup(problem, nullptr);
     auto rrt = std::make_shared<og::RRTstar>(setup.si);
@@ -338,6 +339,7 @@ void registerBenchmarks(const Registries& registries) {
 
 int main(int argc, char** argv) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  ompl::RNG::setSeed(1);  // once, before any OMPL random stream exists: reproducible runs
   const rtplan::Registries registries = rtplan::makeBuiltinRegistries();
   rtplan::registerBenchmarks(registries);
   benchmark::Initialize(&argc, argv);

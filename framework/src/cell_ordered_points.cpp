@@ -84,8 +84,8 @@ std::int32_t CellOrderedPoints::rowOf(double y) const {
   return clampedCell((y - minY_) / cellSize_, rows_);
 }
 
-void CellOrderedPoints::appendWithinRadius(const Vec2& query, double radius,
-                                           std::vector<Id>& out) const {
+void CellOrderedPoints::appendWithinRadius(const Vec2& query, double radius, std::vector<Id>& out,
+                                           Id exclude) const {
   if (xs_.empty() || !(radius > 0.0)) {
     return;
   }
@@ -107,13 +107,19 @@ void CellOrderedPoints::appendWithinRadius(const Vec2& query, double radius,
     const Id begin = cellStart_[rowBase + static_cast<std::size_t>(colLo)];
     const Id end = cellStart_[rowBase + static_cast<std::size_t>(colHi) + 1];
     pointsScanned_ += end - begin;
+    // Branch-free: write every candidate, advance only past hits (about half of them hit, so
+    // a branch would mispredict often).
+    const std::size_t first = out.size();
+    out.resize(first + (end - begin));
+    Id* write = out.data() + first;
+    std::size_t hits = 0;
     for (Id id = begin; id < end; ++id) {
       const double dx = xs_[id] - qx;
       const double dy = ys_[id] - qy;
-      if (dx * dx + dy * dy < r2) {
-        out.push_back(id);
-      }
+      write[hits] = id;
+      hits += static_cast<std::size_t>((dx * dx + dy * dy < r2) & (id != exclude));
     }
+    out.resize(first + hits);
   }
 }
 

@@ -143,10 +143,33 @@ class KdTreeIndex final : public NeighborIndex {
     if (k == 0 || size() == 0) {
       return;
     }
-    searchK(query, k);
-    for (const auto& candidate : knnHeap_) {
+    using Candidate = HeapKnnResultSet::Candidate;
+    const std::size_t want = std::min(k, size());
+    if (want <= kHeapK || knnRadius_ <= 0.0) {
+      searchK(query, want);  // small k, or no radius estimate yet: the bounded heap
+    } else {
+      // Large k: a radius search (appends only) grown until it holds k points, then a
+      // selection. Any ball holding >= k points holds the k nearest and everything tied with
+      // the k-th, so the result is exact; the radius only decides the speed. It starts from
+      // the previous query's k-th distance (with a margin) and doubles when short.
+      double radius = knnRadius_;
+      while (true) {
+        collectWithin(query, radius * radius);
+        if (knnHeap_.size() >= want) {
+          break;
+        }
+        radius *= 2.0;
+      }
+      std::nth_element(knnHeap_.begin(), knnHeap_.begin() + static_cast<std::ptrdiff_t>(want - 1),
+                       knnHeap_.end());
+      knnHeap_.resize(want);
+    }
+    double kth = 0.0;
+    for (const Candidate& candidate : knnHeap_) {
+      kth = std::max(kth, candidate.distanceSquared);
       out.push_back({candidate.id, std::sqrt(candidate.distanceSquared)});
     }
+    knnRadius_ = want > kHeapK ? 1.2 * std::sqrt(kth) + 1e-12 : knnRadius_;
     detail::sortByDistance(out);
   }
 
@@ -185,6 +208,28 @@ class KdTreeIndex final : public NeighborIndex {
     }
   }
 
+  /// Every point with squared distance below `radiusSquared`, into knnHeap_ (unordered).
+  void collectWithin(const Vec2& query, double radiusSquared) const {
+    knnHeap_.clear();
+    const double q[2] = {query.x(), query.y()};
+    if (staticTree_) {
+      radiusHits_.clear();
+      nanoflann::RadiusResultSet<double, Id> result(radiusSquared, radiusHits_);
+      staticTree_->findNeighbors(result, q, nanoflann::SearchParams(32, 0.0F, false));
+      for (const auto& [id, d2] : radiusHits_) {
+        knnHeap_.push_back({d2, id});
+      }
+    }
+    if (!dynamicCloud_.points.empty()) {
+      radiusHits_.clear();
+      nanoflann::RadiusResultSet<double, Id> result(radiusSquared, radiusHits_);
+      dynamicTree_->findNeighbors(result, q, nanoflann::SearchParams(32, 0.0F, false));
+      for (const auto& [id, d2] : radiusHits_) {
+        knnHeap_.push_back({d2, staticOffset() + id});
+      }
+    }
+  }
+
   static void append(const std::vector<std::pair<Id, double>>& hits, Id offset,
                      std::vector<Neighbor>& out) {
     for (const auto& [id, distanceSquared] : hits) {
@@ -198,7 +243,10 @@ class KdTreeIndex final : public NeighborIndex {
   std::unique_ptr<DynamicTree> dynamicTree_;
   // Query scratch, reused so that a query allocates nothing once warmed up (the index belongs
   // to one planner: queries are not meant to run concurrently).
+  /// Up to this k the bounded heap is used; above it, the radius search and selection.
+  static constexpr std::size_t kHeapK = 16;
   mutable std::vector<HeapKnnResultSet::Candidate> knnHeap_;
+  mutable double knnRadius_ = 0.0;  ///< the last large-k query's k-th distance, with a margin
   mutable std::vector<std::pair<Id, double>> radiusHits_;
 };
 

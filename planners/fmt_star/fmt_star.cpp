@@ -10,6 +10,9 @@
 #include "rtplan/planner_kit/sampling.hpp"
 
 namespace rtplan::planners {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
 
 ParamSchema FmtStarParams::schema() {
   ParamSchema schema;
@@ -78,6 +81,12 @@ FmtStar::FmtStar(const PlanningProblem& problem, const FmtStarParams& params, Rn
   parent_.assign(n, TreeSnapshot::kNoParent);
   neighborStart_.assign(n, 0);
   neighborCount_.assign(n, kUnknown);
+  // Room for every node's list at the expected density (pi r_n^2 n / mu(X_free) neighbours)
+  // plus a margin, so that the arena rarely reallocates (a copy of everything so far).
+  const double expected =
+      kPi * radius_ * radius_ * static_cast<double>(n) / std::max(freeMeasure_, 1e-9);
+  neighborArena_.reserve(
+      static_cast<std::size_t>(std::min(1.3 * expected + 8.0, 4096.0) * static_cast<double>(n)));
   state_[start_] = State::kOpen;
   cost_[start_] = 0.0;
   z_ = start_;
@@ -90,13 +99,8 @@ FmtStar::FmtStar(const PlanningProblem& problem, const FmtStarParams& params, Rn
 FmtStar::NeighborRange FmtStar::near(Id node) {
   if (neighborCount_[node] == kUnknown) {
     const std::size_t first = neighborArena_.size();
-    grid_->appendWithinRadius(positions_[node], radius_, neighborArena_);
+    grid_->appendWithinRadius(positions_[node], radius_, neighborArena_, node);
     ++counters_.neighborQueries;
-    const auto self = std::find(neighborArena_.begin() + static_cast<std::ptrdiff_t>(first),
-                                neighborArena_.end(), node);
-    if (self != neighborArena_.end()) {
-      neighborArena_.erase(self);  // the node itself, near the end of its own cell's run
-    }
     neighborStart_[node] = static_cast<std::uint32_t>(first);
     neighborCount_[node] = static_cast<std::uint32_t>(neighborArena_.size() - first);
   }

@@ -103,7 +103,8 @@ void RrtStar::reparent(Id node, Id newParent, double newCost) {
   children_[newParent].push_back(node);
   // Propagate the cost change to the subtree (an explicit stack: trees can be deep).
   const double delta = newCost - cost_[node];
-  std::vector<Id> stack{node};
+  std::vector<Id>& stack = stackScratch_;
+  stack.assign(1, node);
   while (!stack.empty()) {
     const Id n = stack.back();
     stack.pop_back();
@@ -143,7 +144,7 @@ IterationResult RrtStar::sampleOnce() {
   }
 
   // Choose parent: the cheapest neighbour with a free edge, starting from x_nearest.
-  std::vector<NeighborIndex::Neighbor> near;
+  std::vector<NeighborIndex::Neighbor>& near = nearScratch_;
   nearSet(x, near);
   ++counters_.neighborQueries;
   Id parent = nearest->id;

@@ -67,6 +67,9 @@ class RrtStar final : public planner_kit::BatchPlanner {
   double kRrt_ = 0.0;
   std::uint64_t attempts_ = 0;
   PlannerCounters counters_;
+  // Scratch reused by every iteration (no allocation once warmed up).
+  std::vector<NeighborIndex::Neighbor> nearScratch_;
+  std::vector<Id> stackScratch_;
 };
 
 }  // namespace rtplan::planners

@@ -31,9 +31,13 @@ class CellOrderedPoints {
   Id cellOrderId(Id original) const { return cellOrder_[original]; }
   Vec2 point(Id id) const { return {xs_[id], ys_[id]}; }
 
+  static constexpr Id kNoId = 0xFFFFFFFFU;
+
   /// Appends to `out` the ids of the points at distance strictly below `radius` from `query`,
-  /// in ascending id order.
-  void appendWithinRadius(const Vec2& query, double radius, std::vector<Id>& out) const;
+  /// in ascending id order, leaving out `exclude` (e.g. the query point's own id). Reserve
+  /// `out` to keep it from reallocating.
+  void appendWithinRadius(const Vec2& query, double radius, std::vector<Id>& out,
+                          Id exclude = kNoId) const;
 
   /// Points whose distance was computed by the queries so far (the work measure).
   std::uint64_t pointsScanned() const { return pointsScanned_; }
