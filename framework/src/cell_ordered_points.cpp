@@ -10,11 +10,11 @@ namespace {
 /// floor(v) as a cell index clamped to [0, n - 1]; monotone in v, so a point's own cell and
 /// the cell range of any interval containing it agree.
 std::int32_t clampedCell(double v, std::int32_t n) {
-  const double f = std::floor(v);
-  if (!(f >= 0.0)) {
+  // Truncation equals floor for v >= 0 (std::floor is a libm call on baseline x86-64).
+  if (!(v >= 0.0)) {
     return 0;
   }
-  return f >= static_cast<double>(n - 1) ? n - 1 : static_cast<std::int32_t>(f);
+  return v >= static_cast<double>(n - 1) ? n - 1 : static_cast<std::int32_t>(v);
 }
 }  // namespace
 

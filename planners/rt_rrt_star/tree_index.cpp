@@ -34,10 +34,12 @@ GridTreeIndex::GridTreeIndex(const Box& bounds, double cellSize, std::int32_t su
   rows_ = std::max(1, static_cast<std::int32_t>(std::ceil(bounds.size().y() / cellSize - 1e-9)));
   const auto cells = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
   cellCount_.assign(cells, 0);
+  cellNodes_.resize(cells);
   const auto subs = cells * static_cast<std::size_t>(subdivisions_ * subdivisions_);
   subNodes_.resize(subs);
   const double inf = std::numeric_limits<double>::infinity();
   subBounds_.assign(subs, Bounds{inf, inf, -inf, -inf});
+  cellBounds_.assign(cells, Bounds{inf, inf, -inf, -inf});
   std::array<std::int32_t, kDirections> none{};
   none.fill(kNone);
   links_.assign(cells, none);
@@ -45,11 +47,10 @@ GridTreeIndex::GridTreeIndex(const Box& bounds, double cellSize, std::int32_t su
 
 std::int32_t GridTreeIndex::cellOf(const Vec2& p) const {
   const auto clampIndex = [](double v, std::int32_t n) {
-    const double f = std::floor(v);
-    if (!(f >= 0.0)) {
-      return 0;
+    if (!(v >= 0.0)) {
+      return 0;  // (truncation below equals floor for v >= 0; std::floor is a libm call)
     }
-    return std::min(n - 1, static_cast<std::int32_t>(std::min(f, 1e9)));
+    return std::min(n - 1, static_cast<std::int32_t>(std::min(v, 1e9)));
   };
   const std::int32_t column = clampIndex((p.x() - bounds_.min.x()) / cellSize_, columns_);
   const std::int32_t row = clampIndex((p.y() - bounds_.min.y()) / cellSize_, rows_);
@@ -79,8 +80,10 @@ void GridTreeIndex::linkNewlyPopulated(std::int32_t cell) {
 
 std::int32_t GridTreeIndex::subIndex(double offset) const {
   // floor(offset / sub-cell size), clamped into the cell: monotone in the offset, so the
-  // sub-cell of a node and the sub-cell range of an interval around a query agree.
-  const double f = std::floor(offset / subSize_);
+  // sub-cell of a node and the sub-cell range of an interval around a query agree. (For the
+  // values >= 0 that reach the cast, truncation is floor; std::floor is a libm call on
+  // baseline x86-64, without SSE4.1.)
+  const double f = offset / subSize_;
   if (!(f >= 0.0)) {
     return 0;
   }
@@ -108,8 +111,11 @@ void GridTreeIndex::add(Id id, const Vec2& p) {
       static_cast<std::size_t>(subIndex(p.y() - originY) * subdivisions_ +
                                subIndex(p.x() - originX));
   subNodes_[sub].push_back(static_cast<Id>(points_.size() - 1));
-  Bounds& b = subBounds_[sub];
-  b = {std::min(b.x0, p.x()), std::min(b.y0, p.y()), std::max(b.x1, p.x()), std::max(b.y1, p.y())};
+  for (Bounds* b : {&subBounds_[sub], &cellBounds_[static_cast<std::size_t>(cell)]}) {
+    *b = {std::min(b->x0, p.x()), std::min(b->y0, p.y()), std::max(b->x1, p.x()),
+          std::max(b->y1, p.y())};
+  }
+  cellNodes_[static_cast<std::size_t>(cell)].push_back(static_cast<Id>(points_.size() - 1));
   if (++cellCount_[static_cast<std::size_t>(cell)] == 1) {
     linkNewlyPopulated(cell);
   }
@@ -117,19 +123,45 @@ void GridTreeIndex::add(Id id, const Vec2& p) {
 
 void GridTreeIndex::appendInBall(std::int32_t cell, double qx, double qy, double radius,
                                  std::vector<Id>& out) const {
-  if (cellCount_[static_cast<std::size_t>(cell)] == 0) {
+  // A node in the ball has |x - qx| < radius and |y - qy| < radius, also in floating point
+  // (squaring and adding are monotone), and a box of nodes lies no nearer than its sides: so
+  // a box wholly at >= radius on one axis holds no hit (empty boxes are infinite: skipped).
+  const auto outside = [&](const Bounds& b) {
+    return b.x0 - qx >= radius || qx - b.x1 >= radius || b.y0 - qy >= radius || qy - b.y1 >= radius;
+  };
+  const Bounds& box = cellBounds_[static_cast<std::size_t>(cell)];
+  if (outside(box)) {
+    return;
+  }
+  const Point query{qx, qy};
+  const double r2 = radius * radius;
+  const bool wholeCell = cellCount_[static_cast<std::size_t>(cell)] <= kFewNodes ||
+                         (qx - radius <= box.x0 && box.x1 <= qx + radius && qy - radius <= box.y0 &&
+                          box.y1 <= qy + radius);
+  if (wholeCell) {
+    // Few nodes, or a ball over the whole cell (e.g. an obstacle's r_b): the cell in id
+    // order, as without sub-cells, rather than paying for sub-cells or sorting many hits.
+    const auto& nodes = cellNodes_[static_cast<std::size_t>(cell)];
+    pointsScanned_ += nodes.size();
+    for (Id id : nodes) {
+      if (squaredDistance(points_[id], query) < r2) {
+        out.push_back(id);
+      }
+    }
     return;
   }
   const SubRange range = subRange(cell, qx, qy, radius);
-  const Point query{qx, qy};
-  const double r2 = radius * radius;
   const std::size_t first = out.size();
   const auto base =
       static_cast<std::size_t>(cell) * static_cast<std::size_t>(subdivisions_ * subdivisions_);
   std::int32_t runs = 0;
   for (std::int32_t sy = range.y0; sy <= range.y1; ++sy) {
     for (std::int32_t sx = range.x0; sx <= range.x1; ++sx) {
-      const auto& nodes = subNodes_[base + static_cast<std::size_t>(sy * subdivisions_ + sx)];
+      const std::size_t sub = base + static_cast<std::size_t>(sy * subdivisions_ + sx);
+      if (outside(subBounds_[sub])) {
+        continue;
+      }
+      const auto& nodes = subNodes_[sub];
       pointsScanned_ += nodes.size();
       const std::size_t before = out.size();
       for (Id id : nodes) {
@@ -140,7 +172,7 @@ void GridTreeIndex::appendInBall(std::int32_t cell, double qx, double qy, double
       runs += out.size() > before ? 1 : 0;
     }
   }
-  if (runs > 1) {  // the whole cell scanned in id order would give the hits in id order
+  if (runs > 1) {  // the whole cell scanned in id order would give the few hits in id order
     std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
   }
 }
@@ -165,14 +197,12 @@ std::optional<TreeIndex::Id> GridTreeIndex::closest(const Vec2& q) const {
   std::optional<Id> best;
   std::size_t bestPosition = 0;
   double bestDistance = std::numeric_limits<double>::infinity();
-  const auto scan = [&](std::size_t position, std::size_t sub) {
-    const Bounds& b = subBounds_[sub];
+  const auto lowerBound = [&](const Bounds& b) {  // infinite for an empty box
     const double dx = std::max({0.0, b.x0 - query.x, query.x - b.x1});
     const double dy = std::max({0.0, b.y0 - query.y, query.y - b.y1});
-    if (dx * dx + dy * dy > bestDistance) {
-      return;  // also skips empty sub-cells (infinite box)
-    }
-    const auto& nodes = subNodes_[sub];
+    return dx * dx + dy * dy;
+  };
+  const auto consider = [&](std::size_t position, const std::vector<Id>& nodes) {
     pointsScanned_ += nodes.size();
     for (Id id : nodes) {
       const double d = squaredDistance(points_[id], query);
@@ -185,21 +215,26 @@ std::optional<TreeIndex::Id> GridTreeIndex::closest(const Vec2& q) const {
     }
   };
   const auto perCell = static_cast<std::size_t>(subdivisions_ * subdivisions_);
-  // The query's own sub-cell first (when q is in its window's first cell), for a tight bound.
+  // The query's own sub-cell first (q's cell is the window's first), for a tight bound.
   const std::int32_t own = scratchCells_.front();
   const SubRange home = subRange(own, q.x(), q.y(), 0.0);
   const std::size_t homeSub = static_cast<std::size_t>(own) * perCell +
                               static_cast<std::size_t>(home.y0 * subdivisions_ + home.x0);
-  scan(0, homeSub);
+  if (cellCount_[static_cast<std::size_t>(own)] > kFewNodes) {
+    consider(0, subNodes_[homeSub]);
+  }
   for (std::size_t position = 0; position < scratchCells_.size(); ++position) {
-    const std::int32_t cell = scratchCells_[position];
-    if (cellCount_[static_cast<std::size_t>(cell)] == 0) {
+    const auto cell = static_cast<std::size_t>(scratchCells_[position]);
+    if (lowerBound(cellBounds_[cell]) > bestDistance) {
+      continue;  // the whole cell is farther than the best so far (or empty)
+    }
+    if (cellCount_[cell] <= kFewNodes) {
+      consider(position, cellNodes_[cell]);  // few nodes: sub-cells would not pay
       continue;
     }
-    const std::size_t base = static_cast<std::size_t>(cell) * perCell;
-    for (std::size_t sub = base; sub < base + perCell; ++sub) {
-      if (sub != homeSub) {
-        scan(position, sub);
+    for (std::size_t sub = cell * perCell; sub < (cell + 1) * perCell; ++sub) {
+      if (sub != homeSub && lowerBound(subBounds_[sub]) <= bestDistance) {
+        consider(position, subNodes_[sub]);
       }
     }
   }

@@ -87,6 +87,8 @@ class GridTreeIndex final : public TreeIndex {
 
  private:
   static constexpr int kDirections = 8;
+  /// Cells with at most this many nodes are scanned whole: sub-cells pay only when dense.
+  static constexpr std::size_t kFewNodes = 48;
   void linkNewlyPopulated(std::int32_t cell);
   /// The sub-cell range of `cell` that can hold nodes within `radius` of q on each axis.
   struct SubRange {
@@ -117,11 +119,13 @@ class GridTreeIndex final : public TreeIndex {
   std::int32_t subdivisions_;
   double subSize_;
   std::vector<std::size_t> cellCount_;
-  std::vector<std::vector<Id>> subNodes_;  ///< cell * subdivisions^2 + sub-row * s + sub-column
+  std::vector<std::vector<Id>> cellNodes_;  ///< by cell, in id order
+  std::vector<std::vector<Id>> subNodes_;   ///< cell * subdivisions^2 + sub-row * s + sub-column
   struct Bounds {  // of a sub-cell's nodes: the lower bound on their distance to a query
     double x0, y0, x1, y1;
   };
   std::vector<Bounds> subBounds_;
+  std::vector<Bounds> cellBounds_;
   std::vector<std::array<std::int32_t, kDirections>> links_;
   mutable std::vector<std::int32_t> scratchCells_;
   mutable std::uint64_t pointsScanned_ = 0;

@@ -425,7 +425,7 @@ TEST(GridTreeIndex, SubCellsGiveWholeCellScanResultsWithAFractionOfTheScans) {
   GridTreeIndex sub(bounds, 2.0, 4);
   Rng rng(11);
   std::vector<Vec2> points;
-  for (GridTreeIndex::Id id = 0; id < 4000; ++id) {
+  for (GridTreeIndex::Id id = 0; id < 40000; ++id) {  // ~180 per cell, as at 45 000 samples
     // Some nodes on the sub-cell lattice (boundaries, duplicates), a few outside the bounds.
     const Vec2 p = id % 7 == 0 ? Vec2(0.5 * static_cast<double>(rng.uniformInt(-1, 61)),
                                       0.5 * static_cast<double>(rng.uniformInt(0, 60)))
@@ -437,7 +437,7 @@ TEST(GridTreeIndex, SubCellsGiveWholeCellScanResultsWithAFractionOfTheScans) {
   std::vector<GridTreeIndex::Id> a;
   std::vector<GridTreeIndex::Id> b;
   for (int q = 0; q < 2000; ++q) {
-    const Vec2 query = q % 3 == 0   ? points[static_cast<std::size_t>(rng.uniformInt(0, 3999))]
+    const Vec2 query = q % 3 == 0   ? points[static_cast<std::size_t>(rng.uniformInt(0, 39999))]
                        : q % 3 == 1 ? Vec2(0.5 * static_cast<double>(rng.uniformInt(-2, 62)),
                                            0.5 * static_cast<double>(rng.uniformInt(-2, 62)))
                                     : Vec2(rng.uniform(-1.0, 31.0), rng.uniform(-1.0, 31.0));
@@ -461,15 +461,16 @@ TEST(GridTreeIndex, SubCellsGiveWholeCellScanResultsWithAFractionOfTheScans) {
     tieSub.add(0, p);
   }
   EXPECT_EQ(tieWhole.closest(Vec2(2.0, 1.0)), tieSub.closest(Vec2(2.0, 1.0)));
-  // The work: at the RT-RRT* ball sizes (0.5 m), under a fifth of the nodes scanned.
+  // The work: at the RT-RRT* ball sizes (0.5 m) in dense cells, under a quarter of the nodes
+  // scanned (sparse cells, <= 48 nodes, are scanned whole).
   const std::uint64_t wholeBefore = whole.pointsScanned();
   const std::uint64_t subBefore = sub.pointsScanned();
   for (int q = 0; q < 500; ++q) {
-    const Vec2& p = points[static_cast<std::size_t>(q) * 7];
+    const Vec2& p = points[static_cast<std::size_t>(q) * 71];
     whole.near(p, 0.5, a);
     sub.near(p, 0.5, b);
   }
-  EXPECT_LT(5 * (sub.pointsScanned() - subBefore), whole.pointsScanned() - wholeBefore);
+  EXPECT_LT(4 * (sub.pointsScanned() - subBefore), whole.pointsScanned() - wholeBefore);
 }
 
 }  // namespace
