@@ -29,11 +29,18 @@ GridTreeIndex::GridTreeIndex(const Box& bounds, double cellSize, std::int32_t su
     : bounds_(bounds),
       cellSize_(cellSize),
       subdivisions_(std::max(1, subdivisions)),
-      subSize_(cellSize / subdivisions_) {
+      subSize_(cellSize / subdivisions_),
+      inverseSubSize_(1.0 / subSize_) {
   columns_ = std::max(1, static_cast<std::int32_t>(std::ceil(bounds.size().x() / cellSize - 1e-9)));
   rows_ = std::max(1, static_cast<std::int32_t>(std::ceil(bounds.size().y() / cellSize - 1e-9)));
   const auto cells = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
   cellCount_.assign(cells, 0);
+  cellOrigin_.resize(cells);
+  for (std::size_t c = 0; c < cells; ++c) {
+    const auto column = static_cast<std::int32_t>(c % static_cast<std::size_t>(columns_));
+    const auto row = static_cast<std::int32_t>(c / static_cast<std::size_t>(columns_));
+    cellOrigin_[c] = {bounds.min.x() + cellSize * column, bounds.min.y() + cellSize * row};
+  }
   cellNodes_.resize(cells);
   const auto subs = cells * static_cast<std::size_t>(subdivisions_ * subdivisions_);
   subNodes_.resize(subs);
@@ -83,7 +90,7 @@ std::int32_t GridTreeIndex::subIndex(double offset) const {
   // sub-cell of a node and the sub-cell range of an interval around a query agree. (For the
   // values >= 0 that reach the cast, truncation is floor; std::floor is a libm call on
   // baseline x86-64, without SSE4.1.)
-  const double f = offset / subSize_;
+  const double f = offset * inverseSubSize_;  // the same product for nodes and queries
   if (!(f >= 0.0)) {
     return 0;
   }
@@ -93,10 +100,9 @@ std::int32_t GridTreeIndex::subIndex(double offset) const {
 
 GridTreeIndex::SubRange GridTreeIndex::subRange(std::int32_t cell, double qx, double qy,
                                                 double radius) const {
-  const double originX = bounds_.min.x() + cellSize_ * (cell % columns_);
-  const double originY = bounds_.min.y() + cellSize_ * (cell / columns_);
-  return {subIndex(qx - radius - originX), subIndex(qx + radius - originX),
-          subIndex(qy - radius - originY), subIndex(qy + radius - originY)};
+  const Origin& o = cellOrigin_[static_cast<std::size_t>(cell)];
+  return {subIndex(qx - radius - o.x), subIndex(qx + radius - o.x), subIndex(qy - radius - o.y),
+          subIndex(qy + radius - o.y)};
 }
 
 void GridTreeIndex::add(Id id, const Vec2& p) {
@@ -104,8 +110,8 @@ void GridTreeIndex::add(Id id, const Vec2& p) {
   const std::int32_t cell = cellOf(p);
   points_.push_back({p.x(), p.y()});
   nodeCell_.push_back(cell);
-  const double originX = bounds_.min.x() + cellSize_ * (cell % columns_);
-  const double originY = bounds_.min.y() + cellSize_ * (cell / columns_);
+  const double originX = cellOrigin_[static_cast<std::size_t>(cell)].x;
+  const double originY = cellOrigin_[static_cast<std::size_t>(cell)].y;
   const auto sub =
       static_cast<std::size_t>(cell) * static_cast<std::size_t>(subdivisions_ * subdivisions_) +
       static_cast<std::size_t>(subIndex(p.y() - originY) * subdivisions_ +

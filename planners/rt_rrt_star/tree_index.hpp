@@ -118,6 +118,11 @@ class GridTreeIndex final : public TreeIndex {
   std::vector<std::int32_t> nodeCell_;
   std::int32_t subdivisions_;
   double subSize_;
+  double inverseSubSize_;
+  struct Origin {
+    double x, y;
+  };
+  std::vector<Origin> cellOrigin_;  ///< lower-left corner of each cell
   std::vector<std::size_t> cellCount_;
   std::vector<std::vector<Id>> cellNodes_;  ///< by cell, in id order
   std::vector<std::vector<Id>> subNodes_;   ///< cell * subdivisions^2 + sub-row * s + sub-column
