@@ -4,7 +4,12 @@ add_library(rtplan_planners SHARED
   fmt_star/fmt_star.cpp
   rrt_star/rrt_star.cpp
   rt_fmt/rt_fmt.cpp
+  rt_fmt/rt_fmt_costs.cpp
+  rt_fmt/rt_fmt_expand.cpp
+  rt_fmt/rt_fmt_invariants.cpp
   rt_fmt/rt_fmt_params.cpp
+  rt_fmt/rt_fmt_path.cpp
+  rt_fmt/rt_fmt_rewire.cpp
   rt_rrt_star/rt_rrt_star.cpp
   rt_rrt_star/rt_rrt_star_params.cpp
   rt_rrt_star/tree_index.cpp

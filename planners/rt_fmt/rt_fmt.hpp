@@ -7,9 +7,13 @@
 // Per tick the scheduler calls updateContext (UpdateContext: block and unblock nodes), then
 // iterate() N_e times (one step each of RewireFromObstacles, ExpandFMT, RewireFromRoot), then
 // generatePath() (GeneratePath) and handOverRoot() (UpdateRoot).
+//
+// The code is split by the paper's functions: rt_fmt.cpp (set-up, neighbours, one iteration,
+// views), rt_fmt_expand.cpp (ExpandFMT), rt_fmt_rewire.cpp (UpdateContext, RewireFromObstacles,
+// RewireFromRoot), rt_fmt_costs.cpp (cost-to-come and blocking), rt_fmt_path.cpp
+// (GeneratePath, UpdateRoot) and rt_fmt_invariants.cpp.
 
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,12 +44,21 @@ class RtFmt final : public Planner {
   std::vector<std::pair<std::string, std::string>> resolvedSettings() const override;
   TreeSnapshot tree() const override;
   std::size_t treeSize() const override { return treeSize_; }
-  PlannerCounters counters() const override { return counters_; }
+  /// nodeUpdates counts every cost computed (lazily or by propagation) and every blocked flag
+  /// set or cleared by propagation: the work of the cost-to-come bookkeeping.
+  PlannerCounters counters() const override {
+    PlannerCounters c = counters_;
+    c.nodeUpdates += costsComputed_;
+    return c;
+  }
 
   double radius() const { return radius_; }
-  std::size_t nodeCount() const { return nodes_.size(); }
+  std::size_t nodeCount() const { return position_.size(); }
   std::size_t blockedCount() const { return blockedCount_; }
   std::uint64_t reopenPasses() const { return reopenPasses_; }
+  std::uint64_t rootChanges() const { return rootChanges_; }
+  /// Root changes that made a former root (the one before the current) the root again.
+  std::uint64_t rootHandBacks() const { return rootHandBacks_; }
   /// Cost-to-come of the node nearest to p (tests).
   double costNear(const Vec2& p) const;
 
@@ -57,46 +70,50 @@ class RtFmt final : public Planner {
   enum class State : std::uint8_t { kUnvisited, kOpen, kUndefined, kClosed };
   enum class EdgeFlag : std::uint8_t { kUnknown, kFree, kBlocked };
 
-  struct Node {
-    Vec2 position;
-    State state = State::kUnvisited;
-    double cost = 0.0;  ///< infinite when blocked
-    std::int32_t parent = kNone;
-    std::vector<Id> children;
-    bool inTree = false;
-    bool obstructed = false;   ///< within r_b of a sensed obstacle
-    bool blocked = false;      ///< cost is infinite (obstructed, or below an obstructed node)
-    bool checkedPath = false;  ///< greedy descent already ended here
-    bool neighborsKnown = false;
-    std::vector<Id> near;             ///< every node closer than r_n, by id
-    std::vector<EdgeFlag> nearFree;   ///< static swept-disc check of this -> near[i], cached
-    std::int64_t addedInContext = 0;  ///< updateContext count when it joined the tree
-  };
-
   void setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete);
+  Id addNode(const Vec2& position);
   Id addGoalNode(const Vec2& goal);
   const std::vector<Id>& near(Id x);
   bool edgeFree(Id from, std::size_t nearIndex);
-  bool edgeFreeTo(Id from, Id to);
-  double edge(Id a, Id b) const { return (nodes_[a].position - nodes_[b].position).norm(); }
+  double edge(Id a, Id b) const { return (position_[a] - position_[b]).norm(); }
+  bool inOpenOrClosed(Id y) const {
+    return state_[y] == State::kOpen || state_[y] == State::kClosed;
+  }
 
   // The three steps of one iteration.
   void rewireFromObstacles();  // Algorithm 3 (Q_o)
   void expandFmt();            // Algorithm 2 (one x per call)
   void rewireFromRoot();       // Q_r, pull style
 
+  // ExpandFMT's parts (rt_fmt_expand.cpp).
   void closeZ();
   void selectZ();
   void reopen();
   void connect(Id x, Id parent);
+
+  // Tree changes (rt_fmt_rewire.cpp, rt_fmt_costs.cpp).
   void reparent(Id x, Id newParent);
   bool isDescendant(Id candidate, Id ancestor) const;
-  void setBlocked(Id x, bool blocked);
-  void recalculateChildrenCost(Id x);
-  void recomputeAllCosts();
   void noteChange() { ++version_; }
 
-  // GeneratePath.
+  // Cost-to-come, computed on demand (rt_fmt_costs.cpp). c(x) is inf when x or an ancestor is
+  // obstructed, 0 at an unobstructed root, else c(parent) + ||parent - x||, summed from the
+  // root down exactly as a whole-tree recomputation would sum it. A cached value is current
+  // when its stamp equals costEpoch_; a root change or a context change makes every value
+  // stale in O(1). Invariant: a current, unobstructed node with a parent has a current parent.
+  double cost(Id x) const;
+  void invalidateAllCosts() { ++costEpoch_; }
+  /// After x's parent changed: x's and its current descendants' cached costs follow.
+  void refreshSubtreeCosts(Id x);
+  // The blocked flags (c = inf) are kept eagerly: the order in which nodes become blocked is
+  // the order of Q_o's refill (rt-fmt.md 3.9), so it is that of the authors' breadth-first
+  // cost propagation.
+  void markBlocked(Id x);
+  void blockSubtree(Id x);    ///< x and the unobstructed part of its subtree become blocked
+  void unblockSubtree(Id x);  ///< ... become unblocked
+  void setRootBlocking(Id oldRoot, Id newRoot);
+
+  // GeneratePath and UpdateRoot (rt_fmt_path.cpp).
   std::vector<Id> pathToRoot(Id node) const;
   std::vector<Id> greedyDescent();
   std::vector<Id> argminCostToGo() const;
@@ -105,12 +122,32 @@ class RtFmt final : public Planner {
   PlanningProblem problem_;
   RtFmtParams params_;
   std::unique_ptr<NeighborIndex> index_;
-  std::vector<Node> nodes_;
   double radius_ = 0.0;
   double freeMeasure_ = 0.0;
   Id root_ = 0;
   Id goal_ = 0;
   Vec2 goalPosition_{0.0, 0.0};
+
+  // Node data, one array per field (the hot loops read positions, states and costs of
+  // neighbours; the rest stays out of their cache lines).
+  std::vector<Vec2> position_;
+  std::vector<State> state_;
+  std::vector<std::int32_t> parent_;
+  std::vector<std::vector<Id>> children_;
+  std::vector<std::uint8_t> inTree_;
+  std::vector<std::uint8_t> obstructed_;   ///< within r_b of a sensed obstacle
+  std::vector<std::uint8_t> blocked_;      ///< c = inf (obstructed, or below an obstructed node)
+  std::vector<std::uint8_t> checkedPath_;  ///< greedy descent already ended here
+  std::vector<std::uint8_t> neighborsKnown_;
+  std::vector<std::vector<Id>> near_;            ///< every node closer than r_n, by id
+  std::vector<std::vector<EdgeFlag>> nearFree_;  ///< static check of x -> near_[x][i], cached
+  std::vector<std::int64_t> addedInContext_;     ///< updateContext count when it joined T
+  mutable std::vector<double> cost_;
+  mutable std::vector<std::uint32_t> costStamp_;
+  mutable std::uint32_t costEpoch_ = 1;
+  mutable std::vector<Id> chainScratch_;
+  mutable std::uint64_t costsComputed_ = 0;
+  std::vector<Id> bfsScratch_;
 
   // ExpandFMT state.
   std::vector<Id> open_;     ///< V_open, in insertion order (argmin: first minimum wins)
@@ -125,23 +162,29 @@ class RtFmt final : public Planner {
   std::uint64_t version_ = 0;  ///< bumped by every connection, rewiring, block, root or goal change
   std::uint64_t versionAtLastReopen_ = ~std::uint64_t{0};
 
-  // Rewiring queues.
-  std::deque<Id> qObstacles_;
-  std::deque<Id> qRoot_;
+  // Rewiring queues: vectors read from a head index, reused across refills.
+  std::vector<Id> qObstacles_;
+  std::size_t qObstaclesHead_ = 0;
+  std::vector<Id> qRoot_;
+  std::size_t qRootHead_ = 0;
   std::vector<std::uint32_t> visitedSweep_;
   std::uint32_t sweep_ = 1;
   std::vector<std::uint32_t> refilled_;
   std::uint32_t refillStamp_ = 0;
-  std::vector<Id> blockedList_;
-  std::size_t blockedCount_ = 0;  ///< nodes with infinite cost, kept by setBlocked  ///<
-                                  ///< blockedNodes in blocking order (may hold stale ids)
+  std::vector<Id> blockedList_;  ///< blocked nodes in blocking order (may hold stale ids)
+  std::size_t blockedCount_ = 0;
 
   // Context and path.
   std::vector<Vec2> obstacleCenters_;
   std::vector<Id> obstructedList_;
+  std::vector<Id> obstructedNow_;
+  std::vector<NeighborIndex::Neighbor> found_;
   std::int64_t contextCount_ = 0;
   std::vector<Id> path_;
   std::int32_t lastRootCandidate_ = kNone;
+  std::int32_t formerRoot_ = kNone;  ///< the root before the current one
+  std::uint64_t rootChanges_ = 0;
+  std::uint64_t rootHandBacks_ = 0;
   std::size_t treeSize_ = 0;
   PlannerCounters counters_;
   Plan plan_;

@@ -1,0 +1,112 @@
+// checkInvariants(): one message per violation (docs/rt-fmt.md, "Invariants").
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "rt_fmt/rt_fmt.hpp"
+
+namespace rtplan::planners {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+}  // namespace
+
+std::vector<std::string> RtFmt::checkInvariants() const {
+  std::vector<std::string> errors;
+  const auto fail = [&](std::string message) {
+    if (errors.size() < 20) {
+      errors.push_back(std::move(message));
+    }
+  };
+  if (parent_[root_] != kNone || inTree_[root_] == 0) {
+    fail(fmt::format("root {} has a parent or is not in the tree", root_));
+  }
+  std::size_t inTree = 0;
+  std::vector<Id> chain;
+  for (Id i = 0; i < nodeCount(); ++i) {
+    if (inTree_[i] == 0) {
+      continue;
+    }
+    ++inTree;
+    // No cycles: the root is reached within |T| steps.
+    chain.clear();
+    std::int32_t a = static_cast<std::int32_t>(i);
+    bool obstructedAncestor = false;
+    while (a != kNone && chain.size() <= nodeCount()) {
+      obstructedAncestor = obstructedAncestor || obstructed_[static_cast<Id>(a)] != 0;
+      chain.push_back(static_cast<Id>(a));
+      a = parent_[static_cast<Id>(a)];
+    }
+    if (a != kNone) {
+      fail(fmt::format("node {} is on a cycle", i));
+      continue;
+    }
+    // The cost, summed afresh from the root down, must be the (possibly cached) cost bit for
+    // bit: the lazy costs stand in for the code's eager passes.
+    double expected = obstructed_[chain.back()] != 0 ? kInf : 0.0;
+    for (auto it = chain.rbegin() + 1; it != chain.rend(); ++it) {
+      const Id p = *(it - 1);
+      expected = obstructed_[*it] != 0 ? kInf : expected + edge(p, *it);
+    }
+    const double c = cost(i);
+    if (!sameBits(c, expected)) {
+      fail(fmt::format("node {}: cost {} but the sum along its root path is {}", i, c, expected));
+    }
+    if ((blocked_[i] != 0) != !std::isfinite(c)) {
+      fail(fmt::format("node {}: blocked flag {} but cost {}", i, blocked_[i], c));
+    }
+    if ((blocked_[i] != 0) != obstructedAncestor) {
+      fail(fmt::format("node {}: blocked {} but obstructed-or-below-obstructed {}", i, blocked_[i],
+                       obstructedAncestor));
+    }
+    if (parent_[i] == kNone) {
+      if (i != root_) {
+        fail(fmt::format("node {} is in the tree without a parent", i));
+      }
+      continue;
+    }
+    const auto p = static_cast<Id>(parent_[i]);
+    if (inTree_[p] == 0) {
+      fail(fmt::format("node {} hangs below {}, which is not in the tree", i, p));
+    }
+    if (std::find(children_[p].begin(), children_[p].end(), i) == children_[p].end()) {
+      fail(fmt::format("node {} is missing from the children of {}", i, p));
+    }
+    if (!problem_.world->isSegmentFree(position_[p], position_[i], problem_.robotRadius)) {
+      fail(fmt::format("tree edge {} -> {} collides with a static obstacle", p, i));
+    }
+  }
+  const auto blocked = static_cast<std::size_t>(
+      std::count_if(blocked_.begin(), blocked_.end(), [](std::uint8_t b) { return b != 0; }));
+  if (blocked != blockedCount_) {
+    fail(fmt::format("{} nodes are blocked but the count says {}", blocked, blockedCount_));
+  }
+  if (inTree != treeSize_) {
+    fail(fmt::format("tree size {} but {} nodes are in the tree", treeSize_, inTree));
+  }
+  // Obstructed = tree nodes within r_b of a sensed obstacle centre (nodes connected since the
+  // last UpdateContext are only checked at the next one, as in the authors' code).
+  for (Id i = 0; i < nodeCount(); ++i) {
+    if (inTree_[i] == 0 || addedInContext_[i] == contextCount_) {
+      continue;
+    }
+    bool within = false;
+    for (const Vec2& c : obstacleCenters_) {
+      within = within || (position_[i] - c).norm() < params_.blockingRadius;
+    }
+    if (within != (obstructed_[i] != 0)) {
+      fail(fmt::format("node {}: obstructed {} but within r_b of an obstacle {}", i, obstructed_[i],
+                       within));
+    }
+  }
+  if (!path_.empty() && path_.front() != root_) {
+    fail(fmt::format("the path starts at {}, not at the root {}", path_.front(), root_));
+  }
+  return errors;
+}
+
+}  // namespace rtplan::planners

@@ -1,0 +1,156 @@
+// GeneratePath (Algorithm 1, line 12: the global path, or a local one) and UpdateRoot
+// (lines 13-15), as the authors' code runs them (rt-fmt.md 3.11-3.13).
+#include <algorithm>
+#include <limits>
+
+#include "rt_fmt/rt_fmt.hpp"
+
+namespace rtplan::planners {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+std::vector<RtFmt::Id> RtFmt::pathToRoot(Id node) const {
+  std::vector<Id> path;
+  for (std::int32_t n = static_cast<std::int32_t>(node); n != kNone;
+       n = parent_[static_cast<Id>(n)]) {
+    path.push_back(static_cast<Id>(n));
+    if (path.size() > nodeCount()) {
+      break;  // a cycle; checkInvariants reports it
+    }
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+std::vector<RtFmt::Id> RtFmt::greedyDescent() {
+  std::vector<Id> path{root_};
+  Id n = root_;
+  for (;;) {
+    std::int32_t next = kNone;
+    double bestScore = kInf;
+    for (Id c : children_[n]) {
+      const double score = cost(c) + (position_[c] - goalPosition_).norm();
+      if (checkedPath_[c] == 0 && score < bestScore) {
+        bestScore = score;
+        next = static_cast<std::int32_t>(c);
+      }
+    }
+    if (next == kNone) {
+      break;
+    }
+    n = static_cast<Id>(next);
+    path.push_back(n);
+  }
+  checkedPath_[n] = 1;
+  return path;
+}
+
+std::vector<RtFmt::Id> RtFmt::argminCostToGo() const {
+  // Eq. (4): a scan of the whole tree, once per tick (the paper's definition).
+  std::int32_t best = static_cast<std::int32_t>(root_);
+  double bestScore = kInf;
+  for (Id i = 0; i < nodeCount(); ++i) {
+    if (inTree_[i] == 0) {
+      continue;
+    }
+    const double score = cost(i) + (position_[i] - goalPosition_).norm();
+    if (score < bestScore) {
+      bestScore = score;
+      best = static_cast<std::int32_t>(i);
+    }
+  }
+  return pathToRoot(static_cast<Id>(best));
+}
+
+void RtFmt::generatePath() {
+  if (!setupFailure_.empty() || finished_) {
+    plan_.status = PlanStatus::kFailed;
+    if (!setupFailure_.empty()) {
+      plan_.failureReason = setupFailure_;
+    } else if (!failureReason_.empty()) {
+      plan_.failureReason = failureReason_;
+    } else {
+      plan_.failureReason = "V_open and V_toOpen are empty and the goal is not in the tree";
+    }
+    return;
+  }
+  const bool global = inTree_[goal_] != 0;
+  bool reachesGoal = global;
+  if (global) {
+    path_ = pathToRoot(goal_);
+    if (params_.blockedPath == BlockedPath::kStop) {
+      const auto firstBlocked =
+          std::find_if(path_.begin() + 1, path_.end(), [&](Id n) { return blocked_[n] != 0; });
+      reachesGoal = firstBlocked == path_.end();
+      path_.erase(firstBlocked, path_.end());
+    }
+  } else if (params_.localPath == LocalPath::kArgminCostToGo) {
+    path_ = argminCostToGo();
+  } else {
+    // The stored local path must still be a chain of the tree from the root; rewiring can
+    // break it, and then it is replaced (the authors' code would keep following it).
+    bool valid = !path_.empty() && path_.front() == root_;
+    for (std::size_t i = 1; valid && i < path_.size(); ++i) {
+      valid = parent_[path_[i]] == static_cast<std::int32_t>(path_[i - 1]);
+    }
+    const std::vector<Id> candidate = greedyDescent();
+    const auto goalDistance = [&](Id n) { return (position_[n] - goalPosition_).norm(); };
+    if (!valid || goalDistance(candidate.back()) < goalDistance(path_.back())) {
+      path_ = candidate;
+    }
+  }
+  // The goal joining the tree completes RT-FMT's planning (the authors' drivers start the
+  // robot of Experiment 1 then); a global path cut before a blocked node is a local one.
+  plan_.status = reachesGoal ? PlanStatus::kSolved : PlanStatus::kLocalPath;
+  plan_.waypoints.clear();
+  plan_.cost = 0.0;
+  for (std::size_t i = 0; i < path_.size(); ++i) {
+    plan_.waypoints.push_back(position_[path_[i]]);
+    if (i > 0) {
+      plan_.cost += edge(path_[i - 1], path_[i]);
+    }
+  }
+}
+
+void RtFmt::handOverRoot(const Vec2& robot) {
+  // UpdateRoot: within r_robot of the root, the next path node becomes the root (3.13).
+  if (path_.size() < 2 || (robot - position_[path_[0]]).norm() >= problem_.robotRadius) {
+    return;
+  }
+  const Id candidate = path_[1];
+  if (static_cast<std::int32_t>(candidate) == lastRootCandidate_) {
+    return;
+  }
+  lastRootCandidate_ = static_cast<std::int32_t>(candidate);
+  setRoot(candidate);
+  path_.clear();
+}
+
+void RtFmt::setRoot(Id node) {
+  if (inTree_[node] == 0 || parent_[node] != static_cast<std::int32_t>(root_)) {
+    return;
+  }
+  const Id old = root_;
+  auto& oldChildren = children_[old];
+  oldChildren.erase(std::find(oldChildren.begin(), oldChildren.end(), node));
+  parent_[old] = static_cast<std::int32_t>(node);
+  parent_[node] = kNone;
+  children_[node].push_back(old);
+  root_ = node;
+  ++rootChanges_;
+  if (static_cast<std::int32_t>(node) == formerRoot_) {
+    ++rootHandBacks_;
+  }
+  formerRoot_ = static_cast<std::int32_t>(old);
+  // Every cost-to-come changes with the root. The authors' code recomputes them all, O(|T|);
+  // here they are recomputed when read (rt_fmt_costs.cpp), and only the blocked flags move.
+  setRootBlocking(old, node);
+  invalidateAllCosts();
+  qRoot_.clear();
+  qRootHead_ = 0;
+  ++sweep_;
+  noteChange();
+}
+
+}  // namespace rtplan::planners

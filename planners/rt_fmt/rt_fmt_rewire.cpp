@@ -1,0 +1,185 @@
+// UpdateContext (rt-fmt.md 2.4, 3.8), RewireFromObstacles (Algorithm 3, 3.9) and
+// RewireFromRoot (3.10), as the authors' code runs them.
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+
+#include "rt_fmt/rt_fmt.hpp"
+
+namespace rtplan::planners {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+// ---------------------------------------------------------------------------------------
+// UpdateContext: the tree nodes within r_b of a sensed obstacle are obstructed; c = inf for
+// them and their subtrees (blocking), and eq. (2) again once they are free (unblocking).
+
+void RtFmt::updateContext(const PlannerContext& context) {
+  ++contextCount_;
+  if ((context.goal - goalPosition_).norm() > 1e-9) {  // a new query: reuse the tree
+    goalPosition_ = context.goal;
+    goal_ = addGoalNode(context.goal);
+    std::fill(checkedPath_.begin(), checkedPath_.end(), std::uint8_t{0});
+    path_.clear();
+    finished_ = false;
+    expansionSuspended_ = false;
+    noteChange();
+  }
+
+  obstacleCenters_.clear();
+  obstructedNow_.clear();
+  for (const ObstacleObservation& obstacle : context.obstacles) {
+    obstacleCenters_.push_back(obstacle.center);
+    index_->withinRadius(obstacle.center, params_.blockingRadius, found_);
+    for (const auto& neighbor : found_) {
+      if (inTree_[neighbor.id] != 0) {
+        obstructedNow_.push_back(neighbor.id);
+      }
+    }
+  }
+  std::sort(obstructedNow_.begin(), obstructedNow_.end());
+  obstructedNow_.erase(std::unique(obstructedNow_.begin(), obstructedNow_.end()),
+                       obstructedNow_.end());
+
+  std::vector<Id> newlyObstructed;
+  std::set_difference(obstructedNow_.begin(), obstructedNow_.end(), obstructedList_.begin(),
+                      obstructedList_.end(), std::back_inserter(newlyObstructed));
+  std::vector<Id> freed;
+  std::set_difference(obstructedList_.begin(), obstructedList_.end(), obstructedNow_.begin(),
+                      obstructedNow_.end(), std::back_inserter(freed));
+  obstructedList_.swap(obstructedNow_);
+  if (newlyObstructed.empty() && freed.empty()) {
+    return;
+  }
+  noteChange();
+  expansionSuspended_ = false;
+  invalidateAllCosts();  // costs follow lazily; the blocked flags now, in the code's order
+  for (Id x : newlyObstructed) {
+    obstructed_[x] = 1;
+  }
+  for (Id x : freed) {
+    obstructed_[x] = 0;
+  }
+  for (Id x : newlyObstructed) {  // block: c(x) = inf, and the subtree follows
+    if (blocked_[x] == 0) {
+      blockSubtree(x);
+    }
+  }
+  for (Id x : freed) {  // unblock: eq. (2), c(x) = c(parent) + Cost(parent, x)
+    if (blocked_[x] == 0) {
+      continue;  // already unblocked with a freed ancestor
+    }
+    if (x == root_ || (parent_[x] != kNone && blocked_[static_cast<Id>(parent_[x])] == 0)) {
+      unblockSubtree(x);
+    }
+    // else: still below a blocked node; Q_o, Q_r or an ancestor will repair it
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// RewireFromObstacles: one blocked node per call; Q_o is refilled from the blocked nodes in
+// blocking order when it runs empty, and the refill call does nothing else.
+
+void RtFmt::rewireFromObstacles() {
+  if (qObstaclesHead_ == qObstacles_.size()) {  // Q_o <- N_b
+    qObstacles_.clear();
+    qObstaclesHead_ = 0;
+    ++refillStamp_;
+    for (Id x : blockedList_) {  // the blocked ones, once each, in blocking order
+      if (blocked_[x] != 0 && refilled_[x] != refillStamp_) {
+        refilled_[x] = refillStamp_;
+        qObstacles_.push_back(x);
+      }
+    }
+    blockedList_.assign(qObstacles_.begin(), qObstacles_.end());
+    return;
+  }
+  const Id xb = qObstacles_[qObstaclesHead_++];
+  if (obstructed_[xb] != 0 || parent_[xb] == kNone) {
+    return;  // x_b ∈ X_Dobs, or the root: never rewired
+  }
+  // y_min <- argmin over the collision-free Near(x_b, V_open ∪ V_closed) of c(y) + Cost.
+  const std::vector<Id>& candidates = near(xb);
+  std::int32_t yMin = kNone;
+  double best = kInf;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const Id y = candidates[i];
+    if (!inOpenOrClosed(y)) {
+      continue;
+    }
+    const double c = cost(y) + edge(xb, y);
+    if ((yMin == kNone || c <= best) && edgeFree(xb, i)) {
+      // A stale (no longer blocked) x_b has finite descendants; never hang it below one.
+      if (blocked_[xb] == 0 && isDescendant(y, xb)) {
+        continue;
+      }
+      best = c;
+      yMin = static_cast<std::int32_t>(y);
+    }
+  }
+  if (yMin != kNone && std::isfinite(cost(static_cast<Id>(yMin)))) {
+    reparent(xb, static_cast<Id>(yMin));
+  }
+}
+
+bool RtFmt::isDescendant(Id candidate, Id ancestor) const {
+  for (std::int32_t a = static_cast<std::int32_t>(candidate); a != kNone;
+       a = parent_[static_cast<Id>(a)]) {
+    if (static_cast<Id>(a) == ancestor) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void RtFmt::reparent(Id x, Id newParent) {
+  const auto oldParent = static_cast<Id>(parent_[x]);
+  auto& siblings = children_[oldParent];
+  siblings.erase(std::find(siblings.begin(), siblings.end(), x));
+  parent_[x] = static_cast<std::int32_t>(newParent);
+  children_[newParent].push_back(x);  // also when it is the same parent: x becomes its last child
+  ++counters_.nodeUpdates;
+  noteChange();
+  if (oldParent == newParent) {
+    // The same parent gives every node of the subtree the same cost as before (and x was
+    // not blocked, as the new parent's cost is finite): nothing to propagate.
+    return;
+  }
+  if (blocked_[x] != 0) {  // the new parent's cost is finite
+    unblockSubtree(x);
+  }
+  refreshSubtreeCosts(x);
+}
+
+// ---------------------------------------------------------------------------------------
+// RewireFromRoot: pull style, one node per call, a breadth-first sweep over the tree's
+// neighbour graph that restarts at the root.
+
+void RtFmt::rewireFromRoot() {
+  if (qRootHead_ == qRoot_.size()) {
+    qRoot_.clear();
+    qRootHead_ = 0;
+    qRoot_.push_back(root_);
+    ++sweep_;  // clears the visited set in O(1)
+  }
+  const Id xc = qRoot_[qRootHead_++];
+  const std::vector<Id>& candidates = near(xc);
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const Id y = candidates[i];
+    if (!inOpenOrClosed(y)) {
+      continue;
+    }
+    const double cNew = cost(y) + edge(xc, y);
+    if (cNew < cost(xc) && obstructed_[xc] == 0 && xc != root_ && edgeFree(xc, i)) {
+      reparent(xc, y);
+    }
+    if (visitedSweep_[y] != sweep_) {
+      visitedSweep_[y] = sweep_;
+      qRoot_.push_back(y);
+    }
+  }
+}
+
+}  // namespace rtplan::planners
