@@ -1,12 +1,19 @@
-// RT-FMT's unit of work on the built-in maze and mine at 500, 4500 and 45000 samples:
-//   rt_fmt/iteration/...: one iterate() (one step each of Q_o, ExpandFMT and Q_r), with an
-//   obstacle circling the start so that blocking and rewiring from obstacles are measured;
-//   rt_fmt/tick/...: one whole tick of Experiment 3 as TrialSimulation runs it (obstacles,
-//   updateContext, N_e = 32 iterations, generatePath, robot step, handOverRoot), including the
-//   root changes and their O(|T|) cost recomputation.
+// RT-FMT's ticks in Experiment 3 on the built-in maze and mine at 4500 and 45000 samples, as
+// TrialSimulation runs them (obstacles, updateContext, N_e = 32 iterations, generatePath,
+// robot step, handOverRoot), split by phase:
+//   rt_fmt/tick/.../phase=expansion: ticks that start before the goal is in the tree;
+//   rt_fmt/tick/.../phase=steady: the ticks after it (rewiring, root changes, blocking).
+// The time of a benchmark iteration is the planner's thread CPU time in that tick (manual
+// time, the value the trial record's tick_cpu_* percentiles are made of); ticks of the other
+// phase are run in between and not counted. A trial that ends is replaced by the next seed's.
+// Counters: tick_p50_us, tick_p99_us, tick_max_us over the measured ticks, and
+// node_updates_per_tick_max, the most cost-bookkeeping work (PlannerCounters::nodeUpdates) in
+// one measured tick: a count that does not depend on the machine's load.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
@@ -20,70 +27,49 @@
 namespace rtplan {
 namespace {
 
-/// The planner alone, with an obstacle circling the robot at 1.5 r_b (one turn every 10 s) so
-/// that blocking, unblocking and rewiring from obstacles are part of the measured work.
-class CirclingObstacle {
- public:
-  CirclingObstacle(const Scenario& scenario, std::size_t samples)
-      : scenario_(scenario),
-        planner_(makePlanner(planners::RtFmt::entry(), scenario, samples, 1)) {}
+enum class Phase { kExpansion, kSteady };
 
-  PlannerContext context() const {
-    PlannerContext c;
-    c.goal = scenario_.goal;
-    const double angle = 2.0 * 3.14159265358979 * static_cast<double>(tick_) * 0.02 / 10.0;
-    const double radius = 1.5 * scenario_.blockingRadius;
-    c.obstacles.push_back(
-        ObstacleObservation{scenario_.start + radius * Vec2(std::cos(angle), std::sin(angle)),
-                            Vec2::Zero(), DiscShape{}});
-    return c;
+double percentile(std::vector<double> values, double q) {
+  if (values.empty()) {
+    return 0.0;
   }
-  void nextContext() {
-    ++tick_;
-    planner_->updateContext(context());
-  }
-  Planner& planner() { return *planner_; }
-
- private:
-  const Scenario& scenario_;
-  std::unique_ptr<Planner> planner_;
-  std::int64_t tick_ = 0;
-};
-
-void iterationBench(benchmark::State& state, const Scenario& scenario, std::size_t samples) {
-  CirclingObstacle sim(scenario, samples);
-  sim.nextContext();
-  int sinceContext = 0;
-  for (auto _ : state) {
-    if (++sinceContext == 32) {  // a new context every N_e iterations, outside the timing
-      state.PauseTiming();
-      sim.nextContext();
-      sinceContext = 0;
-      state.ResumeTiming();
-    }
-    benchmark::DoNotOptimize(sim.planner().iterate());
-  }
-  state.counters["tree_nodes"] = static_cast<double>(sim.planner().treeSize());
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+  return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
 }
 
-/// Whole ticks of Experiment 3 as a trial runs them (TrialSimulation): obstacles, context,
-/// N_e = 32 iterations, GeneratePath, the robot's step and the root hand-over. A trial that
-/// ends is replaced by the next seed's, outside the timing.
-void tickBench(benchmark::State& state, const Scenario& scenario, std::size_t samples) {
+void tickBench(benchmark::State& state, const Scenario& scenario, std::size_t samples,
+               Phase phase) {
   TrialConfig config;
   config.experiment = Experiment::kDynamic;
   config.samples = samples;
   const PlannerEntry entry = planners::RtFmt::entry();
   auto simulation = std::make_unique<TrialSimulation>(scenario, entry, config);
+  std::vector<double> tickUs;
+  std::uint64_t maxUpdates = 0;
   for (auto _ : state) {
-    if (simulation->finished()) {
-      state.PauseTiming();
-      ++config.seed;
-      simulation = std::make_unique<TrialSimulation>(scenario, entry, config);
-      state.ResumeTiming();
+    for (;;) {  // run ticks until one of the wanted phase has been measured
+      if (simulation->finished()) {
+        ++config.seed;
+        simulation = std::make_unique<TrialSimulation>(scenario, entry, config);
+      }
+      const bool steady = reachesGoal(simulation->planner().currentPlan().status);
+      const std::uint64_t updatesBefore = simulation->planner().counters().nodeUpdates;
+      simulation->step();
+      if (steady == (phase == Phase::kSteady)) {
+        const double seconds = simulation->lastTickCpuS();
+        state.SetIterationTime(seconds);
+        tickUs.push_back(seconds * 1e6);
+        maxUpdates =
+            std::max(maxUpdates, simulation->planner().counters().nodeUpdates - updatesBefore);
+        break;
+      }
     }
-    simulation->step();
   }
+  state.counters["tick_p50_us"] = percentile(tickUs, 0.50);
+  state.counters["tick_p99_us"] = percentile(tickUs, 0.99);
+  state.counters["tick_max_us"] = percentile(tickUs, 1.0);
+  state.counters["node_updates_per_tick_max"] = static_cast<double>(maxUpdates);
   state.counters["tree_nodes"] = static_cast<double>(simulation->planner().treeSize());
   state.counters["trials"] = static_cast<double>(config.seed);
 }
@@ -102,18 +88,18 @@ int main(int argc, char** argv) {
   static const rtplan::Scenario mine =
       rtplan::environments::resolveScenario(registries.environments, "mine");
   for (const rtplan::Scenario* scenario : {&maze, &mine}) {
-    for (const std::size_t samples : {500UL, 4500UL, 45000UL}) {
-      benchmark::RegisterBenchmark(
-          fmt::format("rt_fmt/iteration/env={}/samples={}", scenario->name, samples).c_str(),
-          [scenario, samples](benchmark::State& state) {
-            rtplan::iterationBench(state, *scenario, samples);
-          });
-      benchmark::RegisterBenchmark(
-          fmt::format("rt_fmt/tick/env={}/samples={}", scenario->name, samples).c_str(),
-          [scenario, samples](benchmark::State& state) {
-            rtplan::tickBench(state, *scenario, samples);
-          })
-          ->Unit(benchmark::kMicrosecond);
+    for (const std::size_t samples : {4500UL, 45000UL}) {
+      for (const auto& [phase, phaseName] : {std::pair{rtplan::Phase::kExpansion, "expansion"},
+                                             std::pair{rtplan::Phase::kSteady, "steady"}}) {
+        benchmark::RegisterBenchmark(fmt::format("rt_fmt/tick/env={}/samples={}/phase={}",
+                                                 scenario->name, samples, phaseName)
+                                         .c_str(),
+                                     [scenario, samples, phase = phase](benchmark::State& state) {
+                                       rtplan::tickBench(state, *scenario, samples, phase);
+                                     })
+            ->UseManualTime()
+            ->Unit(benchmark::kMicrosecond);
+      }
     }
   }
   benchmark::RunSpecifiedBenchmarks();

@@ -64,6 +64,7 @@ void RtFmt::setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete
   samples.push_back(problem_.start);
   samples.push_back(problem_.goal);
   index_->build(samples);
+  blockingGrid_.build(samples, params_.blockingRadius / 2.0);
   for (const Vec2& p : samples) {
     addNode(p);
   }
@@ -96,12 +97,14 @@ RtFmt::Id RtFmt::addNode(const Vec2& position) {
   costStamp_.push_back(0);
   visitedSweep_.push_back(0);
   refilled_.push_back(0);
+  sensedStamp_.push_back(0);
   return id;
 }
 
 RtFmt::Id RtFmt::addGoalNode(const Vec2& goal) {
   const Id id = index_->add(goal);
   addNode(goal);
+  blockingGrid_.add(id, goal);
   // Nodes that already cached their neighbour list learn about the new node, as the authors'
   // setGoal copies the goal into those lists (rt-fmt.md 3.5).
   std::vector<NeighborIndex::Neighbor> found;

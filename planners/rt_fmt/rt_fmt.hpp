@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "rt_fmt/node_grid.hpp"
 #include "rt_fmt/rt_fmt_params.hpp"
 #include "rtplan/framework/neighbor_index.hpp"
 #include "rtplan/framework/planner.hpp"
@@ -99,18 +100,24 @@ class RtFmt final : public Planner {
   // Cost-to-come, computed on demand (rt_fmt_costs.cpp). c(x) is inf when x or an ancestor is
   // obstructed, 0 at an unobstructed root, else c(parent) + ||parent - x||, summed from the
   // root down exactly as a whole-tree recomputation would sum it. A cached value is current
-  // when its stamp equals costEpoch_; a root change or a context change makes every value
-  // stale in O(1). Invariant: a current, unobstructed node with a parent has a current parent.
+  // when its stamp equals costEpoch_; a root change makes every value stale in O(1), and
+  // re-parenting, blocking and unblocking update the current values they reach. Invariant: a
+  // current, unobstructed node with a parent has a current parent (so a stale node has no
+  // current descendants along unobstructed paths, and propagation may stop at stale nodes).
   double cost(Id x) const;
+  bool costCurrent(Id x) const { return costStamp_[x] == costEpoch_; }
   void invalidateAllCosts() { ++costEpoch_; }
   /// After x's parent changed: x's and its current descendants' cached costs follow.
   void refreshSubtreeCosts(Id x);
   // The blocked flags (c = inf) are kept eagerly: the order in which nodes become blocked is
   // the order of Q_o's refill (rt-fmt.md 3.9), so it is that of the authors' breadth-first
-  // cost propagation.
+  // cost propagation. Both passes also keep the current cached costs exact.
   void markBlocked(Id x);
-  void blockSubtree(Id x);    ///< x and the unobstructed part of its subtree become blocked
-  void unblockSubtree(Id x);  ///< ... become unblocked
+  /// x and the unobstructed part of its subtree become blocked (c = inf).
+  void blockSubtree(Id x);
+  /// x (whose parent is unblocked, or the root) and the unobstructed part of its subtree
+  /// become unblocked, with c(x) from its parent.
+  void unblockSubtree(Id x);
   void setRootBlocking(Id oldRoot, Id newRoot);
 
   // GeneratePath and UpdateRoot (rt_fmt_path.cpp).
@@ -122,6 +129,7 @@ class RtFmt final : public Planner {
   PlanningProblem problem_;
   RtFmtParams params_;
   std::unique_ptr<NeighborIndex> index_;
+  NodeGrid blockingGrid_;  ///< for the r_b queries of UpdateContext
   double radius_ = 0.0;
   double freeMeasure_ = 0.0;
   Id root_ = 0;
@@ -178,6 +186,10 @@ class RtFmt final : public Planner {
   std::vector<Vec2> obstacleCenters_;
   std::vector<Id> obstructedList_;
   std::vector<Id> obstructedNow_;
+  std::vector<Id> newlyObstructed_;
+  std::vector<Id> freed_;
+  std::vector<std::uint32_t> sensedStamp_;  ///< == sensedEpoch_: within r_b in this context
+  std::uint32_t sensedEpoch_ = 0;
   std::vector<NeighborIndex::Neighbor> found_;
   std::int64_t contextCount_ = 0;
   std::vector<Id> path_;

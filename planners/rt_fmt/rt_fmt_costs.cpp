@@ -78,8 +78,11 @@ void RtFmt::markBlocked(Id x) {
 
 void RtFmt::blockSubtree(Id x) {
   // Breadth-first over the subtree as the code propagates c = inf; obstructed nodes are
-  // already blocked and their subtrees are not entered (rt-fmt.md 3.8).
+  // already blocked and their subtrees are not entered (rt-fmt.md 3.8). x is obstructed (or
+  // the old root below an obstructed new root, just before every cost goes stale).
   markBlocked(x);
+  cost_[x] = kInf;
+  costStamp_[x] = costEpoch_;
   std::vector<Id>& queue = bfsScratch_;
   queue.assign(1, x);
   for (std::size_t head = 0; head < queue.size(); ++head) {
@@ -88,6 +91,7 @@ void RtFmt::blockSubtree(Id x) {
         continue;
       }
       markBlocked(c);
+      cost_[c] = kInf;  // a stale value stays stale (its parent may be stale)
       ++counters_.nodeUpdates;
       queue.push_back(c);
     }
@@ -95,6 +99,9 @@ void RtFmt::blockSubtree(Id x) {
 }
 
 void RtFmt::unblockSubtree(Id x) {
+  const std::int32_t p = parent_[x];
+  cost_[x] = p == kNone ? 0.0 : cost(static_cast<Id>(p)) + edge(static_cast<Id>(p), x);
+  costStamp_[x] = costEpoch_;
   std::vector<Id>& queue = bfsScratch_;
   queue.assign(1, x);
   for (std::size_t head = 0; head < queue.size(); ++head) {
@@ -104,10 +111,14 @@ void RtFmt::unblockSubtree(Id x) {
       --blockedCount_;
     }
     for (Id c : children_[n]) {
-      if (obstructed_[c] == 0) {
-        ++counters_.nodeUpdates;
-        queue.push_back(c);
+      if (obstructed_[c] != 0) {
+        continue;
       }
+      if (costCurrent(c)) {  // then n is current too (the invariant in rt_fmt.hpp)
+        cost_[c] = cost_[n] + edge(n, c);
+      }
+      ++counters_.nodeUpdates;
+      queue.push_back(c);
     }
   }
 }
@@ -116,7 +127,9 @@ void RtFmt::setRootBlocking(Id oldRoot, Id newRoot) {
   // Blocked means "obstructed, or below an obstructed node": only an obstructed old or new
   // root changes who is blocked when the two swap places.
   if (obstructed_[newRoot] != 0) {
-    blockSubtree(oldRoot);  // the new root's own subtree is blocked already
+    if (obstructed_[oldRoot] == 0) {
+      blockSubtree(oldRoot);  // the new root's own subtree is blocked already
+    }
   } else if (obstructed_[oldRoot] != 0) {
     unblockSubtree(newRoot);  // the old root, now a child, keeps its side blocked
   }

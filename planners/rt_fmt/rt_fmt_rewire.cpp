@@ -2,7 +2,6 @@
 // RewireFromRoot (3.10), as the authors' code runs them.
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <limits>
 
 #include "rt_fmt/rt_fmt.hpp"
@@ -28,53 +27,61 @@ void RtFmt::updateContext(const PlannerContext& context) {
     noteChange();
   }
 
+  // The tree nodes within r_b of a sensed obstacle; the newly obstructed ones in id order
+  // (the order in which the code blocks them), the freed ones in any order (unblocking
+  // gives the same flags and costs in every order).
+  ++sensedEpoch_;
   obstacleCenters_.clear();
   obstructedNow_.clear();
+  newlyObstructed_.clear();
+  freed_.clear();
   for (const ObstacleObservation& obstacle : context.obstacles) {
     obstacleCenters_.push_back(obstacle.center);
-    index_->withinRadius(obstacle.center, params_.blockingRadius, found_);
-    for (const auto& neighbor : found_) {
-      if (inTree_[neighbor.id] != 0) {
-        obstructedNow_.push_back(neighbor.id);
+    blockingGrid_.forEachWithin(obstacle.center, params_.blockingRadius, [&](Id x) {
+      if (inTree_[x] != 0 && sensedStamp_[x] != sensedEpoch_) {
+        sensedStamp_[x] = sensedEpoch_;
+        obstructedNow_.push_back(x);
+        if (obstructed_[x] == 0) {
+          newlyObstructed_.push_back(x);
+        }
       }
+    });
+  }
+  for (Id x : obstructedList_) {
+    if (sensedStamp_[x] != sensedEpoch_) {
+      freed_.push_back(x);
     }
   }
-  std::sort(obstructedNow_.begin(), obstructedNow_.end());
-  obstructedNow_.erase(std::unique(obstructedNow_.begin(), obstructedNow_.end()),
-                       obstructedNow_.end());
-
-  std::vector<Id> newlyObstructed;
-  std::set_difference(obstructedNow_.begin(), obstructedNow_.end(), obstructedList_.begin(),
-                      obstructedList_.end(), std::back_inserter(newlyObstructed));
-  std::vector<Id> freed;
-  std::set_difference(obstructedList_.begin(), obstructedList_.end(), obstructedNow_.begin(),
-                      obstructedNow_.end(), std::back_inserter(freed));
   obstructedList_.swap(obstructedNow_);
-  if (newlyObstructed.empty() && freed.empty()) {
+  if (newlyObstructed_.empty() && freed_.empty()) {
     return;
   }
+  std::sort(newlyObstructed_.begin(), newlyObstructed_.end());
   noteChange();
   expansionSuspended_ = false;
-  invalidateAllCosts();  // costs follow lazily; the blocked flags now, in the code's order
-  for (Id x : newlyObstructed) {
+  for (Id x : newlyObstructed_) {
     obstructed_[x] = 1;
   }
-  for (Id x : freed) {
+  for (Id x : freed_) {
     obstructed_[x] = 0;
   }
-  for (Id x : newlyObstructed) {  // block: c(x) = inf, and the subtree follows
+  for (Id x : newlyObstructed_) {  // block: c(x) = inf, and the subtree follows
     if (blocked_[x] == 0) {
       blockSubtree(x);
     }
   }
-  for (Id x : freed) {  // unblock: eq. (2), c(x) = c(parent) + Cost(parent, x)
+  for (Id x : freed_) {  // unblock: eq. (2), c(x) = c(parent) + Cost(parent, x)
     if (blocked_[x] == 0) {
       continue;  // already unblocked with a freed ancestor
     }
-    if (x == root_ || (parent_[x] != kNone && blocked_[static_cast<Id>(parent_[x])] == 0)) {
+    const std::int32_t p = parent_[x];
+    if (x == root_ || (p != kNone && blocked_[static_cast<Id>(p)] == 0)) {
       unblockSubtree(x);
+    } else if (p != kNone && costCurrent(x)) {
+      // Still below a blocked node (Q_o, Q_r or an ancestor will repair it): c(x) stays inf,
+      // and now that x is unobstructed its parent's cost must be current too.
+      cost(static_cast<Id>(p));
     }
-    // else: still below a blocked node; Q_o, Q_r or an ancestor will repair it
   }
 }
 
@@ -149,8 +156,9 @@ void RtFmt::reparent(Id x, Id newParent) {
   }
   if (blocked_[x] != 0) {  // the new parent's cost is finite
     unblockSubtree(x);
+  } else {
+    refreshSubtreeCosts(x);
   }
-  refreshSubtreeCosts(x);
 }
 
 // ---------------------------------------------------------------------------------------
