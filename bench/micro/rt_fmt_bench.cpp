@@ -18,7 +18,6 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
-#include "rt_fmt/rt_fmt.hpp"
 #include "rtplan/builtin.hpp"
 #include "rtplan/environments/scenario_io.hpp"
 #include "rtplan/framework/trial.hpp"
@@ -38,12 +37,11 @@ double percentile(std::vector<double> values, double q) {
   return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
 }
 
-void tickBench(benchmark::State& state, const Scenario& scenario, std::size_t samples,
-               Phase phase) {
+void tickBench(benchmark::State& state, const PlannerEntry& entry, const Scenario& scenario,
+               std::size_t samples, Phase phase) {
   TrialConfig config;
   config.experiment = Experiment::kDynamic;
   config.samples = samples;
-  const PlannerEntry entry = planners::RtFmt::entry();
   auto simulation = std::make_unique<TrialSimulation>(scenario, entry, config);
   std::vector<double> tickUs;
   std::uint64_t maxUpdates = 0;
@@ -95,7 +93,8 @@ int main(int argc, char** argv) {
                                                  scenario->name, samples, phaseName)
                                          .c_str(),
                                      [scenario, samples, phase = phase](benchmark::State& state) {
-                                       rtplan::tickBench(state, *scenario, samples, phase);
+                                       rtplan::tickBench(state, registries.planners.get("rt_fmt"),
+                                                         *scenario, samples, phase);
                                      })
             ->UseManualTime()
             ->Unit(benchmark::kMicrosecond);

@@ -182,6 +182,7 @@ std::vector<std::pair<std::string, std::string>> RtFmt::resolvedSettings() const
       {"local_path", std::string(enumName(kLocalPathNames, p.localPath))},
       {"blocked_path", std::string(enumName(kBlockedPathNames, p.blockedPath))},
       {"reopen_rule", std::string(enumName(kReopenRuleNames, p.reopenRule))},
+      {"root_hand_back", std::string(enumName(kRootHandBackNames, p.rootHandBack))},
       {"r_n", fmt::format("{:.6g}", radius_)},
       {"free_measure_m2", fmt::format("{:.6g}", freeMeasure_)},
   };

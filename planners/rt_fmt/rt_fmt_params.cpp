@@ -26,6 +26,9 @@ ParamSchema RtFmtParams::schema() {
       .addEnumOrAuto("reopen_rule", kReopenRuleNames,
                      "record closing z for reopening: always (code) or only while nodes are "
                      "blocked (paper)")
+      .addEnum("root_hand_back", kRootHandBackNames, RootHandBack::kAllow,
+               "local path may step back into the former root (allow, as code and paper) or "
+               "only a global path may (global_path_only)")
       .addInt("reopen_guard_passes", 3, 0, 1000000,
               "fail after this many fruitless reopen passes; 0 = never (the code's endless loop)")
       .addInt("max_trials_per_sample", 1000, 1, 1000000,
@@ -55,6 +58,7 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
       pick("blocked_path", kBlockedPathNames, BlockedPath::kFollow, BlockedPath::kFollow);
   p.reopenRule =
       pick("reopen_rule", kReopenRuleNames, ReopenRule::kAnyUnvisited, ReopenRule::kWhileBlocked);
+  p.rootHandBack = set.enumeration("root_hand_back", kRootHandBackNames);
   p.reopenGuardPasses = set.integer("reopen_guard_passes");
   p.maxTrialsPerSample = set.integer("max_trials_per_sample");
   return p;

@@ -42,6 +42,15 @@ enum class ReopenRule {
 inline constexpr EnumTable<ReopenRule, 2> kReopenRuleNames{
     {{ReopenRule::kAnyUnvisited, "any_unvisited"}, {ReopenRule::kWhileBlocked, "while_blocked"}}};
 
+/// Whether a local path may hand the root straight back to the root before it (a declared
+/// behaviour switch, not in the paper or the code: docs/rt-fmt.md, "Root hand-back").
+enum class RootHandBack {
+  kAllow,           ///< code and paper: the greedy descent may step into the former root
+  kGlobalPathOnly,  ///< only a global path may; the local path's descent skips it at the root
+};
+inline constexpr EnumTable<RootHandBack, 2> kRootHandBackNames{
+    {{RootHandBack::kAllow, "allow"}, {RootHandBack::kGlobalPathOnly, "global_path_only"}}};
+
 /// Which text the `auto` switches follow.
 enum class RtFmtPreset { kReferenceCode, kPaper };
 inline constexpr EnumTable<RtFmtPreset, 2> kRtFmtPresetNames{
@@ -58,6 +67,7 @@ struct RtFmtParams {
   LocalPath localPath = LocalPath::kGreedyDescent;
   BlockedPath blockedPath = BlockedPath::kFollow;
   ReopenRule reopenRule = ReopenRule::kAnyUnvisited;
+  RootHandBack rootHandBack = RootHandBack::kAllow;
   /// Declare failure after this many consecutive reopen passes that connect no node while
   /// nothing else changes (0: never, which can loop forever as the authors' code does).
   std::int64_t reopenGuardPasses = 3;

@@ -26,10 +26,14 @@ std::vector<RtFmt::Id> RtFmt::pathToRoot(Id node) const {
 std::vector<RtFmt::Id> RtFmt::greedyDescent() {
   std::vector<Id> path{root_};
   Id n = root_;
+  const bool skipFormerRoot = params_.rootHandBack == RootHandBack::kGlobalPathOnly;
   for (;;) {
     std::int32_t next = kNone;
     double bestScore = kInf;
     for (Id c : children_[n]) {
+      if (skipFormerRoot && n == root_ && static_cast<std::int32_t>(c) == formerRoot_) {
+        continue;  // root_hand_back=global_path_only
+      }
       const double score = cost(c) + (position_[c] - goalPosition_).norm();
       if (checkedPath_[c] == 0 && score < bestScore) {
         bestScore = score;
