@@ -65,6 +65,7 @@ void RtFmt::setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete
   samples.push_back(problem_.goal);
   index_->build(samples);
   blockingGrid_.build(samples, params_.blockingRadius / 2.0);
+  nearGrid_.build(samples, radius_);
   for (const Vec2& p : samples) {
     addNode(p);
   }
@@ -105,6 +106,7 @@ RtFmt::Id RtFmt::addGoalNode(const Vec2& goal) {
   const Id id = index_->add(goal);
   addNode(goal);
   blockingGrid_.add(id, goal);
+  nearGrid_.add(id, goal);
   // Nodes that already cached their neighbour list learn about the new node, as the authors'
   // setGoal copies the goal into those lists (rt-fmt.md 3.5).
   std::vector<NeighborIndex::Neighbor> found;
@@ -129,14 +131,16 @@ RtFmt::Id RtFmt::addGoalNode(const Vec2& goal) {
 
 const std::vector<RtFmt::Id>& RtFmt::near(Id x) {
   if (neighborsKnown_[x] == 0) {
-    index_->withinRadius(position_[x], radius_, found_);
+    // The same set as the shared index's withinRadius (the same strict squared-distance
+    // test), in the same order: by id.
     ++counters_.neighborQueries;
     std::vector<Id>& list = near_[x];
-    for (const auto& neighbor : found_) {
-      if (neighbor.id != x) {
-        list.push_back(neighbor.id);
+    nearGrid_.forEachWithin(position_[x], radius_, [&](Id y) {
+      if (y != x) {
+        list.push_back(y);
       }
-    }
+    });
+    std::sort(list.begin(), list.end());
     nearFree_[x].assign(list.size(), EdgeFlag::kUnknown);
     neighborsKnown_[x] = 1;
   }

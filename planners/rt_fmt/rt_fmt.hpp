@@ -130,6 +130,7 @@ class RtFmt final : public Planner {
   RtFmtParams params_;
   std::unique_ptr<NeighborIndex> index_;
   NodeGrid blockingGrid_;  ///< for the r_b queries of UpdateContext
+  NodeGrid nearGrid_;      ///< for the r_n neighbour lists (cell size r_n)
   double radius_ = 0.0;
   double freeMeasure_ = 0.0;
   Id root_ = 0;
@@ -190,7 +191,6 @@ class RtFmt final : public Planner {
   std::vector<Id> freed_;
   std::vector<std::uint32_t> sensedStamp_;  ///< == sensedEpoch_: within r_b in this context
   std::uint32_t sensedEpoch_ = 0;
-  std::vector<NeighborIndex::Neighbor> found_;
   std::int64_t contextCount_ = 0;
   std::vector<Id> path_;
   std::int32_t lastRootCandidate_ = kNone;
