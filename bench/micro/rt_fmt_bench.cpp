@@ -5,7 +5,8 @@
 //   rt_fmt/tick/.../phase=steady: the ticks after it (rewiring, root changes, blocking).
 // The time of a benchmark iteration is the planner's thread CPU time in that tick (manual
 // time, the value the trial record's tick_cpu_* percentiles are made of); ticks of the other
-// phase are run in between and not counted. A trial that ends is replaced by the next seed's.
+// phase are run in between and not counted. A trial that ends (or, for the expansion ticks,
+// whose goal is in the tree) is replaced by the next seed's.
 // Counters: tick_p50_us, tick_p99_us, tick_max_us over the measured ticks, and
 // node_updates_per_tick_max, the most cost-bookkeeping work (PlannerCounters::nodeUpdates) in
 // one measured tick: a count that does not depend on the machine's load.
@@ -47,7 +48,9 @@ void tickBench(benchmark::State& state, const PlannerEntry& entry, const Scenari
   std::uint64_t maxUpdates = 0;
   for (auto _ : state) {
     for (;;) {  // run ticks until one of the wanted phase has been measured
-      if (simulation->finished()) {
+      const bool expansionOver =
+          phase == Phase::kExpansion && reachesGoal(simulation->planner().currentPlan().status);
+      if (simulation->finished() || expansionOver) {
         ++config.seed;
         simulation = std::make_unique<TrialSimulation>(scenario, entry, config);
       }

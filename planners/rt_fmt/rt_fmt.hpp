@@ -104,7 +104,8 @@ class RtFmt final : public Planner {
   // re-parenting, blocking and unblocking update the current values they reach. Invariant: a
   // current, unobstructed node with a parent has a current parent (so a stale node has no
   // current descendants along unobstructed paths, and propagation may stop at stale nodes).
-  double cost(Id x) const;
+  double cost(Id x) const { return costStamp_[x] == costEpoch_ ? cost_[x] : computeCost(x); }
+  double computeCost(Id x) const;
   bool costCurrent(Id x) const { return costStamp_[x] == costEpoch_; }
   void invalidateAllCosts() { ++costEpoch_; }
   /// After x's parent changed: x's and its current descendants' cached costs follow.

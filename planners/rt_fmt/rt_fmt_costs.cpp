@@ -14,10 +14,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-double RtFmt::cost(Id x) const {
-  if (costStamp_[x] == costEpoch_) {
-    return cost_[x];
-  }
+double RtFmt::computeCost(Id x) const {
   // Up to the first ancestor whose cost is current (or past the root) ...
   std::vector<Id>& chain = chainScratch_;
   chain.clear();

@@ -119,7 +119,8 @@ void RtFmt::rewireFromObstacles() {
     const double c = cost(y) + edge(xb, y);
     if ((yMin == kNone || c <= best) && edgeFree(xb, i)) {
       // A stale (no longer blocked) x_b has finite descendants; never hang it below one.
-      if (blocked_[xb] == 0 && isDescendant(y, xb)) {
+      // Costs never decrease down a chain, so a y cheaper than x_b is not below it.
+      if (blocked_[xb] == 0 && !(cost(y) < cost(xb)) && isDescendant(y, xb)) {
         continue;
       }
       best = c;
