@@ -226,5 +226,54 @@ TEST(RtFmt, PaperPresetAlsoReachesTheGoal) {
   EXPECT_EQ(r.status, TrialStatus::kReachedGoal);
 }
 
+TEST(RtFmt, ARootChangeRecomputesNoCostUntilOneIsRead) {
+  // The code recomputes every cost-to-come when the root changes (O(|T|)); here the costs
+  // are recomputed from the parent chain when read. A root change itself does no cost work,
+  // and the costs read afterwards are still bit for bit the sums along the new root paths
+  // (checkInvariants compares every one with a fresh sum).
+  const Scenario maze = testing::scenario("maze");
+  planners::RtFmt planner(planningProblem(maze, 1500), planners::RtFmtParams{}, Rng(4));
+  PlannerContext context;
+  context.goal = maze.goal;
+  planUntilGlobalPath(planner, context);
+  ASSERT_GT(planner.treeSize(), 1000U);
+  const Plan& plan = testing::generate(planner);
+  ASSERT_GE(plan.waypoints.size(), 2U);
+  const std::uint64_t before = planner.counters().nodeUpdates;
+  planner.handOverRoot(plan.waypoints.front());
+  EXPECT_EQ(planner.rootChanges(), 1U);
+  EXPECT_EQ(planner.counters().nodeUpdates, before);
+  EXPECT_THAT(planner.checkInvariants(), IsEmpty());
+  EXPECT_GT(planner.counters().nodeUpdates, before + 1000U) << "checkInvariants read every cost";
+  EXPECT_EQ(planner.costNear(plan.waypoints[1]), 0.0) << "the new root";
+}
+
+/// Counts root hand-backs (the root returning to the root before it) made on local paths
+/// during a maze trial of Experiment 3 (seed 1 with `allow`: 1703 of 1975 root changes).
+std::uint64_t localPathHandBacks(const std::string& rootHandBack) {
+  TrialConfig config;
+  config.experiment = Experiment::kDynamic;
+  config.samples = 45000;  // the bounce is rare below ~10^4 samples (none at 12 000, seed 1)
+  config.seed = 1;
+  config.plannerParams["root_hand_back"] = rootHandBack;
+  std::uint64_t seen = 0;
+  std::uint64_t onLocalPaths = 0;
+  testing::runTicked(
+      testing::scenario("maze"), testing::builtins().planners.get("rt_fmt"), config,
+      [&](const Planner& planner, std::int64_t) {
+        const auto& rtFmt = dynamic_cast<const planners::RtFmt&>(planner);
+        if (rtFmt.rootHandBacks() > seen && !reachesGoal(planner.currentPlan().status)) {
+          onLocalPaths += rtFmt.rootHandBacks() - seen;
+        }
+        seen = rtFmt.rootHandBacks();
+      });
+  return onLocalPaths;
+}
+
+TEST(RtFmt, RootHandBackGlobalPathOnlyKeepsLocalPathsFromHandingTheRootBack) {
+  EXPECT_GT(localPathHandBacks("allow"), 0U) << "the code's behaviour bounces the root";
+  EXPECT_EQ(localPathHandBacks("global_path_only"), 0U);
+}
+
 }  // namespace
 }  // namespace rtplan
