@@ -60,6 +60,12 @@ class RtFmt final : public Planner {
   std::uint64_t rootChanges() const { return rootChanges_; }
   /// Root changes that made a former root (the one before the current) the root again.
   std::uint64_t rootHandBacks() const { return rootHandBacks_; }
+  /// Tree nodes found within r_b of a sensed obstacle, summed over the contexts so far, and
+  /// how many of them changed state (newly obstructed or freed): UpdateContext's work.
+  std::uint64_t sensedNodes() const { return sensedNodes_; }
+  std::uint64_t obstructionChanges() const { return obstructionChanges_; }
+  /// Open nodes scanned by ExpandFMT's z selection, summed.
+  std::uint64_t openScans() const { return openScans_; }
   /// Cost-to-come of the node nearest to p (tests).
   double costNear(const Vec2& p) const;
 
@@ -198,6 +204,9 @@ class RtFmt final : public Planner {
   std::int32_t formerRoot_ = kNone;  ///< the root before the current one
   std::uint64_t rootChanges_ = 0;
   std::uint64_t rootHandBacks_ = 0;
+  std::uint64_t sensedNodes_ = 0;
+  std::uint64_t obstructionChanges_ = 0;
+  std::uint64_t openScans_ = 0;
   std::size_t treeSize_ = 0;
   PlannerCounters counters_;
   Plan plan_;

@@ -110,6 +110,7 @@ void RtFmt::selectZ() {
   // z <- argmin over V_open of c: a linear scan, the first minimum wins (strict <).
   z_ = kNone;
   double best = kInf;
+  openScans_ += open_.size();
   for (Id y : open_) {
     const double c = cost(y);
     if (z_ == kNone || c < best) {

@@ -53,6 +53,8 @@ void RtFmt::updateContext(const PlannerContext& context) {
     }
   }
   obstructedList_.swap(obstructedNow_);
+  sensedNodes_ += obstructedList_.size();
+  obstructionChanges_ += newlyObstructed_.size() + freed_.size();
   if (newlyObstructed_.empty() && freed_.empty()) {
     return;
   }
