@@ -74,8 +74,7 @@ void RtFmt::setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete
   goalPosition_ = problem_.goal;
   // T <- {x_s}; V_open <- {x_s}; z <- x_s (Algorithm 1, lines 1-5).
   inTree_[root_] = 1;
-  state_[root_] = State::kOpen;
-  open_.push_back(root_);
+  openNode(root_);
   z_ = static_cast<std::int32_t>(root_);
   treeSize_ = 1;
 }
@@ -99,6 +98,7 @@ RtFmt::Id RtFmt::addNode(const Vec2& position) {
   visitedSweep_.push_back(0);
   refilled_.push_back(0);
   sensedStamp_.push_back(0);
+  openSeq_.push_back(0);
   return id;
 }
 

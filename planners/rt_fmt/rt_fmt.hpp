@@ -113,7 +113,10 @@ class RtFmt final : public Planner {
   double cost(Id x) const { return costStamp_[x] == costEpoch_ ? cost_[x] : computeCost(x); }
   double computeCost(Id x) const;
   bool costCurrent(Id x) const { return costStamp_[x] == costEpoch_; }
-  void invalidateAllCosts() { ++costEpoch_; }
+  void invalidateAllCosts() {
+    ++costEpoch_;
+    openHeapValid_ = false;
+  }
   /// After x's parent changed: x's and its current descendants' cached costs follow.
   void refreshSubtreeCosts(Id x);
   // The blocked flags (c = inf) are kept eagerly: the order in which nodes become blocked is
@@ -166,7 +169,31 @@ class RtFmt final : public Planner {
   std::vector<Id> bfsScratch_;
 
   // ExpandFMT state.
-  std::vector<Id> open_;     ///< V_open, in insertion order (argmin: first minimum wins)
+  /// V_open in insertion order, as (node, sequence number); an entry is stale once its node
+  /// left V_open or was opened again (openSeq_ differs). z is the first minimum of c in this
+  /// order, i.e. the minimum of (c, sequence): a heap of those, rebuilt from here only after
+  /// a change to the cost of an open node.
+  struct OpenEntry {
+    double cost;
+    std::uint64_t seq;
+    Id id;
+  };
+  std::vector<OpenEntry> open_;
+  std::vector<OpenEntry> openHeap_;
+  std::vector<std::uint64_t> openSeq_;
+  std::uint64_t nextOpenSeq_ = 0;
+  bool openHeapValid_ = false;
+  struct OpenAfter;
+  void openNode(Id x);
+  bool isOpenEntry(const OpenEntry& e) const {
+    return state_[e.id] == State::kOpen && openSeq_[e.id] == e.seq;
+  }
+  /// Called where a cached cost changes: the z heap no longer holds it.
+  void noteCostChange(Id x) {
+    if (state_[x] == State::kOpen) {
+      openHeapValid_ = false;
+    }
+  }
   std::vector<Id> openNew_;  ///< V_open,new
   std::vector<Id> toOpen_;   ///< V_toOpen
   std::vector<Id> xNear_;

@@ -50,6 +50,7 @@ void RtFmt::refreshSubtreeCosts(Id x) {
   const auto p = static_cast<Id>(parent_[x]);
   cost_[x] = cost(p) + edge(p, x);
   costStamp_[x] = costEpoch_;
+  noteCostChange(x);
   std::vector<Id>& queue = bfsScratch_;
   queue.assign(1, x);
   for (std::size_t head = 0; head < queue.size(); ++head) {
@@ -59,6 +60,7 @@ void RtFmt::refreshSubtreeCosts(Id x) {
         continue;
       }
       cost_[c] = cost_[n] + edge(n, c);  // inf + d = inf
+      noteCostChange(c);
       ++counters_.nodeUpdates;
       queue.push_back(c);
     }
@@ -80,6 +82,7 @@ void RtFmt::blockSubtree(Id x) {
   markBlocked(x);
   cost_[x] = kInf;
   costStamp_[x] = costEpoch_;
+  noteCostChange(x);
   std::vector<Id>& queue = bfsScratch_;
   queue.assign(1, x);
   for (std::size_t head = 0; head < queue.size(); ++head) {
@@ -89,6 +92,7 @@ void RtFmt::blockSubtree(Id x) {
       }
       markBlocked(c);
       cost_[c] = kInf;  // a stale value stays stale (its parent may be stale)
+      noteCostChange(c);
       ++counters_.nodeUpdates;
       queue.push_back(c);
     }
@@ -99,6 +103,7 @@ void RtFmt::unblockSubtree(Id x) {
   const std::int32_t p = parent_[x];
   cost_[x] = p == kNone ? 0.0 : cost(static_cast<Id>(p)) + edge(static_cast<Id>(p), x);
   costStamp_[x] = costEpoch_;
+  noteCostChange(x);
   std::vector<Id>& queue = bfsScratch_;
   queue.assign(1, x);
   for (std::size_t head = 0; head < queue.size(); ++head) {
@@ -113,6 +118,7 @@ void RtFmt::unblockSubtree(Id x) {
       }
       if (costCurrent(c)) {  // then n is current too (the invariant in rt_fmt.hpp)
         cost_[c] = cost_[n] + edge(n, c);
+        noteCostChange(c);
       }
       ++counters_.nodeUpdates;
       queue.push_back(c);

@@ -13,6 +13,13 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
+/// std::*_heap keep the largest on top; "after" in z's order puts the smallest (c, seq) there.
+struct RtFmt::OpenAfter {
+  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+    return a.cost > b.cost || (a.cost == b.cost && a.seq > b.seq);
+  }
+};
+
 void RtFmt::expandFmt() {
   if (finished_ || expansionSuspended_) {
     return;
@@ -86,12 +93,10 @@ void RtFmt::closeZ() {
   // Close(z): V_open <- (V_open ∪ V_open,new) \ {z}; V_closed <- V_closed ∪ {z}.
   const auto z = static_cast<Id>(z_);
   for (Id x : openNew_) {
-    state_[x] = State::kOpen;
-    open_.push_back(x);
+    openNode(x);
   }
   openNew_.clear();
-  open_.erase(std::find(open_.begin(), open_.end(), z));
-  state_[z] = State::kClosed;
+  state_[z] = State::kClosed;  // its entries in open_ and the heap are stale now
   // Record z for reopening when it still has an unvisited neighbour with a free edge.
   const bool mayRecord = params_.reopenRule == ReopenRule::kAnyUnvisited || blockedCount() > 0;
   if (mayRecord) {
@@ -106,18 +111,37 @@ void RtFmt::closeZ() {
   selectZ();
 }
 
-void RtFmt::selectZ() {
-  // z <- argmin over V_open of c: a linear scan, the first minimum wins (strict <).
-  z_ = kNone;
-  double best = kInf;
-  openScans_ += open_.size();
-  for (Id y : open_) {
-    const double c = cost(y);
-    if (z_ == kNone || c < best) {
-      z_ = static_cast<std::int32_t>(y);
-      best = c;
-    }
+void RtFmt::openNode(Id x) {
+  state_[x] = State::kOpen;
+  openSeq_[x] = ++nextOpenSeq_;
+  const OpenEntry entry{cost(x), nextOpenSeq_, x};
+  open_.push_back(entry);
+  if (openHeapValid_) {
+    openHeap_.push_back(entry);
+    std::push_heap(openHeap_.begin(), openHeap_.end(), OpenAfter{});
   }
+}
+
+void RtFmt::selectZ() {
+  // z <- argmin over V_open of c, the first minimum in insertion order (the code's linear
+  // scan with strict <): the top of a heap ordered by (c, sequence).
+  if (!openHeapValid_) {
+    // Drop the stale entries (order kept), take every open node's current cost, heapify.
+    const auto stale = [&](const OpenEntry& e) { return !isOpenEntry(e); };
+    open_.erase(std::remove_if(open_.begin(), open_.end(), stale), open_.end());
+    openScans_ += open_.size();
+    for (OpenEntry& e : open_) {
+      e.cost = cost(e.id);
+    }
+    openHeap_.assign(open_.begin(), open_.end());
+    std::make_heap(openHeap_.begin(), openHeap_.end(), OpenAfter{});
+    openHeapValid_ = true;
+  }
+  while (!openHeap_.empty() && !isOpenEntry(openHeap_.front())) {
+    std::pop_heap(openHeap_.begin(), openHeap_.end(), OpenAfter{});
+    openHeap_.pop_back();
+  }
+  z_ = openHeap_.empty() ? kNone : static_cast<std::int32_t>(openHeap_.front().id);
 }
 
 void RtFmt::reopen() {
@@ -138,8 +162,7 @@ void RtFmt::reopen() {
   }
   for (Id n : toOpen_) {  // Open(V_toOpen)
     if (state_[n] == State::kClosed) {
-      state_[n] = State::kOpen;
-      open_.push_back(n);
+      openNode(n);
     }
   }
   toOpen_.clear();
