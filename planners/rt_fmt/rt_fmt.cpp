@@ -24,7 +24,7 @@ PlannerEntry RtFmt::entry() {
   e.capabilities.anytime = true;
   e.capabilities.supportsGoalChange = true;
   // Not yet: blocking a node still marks its whole subtree (the order of Q_o depends on it),
-  // and ExpandFMT's z is a scan of V_open (docs/rt-fmt.md, "Bounded work").
+  // and the nodes within r_b grow with the sample density (docs/rt-fmt.md, "Bounded work").
   e.capabilities.boundedIteration = false;
   e.schema = RtFmtParams::schema();
   e.factory = [](const PlanningProblem& problem, const ParamSet& set, Rng rng) {
