@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "rt_fmt/node_grid.hpp"
 #include "rtplan/framework/trial.hpp"
 #include "test_support.hpp"
 
@@ -273,6 +274,36 @@ std::uint64_t localPathHandBacks(const std::string& rootHandBack) {
 TEST(RtFmt, RootHandBackGlobalPathOnlyKeepsLocalPathsFromHandingTheRootBack) {
   EXPECT_GT(localPathHandBacks("allow"), 0U) << "the code's behaviour bounces the root";
   EXPECT_EQ(localPathHandBacks("global_path_only"), 0U);
+}
+
+TEST(RtFmtNodeGrid, FindsExactlyThePointsStrictlyWithinTheRadius) {
+  // The oracle: a brute-force scan with the shared index's test (squared distance < r^2).
+  Rng rng(7);
+  std::vector<Vec2> points;
+  for (int i = 0; i < 3000; ++i) {
+    points.emplace_back(rng.uniform(-5.0, 25.0), rng.uniform(0.0, 10.0));
+  }
+  points.push_back(points[10] + Vec2(0.5, 0.0));  // exactly on the boundary of a query below
+  planners::NodeGrid grid;
+  grid.build(points, 0.7);
+  grid.add(static_cast<std::uint32_t>(points.size()), Vec2(3.0, 3.0));  // a later goal
+  points.emplace_back(3.0, 3.0);
+  for (int q = 0; q < 200; ++q) {
+    const Vec2 centre =
+        q == 0 ? points[10] : Vec2(rng.uniform(-8.0, 28.0), rng.uniform(-3.0, 13.0));
+    const double r = q == 0 ? 0.5 : rng.uniform(0.05, 3.0);
+    std::vector<std::uint32_t> found;
+    grid.forEachWithin(centre, r, [&](std::uint32_t id) { found.push_back(id); });
+    std::sort(found.begin(), found.end());
+    std::vector<std::uint32_t> expected;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Vec2 d = centre - points[i];
+      if (d.x() * d.x() + d.y() * d.y() < r * r) {
+        expected.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+    ASSERT_EQ(found, expected) << "query " << q;
+  }
 }
 
 }  // namespace
