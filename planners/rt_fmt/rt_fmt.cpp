@@ -65,7 +65,7 @@ void RtFmt::setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete
   samples.push_back(problem_.goal);
   index_->build(samples);
   blockingGrid_.build(samples, params_.blockingRadius / 2.0);
-  nearGrid_.build(samples, radius_);
+  nearGrid_.build(samples, radius_ / 2.0);
   for (const Vec2& p : samples) {
     addNode(p);
   }
@@ -134,14 +134,15 @@ const std::vector<RtFmt::Id>& RtFmt::near(Id x) {
     // The same set as the shared index's withinRadius (the same strict squared-distance
     // test), in the same order: by id.
     ++counters_.neighborQueries;
-    std::vector<Id>& list = near_[x];
+    nearScratch_.clear();
     nearGrid_.forEachWithin(position_[x], radius_, [&](Id y) {
       if (y != x) {
-        list.push_back(y);
+        nearScratch_.push_back(y);
       }
     });
-    std::sort(list.begin(), list.end());
-    nearFree_[x].assign(list.size(), EdgeFlag::kUnknown);
+    std::sort(nearScratch_.begin(), nearScratch_.end());
+    near_[x].assign(nearScratch_.begin(), nearScratch_.end());  // one allocation per list
+    nearFree_[x].assign(nearScratch_.size(), EdgeFlag::kUnknown);
     neighborsKnown_[x] = 1;
   }
   return near_[x];

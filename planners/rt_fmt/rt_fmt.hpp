@@ -140,7 +140,8 @@ class RtFmt final : public Planner {
   RtFmtParams params_;
   std::unique_ptr<NeighborIndex> index_;
   NodeGrid blockingGrid_;  ///< for the r_b queries of UpdateContext
-  NodeGrid nearGrid_;      ///< for the r_n neighbour lists (cell size r_n)
+  NodeGrid nearGrid_;      ///< for the r_n neighbour lists (cell size r_n / 2)
+  std::vector<Id> nearScratch_;
   double radius_ = 0.0;
   double freeMeasure_ = 0.0;
   Id root_ = 0;
