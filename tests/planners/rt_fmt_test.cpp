@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "rt_fmt/node_grid.hpp"
 #include "rtplan/framework/trial.hpp"
 #include "test_support.hpp"
 
@@ -224,6 +225,85 @@ TEST(RtFmt, PaperPresetAlsoReachesTheGoal) {
                                            })
                             .record;
   EXPECT_EQ(r.status, TrialStatus::kReachedGoal);
+}
+
+TEST(RtFmt, ARootChangeRecomputesNoCostUntilOneIsRead) {
+  // The code recomputes every cost-to-come when the root changes (O(|T|)); here the costs
+  // are recomputed from the parent chain when read. A root change itself does no cost work,
+  // and the costs read afterwards are still bit for bit the sums along the new root paths
+  // (checkInvariants compares every one with a fresh sum).
+  const Scenario maze = testing::scenario("maze");
+  planners::RtFmt planner(planningProblem(maze, 1500), planners::RtFmtParams{}, Rng(4));
+  PlannerContext context;
+  context.goal = maze.goal;
+  planUntilGlobalPath(planner, context);
+  ASSERT_GT(planner.treeSize(), 1000U);
+  const Plan& plan = testing::generate(planner);
+  ASSERT_GE(plan.waypoints.size(), 2U);
+  const std::uint64_t before = planner.counters().nodeUpdates;
+  planner.handOverRoot(plan.waypoints.front());
+  EXPECT_EQ(planner.rootChanges(), 1U);
+  EXPECT_EQ(planner.counters().nodeUpdates, before);
+  EXPECT_THAT(planner.checkInvariants(), IsEmpty());
+  EXPECT_GT(planner.counters().nodeUpdates, before + 1000U) << "checkInvariants read every cost";
+  EXPECT_EQ(planner.costNear(plan.waypoints[1]), 0.0) << "the new root";
+}
+
+/// Counts root hand-backs (the root returning to the root before it) made on local paths
+/// during a maze trial of Experiment 3 (seed 1 with `allow`: 1703 of 1975 root changes).
+std::uint64_t localPathHandBacks(const std::string& rootHandBack) {
+  TrialConfig config;
+  config.experiment = Experiment::kDynamic;
+  config.samples = 45000;  // the bounce is rare below ~10^4 samples (none at 12 000, seed 1)
+  config.seed = 1;
+  config.plannerParams["root_hand_back"] = rootHandBack;
+  std::uint64_t seen = 0;
+  std::uint64_t onLocalPaths = 0;
+  testing::runTicked(
+      testing::scenario("maze"), testing::builtins().planners.get("rt_fmt"), config,
+      [&](const Planner& planner, std::int64_t) {
+        const auto& rtFmt = dynamic_cast<const planners::RtFmt&>(planner);
+        if (rtFmt.rootHandBacks() > seen && !reachesGoal(planner.currentPlan().status)) {
+          onLocalPaths += rtFmt.rootHandBacks() - seen;
+        }
+        seen = rtFmt.rootHandBacks();
+      });
+  return onLocalPaths;
+}
+
+TEST(RtFmt, RootHandBackGlobalPathOnlyKeepsLocalPathsFromHandingTheRootBack) {
+  EXPECT_GT(localPathHandBacks("allow"), 0U) << "the code's behaviour bounces the root";
+  EXPECT_EQ(localPathHandBacks("global_path_only"), 0U);
+}
+
+TEST(RtFmtNodeGrid, FindsExactlyThePointsStrictlyWithinTheRadius) {
+  // The oracle: a brute-force scan with the shared index's test (squared distance < r^2).
+  Rng rng(7);
+  std::vector<Vec2> points;
+  for (int i = 0; i < 3000; ++i) {
+    points.emplace_back(rng.uniform(-5.0, 25.0), rng.uniform(0.0, 10.0));
+  }
+  points.push_back(points[10] + Vec2(0.5, 0.0));  // exactly on the boundary of a query below
+  planners::NodeGrid grid;
+  grid.build(points, 0.7);
+  grid.add(static_cast<std::uint32_t>(points.size()), Vec2(3.0, 3.0));  // a later goal
+  points.emplace_back(3.0, 3.0);
+  for (int q = 0; q < 200; ++q) {
+    const Vec2 centre =
+        q == 0 ? points[10] : Vec2(rng.uniform(-8.0, 28.0), rng.uniform(-3.0, 13.0));
+    const double r = q == 0 ? 0.5 : rng.uniform(0.05, 3.0);
+    std::vector<std::uint32_t> found;
+    grid.forEachWithin(centre, r, [&](std::uint32_t id) { found.push_back(id); });
+    std::sort(found.begin(), found.end());
+    std::vector<std::uint32_t> expected;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Vec2 d = centre - points[i];
+      if (d.x() * d.x() + d.y() * d.y() < r * r) {
+        expected.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+    ASSERT_EQ(found, expected) << "query " << q;
+  }
 }
 
 }  // namespace
