@@ -15,11 +15,13 @@ add_library(rtplan_framework SHARED
   src/planner.cpp
   src/robot_motion.cpp
   src/trial_simulation.cpp
+  src/collision_analysis.cpp
   src/brute_force_index.cpp
   src/cpu_clock.cpp
   src/stats.cpp
   src/trial.cpp
   src/record_json.cpp
+  src/record_json_parts.cpp
   src/plugin_loader.cpp
 )
 add_library(rtplan::framework ALIAS rtplan_framework)

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -21,6 +22,25 @@ std::string firstSentence(const std::string& text) {
   return end == std::string::npos ? text : text.substr(0, end + 1);
 }
 
+bool hasRandomWalk(const Scenario& scenario) {
+  return std::any_of(scenario.dynamicObstacles.begin(), scenario.dynamicObstacles.end(),
+                     [](const DynamicObstacleSpec& spec) {
+                       return std::holds_alternative<RandomWalkMotion>(spec.motion);
+                     });
+}
+
+/// The scene with every random walk updated `rateHz` times a second, under its own name so
+/// that its trials are never pooled with the scene's.
+Scenario withWalkRate(Scenario scenario, double rateHz) {
+  scenario.name = fmt::format("{}[walk_rate_hz={}]", scenario.name, rateHz);
+  for (DynamicObstacleSpec& spec : scenario.dynamicObstacles) {
+    if (auto* walk = std::get_if<RandomWalkMotion>(&spec.motion)) {
+      walk->rateHz = rateHz;
+    }
+  }
+  return scenario;
+}
+
 }  // namespace
 
 void registerAll(EnvironmentRegistry& registry) {
@@ -29,8 +49,23 @@ void registerAll(EnvironmentRegistry& registry) {
     // every trial then gets a copy sharing the immutable world.
     auto scenario = std::make_shared<const Scenario>(
         parseScenario(text.json, fmt::format("builtin:{}", text.name)));
+    if (!hasRandomWalk(*scenario)) {
+      registry.add(EnvironmentEntry{
+          std::string(text.name), firstSentence(scenario->description), ParamSchema{},
+          [scenario](const ParamSet&) { return *scenario; }, Provenance{}});
+      continue;
+    }
+    ParamSchema schema;
+    schema.addReal("walk_rate_hz", 0.0, 0.0, 1e5,
+                   "updates per second of the random-walk obstacles; 0 = one per tick (the "
+                   "default). The authors' Unity runs updated them once per frame, several "
+                   "hundred times a second");
     registry.add(EnvironmentEntry{std::string(text.name), firstSentence(scenario->description),
-                                  ParamSchema{}, [scenario](const ParamSet&) { return *scenario; },
+                                  std::move(schema),
+                                  [scenario](const ParamSet& params) {
+                                    const double rate = params.real("walk_rate_hz");
+                                    return rate > 0.0 ? withWalkRate(*scenario, rate) : *scenario;
+                                  },
                                   Provenance{}});
   }
   registry.add(detail::randomBoxesEntry());

@@ -180,9 +180,10 @@ MotionModel parseMotion(const FieldReader& in, const Json& value, const std::str
   auto field = [&](std::string_view key) { return FieldReader::optional(value, key); };
   auto at = [&](std::string_view key) { return childPath(path, key); };
   if (model == "random_walk") {
-    in.object(value, path, {"model", "speed", "smoothing"});
+    in.object(value, path, {"model", "speed", "smoothing", "rate_hz"});
     RandomWalkMotion m;
     if (const Json* v = field("speed")) m.speed = in.nonNegative(*v, at("speed"));
+    if (const Json* v = field("rate_hz")) m.rateHz = in.nonNegative(*v, at("rate_hz"));
     if (const Json* v = field("smoothing")) {
       m.smoothing = in.nonNegative(*v, at("smoothing"));
       if (!(m.smoothing < 1.0)) {
@@ -210,7 +211,7 @@ MotionModel parseMotion(const FieldReader& in, const Json& value, const std::str
     return m;
   }
   if (model == "waypoints") {
-    in.object(value, path, {"model", "speed", "points", "loop"});
+    in.object(value, path, {"model", "speed", "points", "loop", "random_phase"});
     WaypointMotion m;
     if (const Json* v = field("speed")) m.speed = in.nonNegative(*v, at("speed"));
     const Json& points = in.array(in.required(value, path, "points"), at("points"));
@@ -221,10 +222,29 @@ MotionModel parseMotion(const FieldReader& in, const Json& value, const std::str
       m.points.push_back(in.point(points[i], childPath(at("points"), i)));
     }
     if (const Json* v = field("loop")) m.loop = in.boolean(*v, at("loop"));
+    if (const Json* v = field("random_phase")) m.randomPhase = in.boolean(*v, at("random_phase"));
+    return m;
+  }
+  if (model == "ping_pong") {
+    in.object(value, path, {"model", "speed", "a", "b", "random_phase"});
+    PingPongMotion m;
+    if (const Json* v = field("speed")) m.speed = in.nonNegative(*v, at("speed"));
+    m.a = in.point(in.required(value, path, "a"), at("a"));
+    m.b = in.point(in.required(value, path, "b"), at("b"));
+    if (const Json* v = field("random_phase")) m.randomPhase = in.boolean(*v, at("random_phase"));
+    return m;
+  }
+  if (model == "pedestrian") {
+    in.object(value, path, {"model", "speed", "time_constant_s"});
+    PedestrianMotion m;
+    if (const Json* v = field("speed")) m.speed = in.nonNegative(*v, at("speed"));
+    if (const Json* v = field("time_constant_s")) {
+      m.timeConstantS = in.positive(*v, at("time_constant_s"));
+    }
     return m;
   }
   in.fail(modelPath, fmt::format("unknown motion model '{}'; known: random_walk, straight_line, "
-                                 "back_and_forth, waypoints",
+                                 "back_and_forth, waypoints, ping_pong, pedestrian",
                                  model));
 }
 
@@ -238,7 +258,14 @@ DynamicObstacleSpec parseDynamicObstacle(const FieldReader& in, const Json& valu
     spec.name = fmt::format("obstacle {}", index);
   }
   spec.shape = parseShape(in, in.required(value, path, "shape"), childPath(path, "shape"));
-  spec.start = in.point(in.required(value, path, "start"), childPath(path, "start"));
+  spec.motion = parseMotion(in, in.required(value, path, "motion"), childPath(path, "motion"));
+  // A shuttle starts at its end a unless the file says otherwise.
+  const auto* pingPong = std::get_if<PingPongMotion>(&spec.motion);
+  if (pingPong != nullptr && FieldReader::optional(value, "start") == nullptr) {
+    spec.start = pingPong->a;
+  } else {
+    spec.start = in.point(in.required(value, path, "start"), childPath(path, "start"));
+  }
   if (const Json* choices = FieldReader::optional(value, "start_choices")) {
     const std::string choicesPath = childPath(path, "start_choices");
     in.array(*choices, choicesPath);
@@ -246,7 +273,6 @@ DynamicObstacleSpec parseDynamicObstacle(const FieldReader& in, const Json& valu
       spec.startChoices.push_back(in.point((*choices)[i], childPath(choicesPath, i)));
     }
   }
-  spec.motion = parseMotion(in, in.required(value, path, "motion"), childPath(path, "motion"));
   if (const Json* seed = FieldReader::optional(value, "seed")) {
     spec.seed = in.unsignedInteger(*seed, childPath(path, "seed"));
   }
@@ -254,6 +280,34 @@ DynamicObstacleSpec parseDynamicObstacle(const FieldReader& in, const Json& valu
     spec.collidesWithStatic = in.boolean(*collides, childPath(path, "collides_with_static"));
   }
   return spec;
+}
+
+/// "goals": [{"position": [x, y], "dwell_s": t}, ...], exclusive with "goal". One entry is
+/// the same as "goal"; it is kept as a sequence of one.
+std::vector<GoalStop> parseGoals(const FieldReader& in, const Json& doc) {
+  const Json* list = FieldReader::optional(doc, "goals");
+  if (list == nullptr) {
+    return {};
+  }
+  if (FieldReader::optional(doc, "goal") != nullptr) {
+    in.fail("/goals", "give either 'goal' or 'goals', not both");
+  }
+  in.array(*list, "/goals");
+  if (list->empty()) {
+    in.fail("/goals", "must not be empty");
+  }
+  std::vector<GoalStop> goals;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const std::string path = childPath("/goals", i);
+    const Json& item = in.object((*list)[i], path, {"position", "dwell_s"});
+    GoalStop stop;
+    stop.position = in.point(in.required(item, path, "position"), childPath(path, "position"));
+    if (const Json* dwell = FieldReader::optional(item, "dwell_s")) {
+      stop.dwellS = in.nonNegative(*dwell, childPath(path, "dwell_s"));
+    }
+    goals.push_back(stop);
+  }
+  return goals;
 }
 
 /// The robot must fit at the start and at the goal; the message says why it does not.
@@ -296,8 +350,9 @@ Scenario parseScenarioDocument(const FieldReader& in, const Json& doc, std::stri
     in.fail("/format", fmt::format("unsupported format '{}'; expected '{}'", format, kFormat));
   }
   in.object(doc, "",
-            {"format", "name", "description", "bounds", "start", "goal", "robot", "goal_tolerance",
-             "blocking_radius", "sensing_range", "optimal_cost", "obstacles", "dynamic_obstacles"});
+            {"format", "name", "description", "bounds", "start", "goal", "goals", "robot",
+             "goal_tolerance", "blocking_radius", "sensing_range", "optimal_cost", "obstacles",
+             "dynamic_obstacles"});
   Scenario s;
   const Json* name = FieldReader::optional(doc, "name");
   s.name = name ? in.string(*name, "/name") : defaultName(source);
@@ -306,7 +361,9 @@ Scenario parseScenarioDocument(const FieldReader& in, const Json& doc, std::stri
   }
   const Box bounds = parseBounds(in, in.required(doc, "", "bounds"), "/bounds");
   s.start = in.point(in.required(doc, "", "start"), "/start");
-  s.goal = in.point(in.required(doc, "", "goal"), "/goal");
+  s.goals = parseGoals(in, doc);
+  s.goal =
+      s.goals.empty() ? in.point(in.required(doc, "", "goal"), "/goal") : s.goals.front().position;
 
   const Json& robot = in.object(in.required(doc, "", "robot"), "/robot", {"radius", "speed"});
   s.robot.radius = in.positive(in.required(robot, "/robot", "radius"), "/robot/radius");
@@ -332,7 +389,13 @@ Scenario parseScenarioDocument(const FieldReader& in, const Json& doc, std::stri
   }
   auto world = std::make_shared<const StaticWorld>(bounds, obstacles.boxes, obstacles.circles);
   requireFree(in, "/start", "start", s.start, s.robot.radius, *world, obstacles);
-  requireFree(in, "/goal", "goal", s.goal, s.robot.radius, *world, obstacles);
+  if (s.goals.empty()) {
+    requireFree(in, "/goal", "goal", s.goal, s.robot.radius, *world, obstacles);
+  }
+  for (std::size_t i = 0; i < s.goals.size(); ++i) {
+    requireFree(in, childPath(childPath("/goals", i), "position"), fmt::format("goal {}", i),
+                s.goals[i].position, s.robot.radius, *world, obstacles);
+  }
   s.world = std::move(world);
   return s;
 }
@@ -350,7 +413,11 @@ Json motionJson(const MotionModel& motion) {
   return std::visit(
       Overloaded{
           [](const RandomWalkMotion& m) {
-            return Json{{"model", "random_walk"}, {"speed", m.speed}, {"smoothing", m.smoothing}};
+            Json j{{"model", "random_walk"}, {"speed", m.speed}, {"smoothing", m.smoothing}};
+            if (m.rateHz > 0.0) {
+              j["rate_hz"] = m.rateHz;
+            }
+            return j;
           },
           [](const StraightLineMotion& m) {
             return Json{{"model", "straight_line"},
@@ -372,7 +439,19 @@ Json motionJson(const MotionModel& motion) {
             return Json{{"model", "waypoints"},
                         {"speed", m.speed},
                         {"points", std::move(points)},
-                        {"loop", m.loop}};
+                        {"loop", m.loop},
+                        {"random_phase", m.randomPhase}};
+          },
+          [](const PingPongMotion& m) {
+            return Json{{"model", "ping_pong"},
+                        {"speed", m.speed},
+                        {"a", pointJson(m.a)},
+                        {"b", pointJson(m.b)},
+                        {"random_phase", m.randomPhase}};
+          },
+          [](const PedestrianMotion& m) {
+            return Json{
+                {"model", "pedestrian"}, {"speed", m.speed}, {"time_constant_s", m.timeConstantS}};
           },
       },
       motion);
@@ -455,6 +534,14 @@ Json toJson(const Scenario& scenario) {
            {"dynamic_obstacles", std::move(dynamic)}};
   if (scenario.optimalCost) {
     doc["optimal_cost"] = *scenario.optimalCost;
+  }
+  if (!scenario.goals.empty()) {
+    Json goals = Json::array();
+    for (const GoalStop& stop : scenario.goals) {
+      goals.push_back(Json{{"position", pointJson(stop.position)}, {"dwell_s", stop.dwellS}});
+    }
+    doc.erase("goal");
+    doc["goals"] = std::move(goals);
   }
   return doc;
 }

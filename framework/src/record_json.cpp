@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "record_json_parts.hpp"
 #include "rtplan/framework/errors.hpp"
 
 namespace rtplan {
@@ -210,6 +211,8 @@ nlohmann::json toJson(const TrialRecord& r) {
       {"tick_cpu_p99_us", r.tickCpuP99Us},
       {"tick_cpu_max_us", r.tickCpuMaxUs},
       {"min_clearance", orNull(r.minClearance)},
+      {"legs", detail::legsJson(r.legs)},
+      {"collision", detail::collisionJson(r.collision)},
       {"dt", r.dt},
       {"budget_mode", r.budgetMode},
       {"n_e", r.iterationsPerTick},
@@ -257,6 +260,8 @@ TrialRecord fromJson(const json& object, std::string_view source) {
   r.tickCpuP99Us = in.number("tick_cpu_p99_us");
   r.tickCpuMaxUs = in.number("tick_cpu_max_us");
   r.minClearance = in.numberOrNull("min_clearance");
+  r.legs = detail::legsFromJson(object, source);
+  r.collision = detail::collisionFromJson(object, source);
   r.dt = in.number("dt");
   r.budgetMode = in.string("budget_mode");
   r.iterationsPerTick = in.integer("n_e", INT64_MIN, INT64_MAX);
@@ -275,8 +280,23 @@ TrialRecord fromJson(const json& object, std::string_view source) {
 }
 
 nlohmann::json withoutCpuFields(nlohmann::json record) {
+  // Nested objects too: each leg has its own planning CPU time.
+  if (record.is_array()) {
+    for (json& item : record) {
+      item = withoutCpuFields(std::move(item));
+    }
+    return record;
+  }
+  if (!record.is_object()) {
+    return record;
+  }
   for (auto it = record.begin(); it != record.end();) {
-    it = isCpuField(it.key()) ? record.erase(it) : std::next(it);
+    if (isCpuField(it.key())) {
+      it = record.erase(it);
+    } else {
+      *it = withoutCpuFields(std::move(*it));
+      ++it;
+    }
   }
   return record;
 }

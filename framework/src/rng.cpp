@@ -1,5 +1,7 @@
 #include "rtplan/framework/rng.hpp"
 
+#include <cmath>
+
 namespace rtplan {
 
 double Rng::uniform01() {
@@ -19,6 +21,13 @@ std::int64_t Rng::uniformInt(std::int64_t lo, std::int64_t hi) {
     draw = engine_();
   }
   return lo + static_cast<std::int64_t>(draw % span);
+}
+
+double Rng::normal() {
+  constexpr double kTwoPi = 6.283185307179586;
+  const double u1 = 1.0 - uniform01();  // in (0, 1]: the logarithm stays finite
+  const double u2 = uniform01();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
 }
 
 namespace {

@@ -63,6 +63,13 @@ void validate(const TrialConfig& config) {
           "time_limit_s", "must be in (0, 1e6] seconds");
 }
 
+std::vector<GoalStop> goalSequence(const Scenario& scenario) {
+  if (scenario.goals.empty()) {
+    return {GoalStop{scenario.goal, 0.0}};
+  }
+  return scenario.goals;
+}
+
 PlanningProblem planningProblem(const Scenario& scenario, std::size_t samples) {
   PlanningProblem problem;
   problem.world = scenario.world;

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "collision_analysis.hpp"
 #include "rtplan/framework/cpu_clock.hpp"
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/robot_motion.hpp"
@@ -16,14 +17,21 @@ namespace rtplan {
 TrialSimulation::TrialSimulation(const Scenario& scenario, const PlannerEntry& planner,
                                  const TrialConfig& config)
     : scenario_(scenario),
+      plannerEntry_(planner),
       config_(config),
+      goals_(goalSequence(scenario)),
       robot_(scenario.start),
       minClearance_(std::numeric_limits<double>::infinity()) {
   validate(config_);
   if (!scenario_.world) {
     throw ConfigError(fmt::format("scenario '{}' has no world", scenario_.name));
   }
-  const ParamSet params = resolvePlannerParams(planner, scenario_, config_.plannerParams);
+  if (!goals_.front().position.isApprox(scenario_.goal, 0.0)) {
+    throw ConfigError(
+        fmt::format("scenario '{}': goals[0] is not the scenario's goal", scenario_.name));
+  }
+  plannerParams_ = resolvePlannerParams(planner, scenario_, config_.plannerParams);
+  const ParamSet& params = plannerParams_;
 
   TrialRecord& record = result_.record;
   record.scenario = scenario_.name;
@@ -52,6 +60,7 @@ TrialSimulation::TrialSimulation(const Scenario& scenario, const PlannerEntry& p
     }
     result_.obstacleTracks.resize(obstacles_.size());
   }
+  firstSensed_.resize(obstacles_.size());
 
   const PlanningProblem problem = planningProblem(scenario_, config_.samples);
   const double setupStart = threadCpuSeconds();
@@ -63,6 +72,9 @@ TrialSimulation::TrialSimulation(const Scenario& scenario, const PlannerEntry& p
   maxTicks_ = static_cast<std::int64_t>(std::ceil(config_.timeLimitS / config_.dt - 1e-9));
   tickCpuUs_.reserve(static_cast<std::size_t>(std::min<std::int64_t>(maxTicks_, 1 << 16)));
   result_.executedPath.push_back(robot_);
+  LegRecord firstLeg;
+  firstLeg.goal = goals_.front().position;
+  record.legs.push_back(firstLeg);
   record.status = TrialStatus::kTimeout;
   finished_ = maxTicks_ <= 0;
 }
@@ -83,11 +95,14 @@ bool TrialSimulation::step() {
   const double endTime = static_cast<double>(tick + 1) * config_.dt;
 
   PlannerContext context;
-  context.goal = scenario_.goal;
+  context.goal = goals_[leg_].position;
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
     obstacles_[i].advance(config_.dt, world);
     if ((obstacles_[i].position() - robot_).norm() < scenario_.sensingRange) {
       context.obstacles.push_back(obstacles_[i].observe());
+      if (!firstSensed_[i]) {
+        firstSensed_[i] = endTime;
+      }
     }
     if (tick % 5 == 0) {
       result_.obstacleTracks[i].push_back(obstacles_[i].position());
@@ -123,6 +138,7 @@ bool TrialSimulation::step() {
     record.plannedCost = plan.cost;
     result_.plannedPath = plan.waypoints;
   }
+  finishLegPlanning(plan, endTime, tickCpu);
   if (plan.status == PlanStatus::kFailed) {
     plannerCpuS_ += tickCpu;
     lastTickCpuS_ = tickCpu;
@@ -133,9 +149,12 @@ bool TrialSimulation::step() {
     return false;
   }
 
-  const bool mayMove =
-      config_.experiment != Experiment::kWaitForGlobalPath || record.planningTimeS.has_value();
-  if (mayMove && !plan.waypoints.empty()) {
+  // Experiment 1 waits for each leg's complete global path; nobody drives during a dwell.
+  const bool dwelling = dwellTicksLeft_ > 0;
+  const bool mayMove = config_.experiment != Experiment::kWaitForGlobalPath ||
+                       record.legs.back().planningTimeS.has_value();
+  const Vec2 robotBefore = robot_;
+  if (mayMove && !dwelling && !plan.waypoints.empty()) {
     const RobotStep step =
         steerRobot(robot_, plan.waypoints.front(), scenario_.robot, config_.dt, world);
     const double moved = (step.position - robot_).norm();
@@ -166,15 +185,94 @@ bool TrialSimulation::step() {
   }
   if (collided) {
     record.status = TrialStatus::kCollision;
+    recordCollision(robotBefore, endTime);
     finished_ = true;
-  } else if ((robot_ - scenario_.goal).norm() < scenario_.goalTolerance) {
-    record.status = TrialStatus::kReachedGoal;
-    record.arrivalTimeS = endTime;
-    finished_ = true;
-  } else if (record.ticks >= maxTicks_) {
+  } else if (dwelling) {
+    if (--dwellTicksLeft_ == 0) {
+      startNextLeg(endTime);
+    }
+  } else if ((robot_ - goals_[leg_].position).norm() < scenario_.goalTolerance) {
+    LegRecord& leg = record.legs.back();
+    leg.arrivalTimeS = endTime - leg.startS;
+    leg.executedCost = record.executedCost - legStartCost_;
+    if (leg_ + 1 == goals_.size()) {
+      record.status = TrialStatus::kReachedGoal;
+      record.arrivalTimeS = endTime;
+      finished_ = true;
+    } else {
+      dwellTicksLeft_ =
+          static_cast<std::int64_t>(std::ceil(goals_[leg_].dwellS / config_.dt - 1e-9));
+      if (dwellTicksLeft_ == 0) {
+        startNextLeg(endTime);
+      }
+    }
+  }
+  if (!finished_ && record.ticks >= maxTicks_) {
     finished_ = true;  // status stays timeout
   }
   return !finished_;
+}
+
+void TrialSimulation::finishLegPlanning(const Plan& plan, double time, double tickCpu) {
+  LegRecord& leg = result_.record.legs.back();
+  if (leg.planningTimeS || plan.status != PlanStatus::kSolved) {
+    return;
+  }
+  leg.planningTimeS = time - leg.startS;
+  leg.planningCpuS = plannerCpuS_ + tickCpu - legStartCpuS_;
+  leg.planningIterations =
+      planner_->counters().iterations + retiredCounters_.iterations - legStartIterations_;
+}
+
+void TrialSimulation::startNextLeg(double time) {
+  ++leg_;
+  TrialRecord& record = result_.record;
+  LegRecord leg;
+  leg.goal = goals_[leg_].position;
+  leg.startS = time;
+  leg.treeKept = plannerEntry_.capabilities.supportsGoalChange;
+  legStartCost_ = record.executedCost;
+  const double cpuAtStart = plannerCpuS_;
+  if (!leg.treeKept) {
+    // A planner that cannot change its goal starts afresh from where the robot stands, with
+    // a stream of its own for this leg.
+    const PlannerCounters old = planner_->counters();
+    retiredCounters_.iterations += old.iterations;
+    retiredCounters_.collisionChecks += old.collisionChecks;
+    retiredCounters_.neighborQueries += old.neighborQueries;
+    retiredCounters_.nodeUpdates += old.nodeUpdates;
+    PlanningProblem problem = planningProblem(scenario_, config_.samples);
+    problem.start = robot_;
+    problem.goal = goals_[leg_].position;
+    const double setupStart = threadCpuSeconds();
+    planner_ = plannerEntry_.factory(problem, plannerParams_,
+                                     Rng(deriveSeed(record.plannerSeed, "leg", leg_)));
+    plannerCpuS_ += threadCpuSeconds() - setupStart;
+  }
+  legStartCpuS_ = cpuAtStart;  // a fresh planner's set-up counts to the leg's planning
+  legStartIterations_ = planner_->counters().iterations + retiredCounters_.iterations;
+  record.legs.push_back(leg);
+}
+
+void TrialSimulation::recordCollision(const Vec2& robotBefore, double time) {
+  std::size_t hit = 0;
+  double deepest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    const double clearance = obstacles_[i].surfaceDistance(robot_);
+    if (clearance < deepest) {
+      deepest = clearance;
+      hit = i;
+    }
+  }
+  detail::ImpactTick impact;
+  impact.time = time;
+  impact.dt = config_.dt;
+  impact.robotBefore = robotBefore;
+  impact.robotAfter = robot_;
+  impact.robotRadius = scenario_.robot.radius;
+  impact.firstSensedTime = firstSensed_[hit];
+  result_.record.collision = detail::analyseCollision(obstacles_[hit], hit, impact,
+                                                      planner_->currentPlan(), planner_->tree());
 }
 
 TrialResult TrialSimulation::result() const {
@@ -182,8 +280,11 @@ TrialResult TrialSimulation::result() const {
   TrialRecord& record = result.record;
   record.durationS = static_cast<double>(record.ticks) * config_.dt;
   const PlannerCounters counters = planner_->counters();
-  record.iterations = counters.iterations;
-  record.collisionChecks = counters.collisionChecks;
+  record.iterations = counters.iterations + retiredCounters_.iterations;
+  record.collisionChecks = counters.collisionChecks + retiredCounters_.collisionChecks;
+  if (!record.legs.empty() && !record.legs.back().arrivalTimeS) {
+    record.legs.back().executedCost = record.executedCost - legStartCost_;
+  }
   record.treeNodes = planner_->treeSize();
   record.totalCpuS = plannerCpuS_;
   record.tickCpuP50Us = quantile(tickCpuUs_, 0.50);

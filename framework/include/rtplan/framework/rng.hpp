@@ -20,6 +20,8 @@ class Rng {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
   /// Uniform integer in [lo, hi], without modulo bias.
   std::int64_t uniformInt(std::int64_t lo, std::int64_t hi);
+  /// Standard normal (Box-Muller on two uniform01() draws; one draw pair per call).
+  double normal();
 
  private:
   std::mt19937_64 engine_;

@@ -46,6 +46,43 @@ struct TrialConfig {
   std::function<double()> wallClock;
 };
 
+/// One leg of a goal sequence: from the previous goal (or the start) to the next. Times are
+/// measured from the leg's start, which is the end of the dwell at the previous goal.
+struct LegRecord {
+  Vec2 goal{0.0, 0.0};
+  double startS = 0.0;                  ///< simulated time at which the goal was given
+  bool treeKept = true;                 ///< the planner served this goal from its kept tree
+  std::optional<double> planningTimeS;  ///< until the plan first reached this goal (solved)
+  std::optional<double> planningCpuS;   ///< planner CPU time until then
+  std::optional<std::uint64_t> planningIterations;
+  std::optional<double> arrivalTimeS;  ///< null when the trial ended on this leg
+  double executedCost = 0.0;           ///< distance driven on this leg [m]
+};
+
+/// What happened at a collision with a dynamic obstacle, for the classification in reports.
+struct CollisionRecord {
+  std::string obstacle;  ///< its name in the scenario
+  std::size_t obstacleIndex = 0;
+  std::string shape;   ///< "disc" or "box"
+  std::string motion;  ///< its motion model
+  /// Seconds between the first tick it was sensed (centre within r_o) and the impact; null
+  /// if it was never sensed.
+  std::optional<double> sensedForS;
+  double robotSpeed = 0.0;     ///< in the impact tick [m/s]
+  double obstacleSpeed = 0.0;  ///< [m/s]
+  /// The robot's motion in the impact tick had a positive component toward the obstacle.
+  bool robotMovingToward = false;
+  /// The plan the robot followed passed within the robot's radius of the obstacle's surface.
+  bool pathBlocked = false;
+  /// The planner's root had an infinite cost-to-come (it was blocked) at the impact.
+  bool rootBlocked = false;
+  /// "avoidable": sensed at least kAvoidableAfterS before the impact and hit while driving
+  /// toward it; otherwise "unavoidable" (standing still, hit from behind or the side, or
+  /// sensed too late to react).
+  std::string classification;
+  static constexpr double kAvoidableAfterS = 0.5;
+};
+
 /// One trial, as written to JSON. Fields ending in `_cpu_s` or `_cpu_*_us` are measured CPU
 /// time and are the only ones that may differ between two runs of the same trial in
 /// iteration-budget mode. Optional fields are null when undefined (e.g. no plan ever).
@@ -80,6 +117,9 @@ struct TrialRecord {
   double tickCpuP99Us = 0.0;
   double tickCpuMaxUs = 0.0;
   std::optional<double> minClearance;  ///< to active dynamic obstacles [m]; null without any
+  /// One entry per goal given so far (one for a single-goal scene).
+  std::vector<LegRecord> legs;
+  std::optional<CollisionRecord> collision;  ///< set when the trial ended in a collision
   double dt = 0.02;
   std::string budgetMode;
   std::int64_t iterationsPerTick = 32;

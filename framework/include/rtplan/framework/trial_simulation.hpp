@@ -21,6 +21,10 @@ namespace rtplan {
 ///      still waiting for the complete global path;
 ///   5. handOverRoot(robot), only while the robot may move;
 ///   6. end checks: planner failure (after 3), collision, arrival; the time limit.
+/// A scene with a goal sequence gives the next goal after the robot reached one and waited its
+/// dwell time there (standing still, the planner still planning); a planner that declares
+/// supportsGoalChange is told the new goal in its context and keeps its tree, any other is
+/// set up afresh from the robot's position (docs/design.md, "Goal sequences").
 class TrialSimulation {
  public:
   /// Validates the configuration and sets the planner up (its set-up CPU time is recorded).
@@ -51,9 +55,22 @@ class TrialSimulation {
 
  private:
   double wallNow() const;
+  void startNextLeg(double time);
+  void finishLegPlanning(const Plan& plan, double time, double tickCpu);
+  void recordCollision(const Vec2& robotBefore, double time);
 
   Scenario scenario_;  // a copy: the world itself is shared
+  PlannerEntry plannerEntry_;
+  ParamSet plannerParams_;
   TrialConfig config_;
+  std::vector<GoalStop> goals_;
+  std::size_t leg_ = 0;              // index of the goal being served
+  std::int64_t dwellTicksLeft_ = 0;  // ticks still to wait at the goal just reached
+  double legStartCpuS_ = 0.0;        // plannerCpuS_ when the leg started
+  std::uint64_t legStartIterations_ = 0;
+  double legStartCost_ = 0.0;
+  PlannerCounters retiredCounters_;                 // of planners replaced at a goal change
+  std::vector<std::optional<double>> firstSensed_;  // per obstacle, end time of that tick
   std::int64_t maxTicks_ = 0;
   std::unique_ptr<Planner> planner_;
   std::vector<DynamicObstacle> obstacles_;
