@@ -2,4 +2,4 @@
 # (ctest -L rtplan_environments_test, ctest -L rtplan_obstacles_test).
 rtplan_add_test(rtplan_environments_test
   SOURCES scenario_io_test.cpp builtin_scenes_test.cpp random_boxes_test.cpp)
-rtplan_add_test(rtplan_obstacles_test SOURCES obstacles_test.cpp)
+rtplan_add_test(rtplan_obstacles_test SOURCES obstacles_test.cpp traffic_models_test.cpp)

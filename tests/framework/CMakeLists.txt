@@ -8,4 +8,5 @@ rtplan_add_test(rtplan_framework_test SOURCES
   free_space_test.cpp
   stats_test.cpp
   trial_test.cpp
+  goal_sequence_test.cpp
 )
