@@ -111,6 +111,31 @@ TrialRecord everyFieldSet() {
               {"radius", 0.30000000000000004},
               {"preset", std::string("paper")}};
   r.resolved = {{"index", "kd_tree"}, {"r_n", "3.25"}};
+  LegRecord first;
+  first.goal = {1.5, -2.0};
+  first.planningTimeS = 0.5;
+  first.planningCpuS = 0.001;
+  first.planningIterations = 77;
+  first.arrivalTimeS = 20.25;
+  first.executedCost = 40.5;
+  LegRecord second;
+  second.goal = {3.0, 4.0};
+  second.startS = 21.25;
+  second.treeKept = false;
+  r.legs = {first, second};
+  CollisionRecord c;
+  c.obstacle = "Target2";
+  c.obstacleIndex = 2;
+  c.shape = "disc";
+  c.motion = "random_walk";
+  c.sensedForS = 6.5;
+  c.robotSpeed = 2.0;
+  c.obstacleSpeed = 1.0;
+  c.robotMovingToward = true;
+  c.pathBlocked = true;
+  c.rootBlocked = true;
+  c.classification = "avoidable";
+  r.collision = c;
   return r;
 }
 
@@ -170,12 +195,31 @@ TEST(RecordJson, EveryFieldIsReadAndTypeChecked) {
     bad[key] = value.is_string() ? json(42) : json("text");
     EXPECT_THAT(readError(bad), HasSubstr("trials.jsonl:9: /" + key + ": expected")) << key;
     bad.erase(key);
-    if (key == "planner_origin" || key == "planner_version") {
-      EXPECT_EQ(readError(bad), "") << key;  // optional
+    if (key == "planner_origin" || key == "planner_version" || key == "legs" ||
+        key == "collision") {
+      EXPECT_EQ(readError(bad), "") << key;  // optional: records from before they existed
     } else {
       EXPECT_EQ(readError(bad), "trials.jsonl:9: /" + key + ": missing") << key;
     }
   }
+}
+
+TEST(RecordJson, LegAndCollisionFieldsAreReadAndTypeChecked) {
+  const json good = toJson(everyFieldSet());
+  for (const std::string part : {"/legs/1", "/collision"}) {
+    const json object = good.at(json::json_pointer(part));
+    for (const auto& [key, value] : object.items()) {
+      json bad = good;
+      bad[json::json_pointer(part + "/" + key)] = value.is_string() ? json(42) : json("text");
+      EXPECT_THAT(readError(bad), HasSubstr("trials.jsonl:9: " + part + "/" + key + ": expected"))
+          << part << "/" << key;
+      bad[json::json_pointer(part)].erase(key);
+      EXPECT_EQ(readError(bad), "trials.jsonl:9: " + part + "/" + key + ": missing");
+    }
+  }
+  json unknownClass = good;
+  unknownClass["collision"]["classification"] = "maybe";
+  EXPECT_THAT(readError(unknownClass), HasSubstr("/collision/classification: expected"));
 }
 
 TEST(RecordJson, PluginFieldsDefaultWhenAbsent) {
