@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -41,32 +42,58 @@ Scenario withWalkRate(Scenario scenario, double rateHz) {
   return scenario;
 }
 
+/// Registers a parsed scene; one with random walks takes their update rate as a parameter.
+void registerScene(EnvironmentRegistry& registry, const std::string& name,
+                   std::shared_ptr<const Scenario> scenario, const std::string& summary) {
+  if (!hasRandomWalk(*scenario)) {
+    registry.add(EnvironmentEntry{name, summary, ParamSchema{},
+                                  [scenario](const ParamSet&) { return *scenario; }, Provenance{}});
+    return;
+  }
+  ParamSchema schema;
+  schema.addReal("walk_rate_hz", 0.0, 0.0, 1e5,
+                 "updates per second of the random-walk obstacles; 0 = one per tick (the "
+                 "default). The authors' Unity runs updated them once per frame, several "
+                 "hundred times a second");
+  registry.add(EnvironmentEntry{name, summary, std::move(schema),
+                                [scenario](const ParamSet& params) {
+                                  const double rate = params.real("walk_rate_hz");
+                                  return rate > 0.0 ? withWalkRate(*scenario, rate) : *scenario;
+                                },
+                                Provenance{}});
+}
+
+/// The scene as a round trip: to its goal, a dwell there, and back to its start.
+Scenario roundTrip(Scenario scenario, double dwellS) {
+  scenario.name += "_tour";
+  scenario.description = fmt::format(
+      "{} as a round trip: to its goal, {} s there, and back to its start; the "
+      "second leg shows tree reuse. {}",
+      scenario.name, dwellS, scenario.description);
+  scenario.goals = {GoalStop{scenario.goal, dwellS}, GoalStop{scenario.start, 0.0}};
+  scenario.optimalCost.reset();
+  return scenario;
+}
+
+/// The paper's scenes that get a goal-sequence variant (<name>_tour).
+constexpr std::array<std::string_view, 2> kTourScenes = {"maze", "mine"};
+constexpr double kTourDwellS = 2.0;
+
 }  // namespace
 
 void registerAll(EnvironmentRegistry& registry) {
   for (const detail::BuiltinScenarioText& text : detail::builtinScenarioTexts()) {
     // Parsed once here, so that a broken built-in fails at start-up rather than mid-suite;
     // every trial then gets a copy sharing the immutable world.
-    auto scenario = std::make_shared<const Scenario>(
-        parseScenario(text.json, fmt::format("builtin:{}", text.name)));
-    if (!hasRandomWalk(*scenario)) {
-      registry.add(EnvironmentEntry{
-          std::string(text.name), firstSentence(scenario->description), ParamSchema{},
-          [scenario](const ParamSet&) { return *scenario; }, Provenance{}});
-      continue;
+    auto parsed = parseScenario(text.json, fmt::format("builtin:{}", text.name));
+    if (std::find(kTourScenes.begin(), kTourScenes.end(), text.name) != kTourScenes.end()) {
+      Scenario tour = roundTrip(parsed, kTourDwellS);
+      const std::string summary = firstSentence(tour.description);
+      const std::string name = tour.name;
+      registerScene(registry, name, std::make_shared<const Scenario>(std::move(tour)), summary);
     }
-    ParamSchema schema;
-    schema.addReal("walk_rate_hz", 0.0, 0.0, 1e5,
-                   "updates per second of the random-walk obstacles; 0 = one per tick (the "
-                   "default). The authors' Unity runs updated them once per frame, several "
-                   "hundred times a second");
-    registry.add(EnvironmentEntry{std::string(text.name), firstSentence(scenario->description),
-                                  std::move(schema),
-                                  [scenario](const ParamSet& params) {
-                                    const double rate = params.real("walk_rate_hz");
-                                    return rate > 0.0 ? withWalkRate(*scenario, rate) : *scenario;
-                                  },
-                                  Provenance{}});
+    auto scenario = std::make_shared<const Scenario>(std::move(parsed));
+    registerScene(registry, std::string(text.name), scenario, firstSentence(scenario->description));
   }
   registry.add(detail::randomBoxesEntry());
 }

@@ -58,7 +58,8 @@ double freeFraction(const Scenario& s, double radius, int samples) {
 TEST(BuiltinScenes, AllAreRegistered) {
   EnvironmentRegistry registry{"scenario"};
   registerAll(registry);
-  EXPECT_THAT(registry.names(), ElementsAre("dynamic", "maze", "mine", "random_boxes", "wall"));
+  EXPECT_THAT(registry.names(), ElementsAre("dynamic", "maze", "maze_tour", "mine", "mine_tour",
+                                            "random_boxes", "wall"));
   EXPECT_FALSE(registry.get("maze").summary.empty());
 }
 
@@ -240,6 +241,38 @@ TEST(BuiltinScenes, MineTrucksStayInTheirCorridors) {
     }
     EXPECT_GT(std::abs(truck.position().y()), 71.0);
   }
+}
+
+}  // namespace
+}  // namespace rtplan::environments
+
+namespace rtplan::environments {
+namespace {
+
+TEST(BuiltinSceneParams, TheWalkRateRenamesTheSceneAndSetsEveryRandomWalk) {
+  EnvironmentRegistry registry{"scenario"};
+  registerAll(registry);
+  const Scenario fast = resolveScenario(registry, "maze", {{"walk_rate_hz", "200"}});
+  EXPECT_EQ(fast.name, "maze[walk_rate_hz=200]");
+  ASSERT_FALSE(fast.dynamicObstacles.empty());
+  for (const DynamicObstacleSpec& spec : fast.dynamicObstacles) {
+    EXPECT_EQ(std::get<RandomWalkMotion>(spec.motion).rateHz, 200.0);
+  }
+  EXPECT_EQ(resolveScenario(registry, "maze").name, "maze");
+  // The mine's trucks do not walk: the mine has no such parameter.
+  EXPECT_THROW(resolveScenario(registry, "mine", {{"walk_rate_hz", "200"}}), ConfigError);
+}
+
+TEST(BuiltinSceneParams, TheToursGoToTheGoalAndBack) {
+  EnvironmentRegistry registry{"scenario"};
+  registerAll(registry);
+  const Scenario maze = resolveScenario(registry, "maze");
+  const Scenario tour = resolveScenario(registry, "maze_tour");
+  ASSERT_EQ(tour.goals.size(), 2U);
+  EXPECT_EQ(tour.goals[0].position, maze.goal);
+  EXPECT_EQ(tour.goals[0].dwellS, 2.0);
+  EXPECT_EQ(tour.goals[1].position, maze.start);
+  EXPECT_EQ(tour.dynamicObstacles.size(), maze.dynamicObstacles.size());
 }
 
 }  // namespace

@@ -369,3 +369,80 @@ TEST(ScenarioIo, EveryTruncationIsAConfigError) {
 
 }  // namespace
 }  // namespace rtplan::environments
+
+namespace rtplan::environments {
+namespace {
+
+TEST(ScenarioGoals, AGoalSequenceIsReadWithItsDwellTimes) {
+  Json doc = validDocument();
+  doc.erase("goal");
+  doc["goals"] = Json::parse(R"([{"position": [8, 3], "dwell_s": 1.5}, {"position": [-8, 3]}])");
+  const Scenario s = parseScenario(doc.dump(), kSource);
+  ASSERT_EQ(s.goals.size(), 2U);
+  EXPECT_EQ(s.goal, Vec2(8, 3));
+  EXPECT_EQ(s.goals[0].dwellS, 1.5);
+  EXPECT_EQ(s.goals[1].position, Vec2(-8, 3));
+  EXPECT_EQ(s.goals[1].dwellS, 0.0);
+  EXPECT_EQ(goalSequence(s).size(), 2U);
+  const Scenario back = parseScenario(toJson(s).dump(), "roundtrip");
+  EXPECT_EQ(toJson(back), toJson(s));
+  EXPECT_FALSE(toJson(s).contains("goal"));
+}
+
+TEST(ScenarioGoals, BadGoalSequencesNameTheField) {
+  Json both = validDocument();
+  both["goals"] = Json::parse(R"([{"position": [8, 3]}])");
+  EXPECT_THAT(errorOf(both), HasSubstr("test.json: /goals: give either 'goal' or 'goals'"));
+  Json empty = validDocument();
+  empty.erase("goal");
+  empty["goals"] = Json::array();
+  EXPECT_THAT(errorOf(empty), HasSubstr("test.json: /goals: must not be empty"));
+  Json blocked = validDocument();
+  blocked.erase("goal");
+  blocked["goals"] = Json::parse(R"([{"position": [8, 3]}, {"position": [80, 3]}])");
+  EXPECT_THAT(errorOf(blocked),
+              HasSubstr("test.json: /goals/1/position: goal 1 (80, 3) is outside"));
+  Json negative = validDocument();
+  negative.erase("goal");
+  negative["goals"] = Json::parse(R"([{"position": [8, 3], "dwell_s": -1}])");
+  EXPECT_THAT(errorOf(negative), HasSubstr("test.json: /goals/0/dwell_s:"));
+  Json unknown = validDocument();
+  unknown.erase("goal");
+  unknown["goals"] = Json::parse(R"([{"position": [8, 3], "wait": 1}])");
+  EXPECT_THAT(errorOf(unknown), HasSubstr("test.json: /goals/0/wait: unknown key 'wait'"));
+}
+
+TEST(ScenarioTraffic, TheNewMotionModelsAreReadAndWrittenBack) {
+  Json doc = validDocument();
+  doc["dynamic_obstacles"] = Json::parse(R"([
+    {"shape": {"type": "disc", "radius": 0.5}, "seed": 3,
+     "motion": {"model": "ping_pong", "speed": 1.5, "a": [-6, 0], "b": [6, 0], "random_phase": true}},
+    {"shape": {"type": "disc", "radius": 0.3}, "start": [0, 4],
+     "motion": {"model": "pedestrian", "speed": 1.2, "time_constant_s": 3.0}},
+    {"shape": {"type": "disc", "radius": 0.5}, "start": [0, -4],
+     "motion": {"model": "random_walk", "rate_hz": 500}},
+    {"shape": {"type": "box", "size": [1, 2]}, "start": [-3, 4],
+     "motion": {"model": "waypoints", "points": [[-3, 4], [3, 4]], "random_phase": true}}
+  ])");
+  const Scenario s = parseScenario(doc.dump(), kSource);
+  ASSERT_EQ(s.dynamicObstacles.size(), 4U);
+  const auto& pingPong = std::get<PingPongMotion>(s.dynamicObstacles[0].motion);
+  EXPECT_EQ(pingPong.b, Vec2(6, 0));
+  EXPECT_TRUE(pingPong.randomPhase);
+  EXPECT_EQ(s.dynamicObstacles[0].start, Vec2(-6, 0));  // a shuttle starts at a
+  EXPECT_EQ(std::get<PedestrianMotion>(s.dynamicObstacles[1].motion).timeConstantS, 3.0);
+  EXPECT_EQ(std::get<RandomWalkMotion>(s.dynamicObstacles[2].motion).rateHz, 500.0);
+  EXPECT_TRUE(std::get<WaypointMotion>(s.dynamicObstacles[3].motion).randomPhase);
+  const Scenario back = parseScenario(toJson(s).dump(), "roundtrip");
+  EXPECT_EQ(toJson(back), toJson(s));
+  Json bad = doc;
+  bad["dynamic_obstacles"][1]["motion"]["time_constant_s"] = 0;
+  EXPECT_THAT(errorOf(bad),
+              HasSubstr("test.json: /dynamic_obstacles/1/motion/time_constant_s: must be > 0"));
+  Json noEnd = doc;
+  noEnd["dynamic_obstacles"][0]["motion"].erase("b");
+  EXPECT_THAT(errorOf(noEnd), HasSubstr("test.json: /dynamic_obstacles/0/motion/b: missing"));
+}
+
+}  // namespace
+}  // namespace rtplan::environments

@@ -26,7 +26,7 @@ TEST(Registry, BuiltinPlannersAreExactlyThese) {
 
 TEST(Registry, BuiltinEnvironmentsAreExactlyThese) {
   EXPECT_THAT(testing::builtins().environments.names(),
-              ElementsAre("dynamic", "maze", "mine", "random_boxes", "wall"));
+              ElementsAre("dynamic", "maze", "maze_tour", "mine", "mine_tour", "random_boxes", "wall"));
 }
 
 TEST(Registry, UnknownNameListsTheKnownOnes) {
