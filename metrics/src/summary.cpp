@@ -1,5 +1,6 @@
 #include "rtplan/metrics/summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -10,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "rtplan/framework/rng.hpp"
+#include "rtplan/framework/stats.hpp"
 
 namespace rtplan::metrics {
 namespace {
@@ -103,6 +105,70 @@ void summarizeGroup(Group& g, std::uint64_t seed) {
 
 json pair(double a, double b) { return json::array({finiteOrNull(a), finiteOrNull(b)}); }
 
+/// Collisions by their classification (CollisionRecord), over the group's trials.
+json collisionCounts(const Group& g) {
+  std::size_t avoidable = 0;
+  std::size_t unavoidable = 0;
+  for (const SuiteTrial& t : g.trials) {
+    if (!t.error && t.record.collision) {
+      (t.record.collision->classification == "avoidable" ? avoidable : unavoidable) += 1;
+    }
+  }
+  return {{"avoidable", avoidable}, {"unavoidable", unavoidable}};
+}
+
+/// Per leg of a goal sequence: how many trials were given that goal, reached it and kept
+/// their tree for it, and the planning time and iterations of the leg (n, mean, median).
+/// The second leg against the first is the report's tree-reuse measure.
+json legSummaries(const Group& g) {
+  std::size_t legs = 0;
+  for (const SuiteTrial& t : g.trials) {
+    legs = std::max(legs, t.error ? 0 : t.record.legs.size());
+  }
+  const auto describe = [](std::vector<double> values) {
+    if (values.empty()) {
+      return json{{"n", 0}, {"mean", nullptr}, {"median", nullptr}};
+    }
+    double sum = 0.0;
+    for (const double v : values) {
+      sum += v;
+    }
+    return json{{"n", values.size()},
+                {"mean", finiteOrNull(sum / static_cast<double>(values.size()))},
+                {"median", finiteOrNull(quantile(values, 0.5))}};
+  };
+  json out = json::array();
+  for (std::size_t i = 0; i < legs; ++i) {
+    std::size_t given = 0;
+    std::size_t reached = 0;
+    std::size_t kept = 0;
+    std::vector<double> times;
+    std::vector<double> iterations;
+    for (const SuiteTrial& t : g.trials) {
+      if (t.error || t.record.legs.size() <= i) {
+        continue;
+      }
+      const LegRecord& leg = t.record.legs[i];
+      ++given;
+      reached += leg.arrivalTimeS ? 1U : 0U;
+      kept += leg.treeKept ? 1U : 0U;
+      if (leg.planningTimeS) {
+        times.push_back(*leg.planningTimeS);
+      }
+      if (leg.planningIterations) {
+        iterations.push_back(static_cast<double>(*leg.planningIterations));
+      }
+    }
+    out.push_back({{"leg", i + 1},
+                   {"given", given},
+                   {"reached", reached},
+                   {"tree_kept", kept},
+                   {"planning_time_s", describe(times)},
+                   {"planning_iterations", describe(iterations)}});
+  }
+  return out;
+}
+
 json groupJson(const Group& g) {
   const std::size_t n = g.trials.size();
   json metrics = json::object();
@@ -143,7 +209,9 @@ json groupJson(const Group& g) {
            {{"n", g.timeCostPoints},
             {"mean",
              g.timeCostPoints > 0 ? pair(g.timeCostMean.x(), g.timeCostMean.y()) : json(nullptr)}}},
-          {"ellipse90", ellipse}};
+          {"ellipse90", ellipse},
+          {"collisions", collisionCounts(g)},
+          {"legs", legSummaries(g)}};
 }
 
 json comparisons(const std::map<GroupKey, Group>& groups) {

@@ -226,3 +226,50 @@ TEST(SuiteSummary, StandaloneRecordsAreTheirPlannersConfigAndAreNeverPaired) {
 
 }  // namespace
 }  // namespace rtplan::metrics
+
+namespace rtplan::metrics {
+namespace {
+
+TEST(SuiteSummary, CountsCollisionsByClassAndSummarisesEveryLeg) {
+  std::vector<SuiteTrial> trials;
+  for (int rep = 0; rep < 4; ++rep) {
+    SuiteTrial t =
+        testing::syntheticTrial("maze", 3, "rt_fmt", 500, rep, "reached_goal", 60.0, 1.0, 30.0);
+    LegRecord out;
+    out.planningTimeS = 2.0 + rep;
+    out.planningIterations = 1000;
+    out.arrivalTimeS = 30.0;
+    LegRecord back;
+    back.planningTimeS = 0.02;
+    back.planningIterations = 10;
+    back.arrivalTimeS = rep == 3 ? std::nullopt : std::optional<double>(29.0);
+    t.record.legs = {out, back};
+    if (rep == 3) {
+      t.record.status = TrialStatus::kCollision;
+      CollisionRecord c;
+      c.classification = "avoidable";
+      t.record.collision = c;
+    }
+    trials.push_back(t);
+  }
+  SuiteTrial hitFromBehind =
+      testing::syntheticTrial("maze", 3, "rt_fmt", 500, 4, "collision", 10.0, 1.0, 0.0);
+  CollisionRecord c;
+  c.classification = "unavoidable";
+  hitFromBehind.record.collision = c;
+  trials.push_back(hitFromBehind);
+
+  const json g = group(SuiteSummary(trials, 1).toJson(), 3, "rt_fmt", 500);
+  EXPECT_EQ(g["collisions"], (json{{"avoidable", 1}, {"unavoidable", 1}}));
+  ASSERT_EQ(g["legs"].size(), 2U);
+  EXPECT_EQ(g["legs"][0]["given"], 4);  // the synthetic trial without legs has none
+  EXPECT_EQ(g["legs"][0]["reached"], 4);
+  EXPECT_EQ(g["legs"][1]["reached"], 3);
+  EXPECT_EQ(g["legs"][1]["tree_kept"], 4);
+  EXPECT_DOUBLE_EQ(g["legs"][0]["planning_time_s"]["mean"].get<double>(), 3.5);
+  EXPECT_DOUBLE_EQ(g["legs"][0]["planning_time_s"]["median"].get<double>(), 3.5);
+  EXPECT_DOUBLE_EQ(g["legs"][1]["planning_iterations"]["mean"].get<double>(), 10.0);
+}
+
+}  // namespace
+}  // namespace rtplan::metrics
