@@ -98,8 +98,46 @@ void registerAll(EnvironmentRegistry& registry) {
   registry.add(detail::randomBoxesEntry());
 }
 
+std::optional<std::pair<std::string, ParamOverrides>> splitScenarioName(
+    const EnvironmentRegistry& registry, std::string_view text) {
+  const auto open = text.find('[');
+  if (open == std::string_view::npos || open == 0 || text.back() != ']') {
+    return std::nullopt;
+  }
+  std::string base(text.substr(0, open));
+  if (!registry.contains(base)) {
+    return std::nullopt;
+  }
+  const std::string_view inside = text.substr(open + 1, text.size() - open - 2);
+  ParamOverrides overrides;
+  std::size_t from = 0;
+  while (from <= inside.size()) {
+    const std::size_t comma = std::min(inside.find(',', from), inside.size());
+    const std::string_view item = inside.substr(from, comma - from);
+    try {
+      auto [key, value] = parseAssignment(item);
+      if (!overrides.emplace(key, value).second) {
+        throw ConfigError(fmt::format("'{}' is given twice", key));
+      }
+    } catch (const ConfigError& e) {
+      throw ConfigError(fmt::format("scenario '{}': {}", text, e.what()));
+    }
+    from = comma + 1;
+  }
+  return std::make_pair(std::move(base), std::move(overrides));
+}
+
 Scenario resolveScenario(const EnvironmentRegistry& registry, std::string_view nameOrPath,
                          const ParamOverrides& overrides) {
+  if (auto split = splitScenarioName(registry, nameOrPath)) {
+    ParamOverrides all = split->second;
+    for (const auto& [key, value] : overrides) {
+      if (!all.emplace(key, value).second) {
+        throw ConfigError(fmt::format("scenario '{}': '{}' is given twice", nameOrPath, key));
+      }
+    }
+    return resolveScenario(registry, split->first, all);
+  }
   const std::string name(nameOrPath);
   if (registry.contains(name)) {
     const EnvironmentEntry& entry = registry.get(name);

@@ -198,7 +198,8 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const std::string pointer = fmt::format("/scenarios/{}", i);
     std::string name = in.string(scenarios[i], pointer);
-    if (!registries.environments.contains(name)) {
+    if (!registries.environments.contains(name) &&
+        !environments::splitScenarioName(registries.environments, name)) {
       const std::filesystem::path path = std::filesystem::path(baseDir) / name;
       if (!std::filesystem::exists(path)) {
         in.fail(pointer, fmt::format("'{}' is neither a registered scenario ({}) nor a file", name,
@@ -301,7 +302,11 @@ std::vector<std::string> readSuitePlugins(const std::string& path) {
 std::vector<TrialSpec> expandMatrix(const Suite& suite) {
   std::vector<TrialSpec> specs;
   for (const std::string& scenario : suite.scenarios) {
-    const std::string scenarioKey = std::filesystem::path(scenario).stem().string();
+    // A file's key is its stem; a registered name with bracketed parameters is its own (the
+    // stem of "maze[walk_rate_hz=0.5]" would cut it at the dot).
+    const bool bracketed = !scenario.empty() && scenario.back() == ']';
+    const std::string scenarioKey =
+        bracketed ? scenario : std::filesystem::path(scenario).stem().string();
     for (const int experiment : suite.experiments) {
       for (const PlannerConfig& config : suite.planners) {
         const auto& experiments =

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <optional>
+#include <utility>
+
 #include <string>
 #include <string_view>
 
@@ -25,7 +28,15 @@ nlohmann::json toJson(const Scenario& scenario);
 /// compiled in) and the generators.
 void registerAll(EnvironmentRegistry& registry);
 
-/// A registered name, or else a path to a scenario file.
+/// A registered name with parameters in brackets, "maze[walk_rate_hz=200]" (keys separated by
+/// commas): the name and its overrides. Nothing for a text without brackets or whose base is
+/// not registered (it may be a file name); a ConfigError for a registered base with malformed
+/// brackets.
+std::optional<std::pair<std::string, ParamOverrides>> splitScenarioName(
+    const EnvironmentRegistry& registry, std::string_view text);
+
+/// A registered name (with bracketed parameters, see splitScenarioName), or else a path to a
+/// scenario file. `overrides` are added to the bracketed ones (a key in both is an error).
 Scenario resolveScenario(const EnvironmentRegistry& registry, std::string_view nameOrPath,
                          const ParamOverrides& overrides = {});
 
