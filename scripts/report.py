@@ -581,6 +581,92 @@ def scene_blocks(data: Dataset, scenario: str, figures: list[Figure]) -> list:
     return blocks
 
 
+def collision_blocks(data: Dataset) -> list:
+    """Collisions per group by class (summary.json's `collisions`); nothing without any."""
+    rows = []
+    for key in sorted(data.groups, key=lambda k: tuple(str(x) for x in k)):
+        counts = data.groups[key].get("collisions") or {}
+        avoidable, unavoidable = counts.get("avoidable", 0), counts.get("unavoidable", 0)
+        if avoidable or unavoidable:
+            scenario, experiment, config, samples = key
+            rows.append([scenario, fmt_num(experiment), data.labels.get(config, config),
+                         fmt_num(samples), fmt_num(data.groups[key].get("trials")),
+                         Cell(fmt_num(avoidable), "bad" if avoidable else ""),
+                         fmt_num(unavoidable)])
+    if not rows:
+        return []
+    return [Heading(2, "Collisions", "collisions"),
+            Para("Each collision record is classified (docs/trial-record.md): avoidable when "
+                 "the obstacle had been sensed for at least 0.5 s and the robot was driving "
+                 "toward it; unavoidable when it stood still, was hit from behind or the "
+                 "side, or sensed the obstacle too late."),
+            Table(["Scene", "Exp", "Config", "Samples", "Trials", "Avoidable", "Unavoidable"],
+                  rows, numeric={1, 3, 4, 5, 6})]
+
+
+def leg_blocks(data: Dataset) -> list:
+    """Goal sequences: planning time per leg (summary.json's `legs`); the second leg against
+    the first shows tree reuse. Nothing when no group has more than one leg."""
+    rows = []
+    for key in sorted(data.groups, key=lambda k: tuple(str(x) for x in k)):
+        legs = data.groups[key].get("legs") or []
+        if len(legs) < 2:
+            continue
+        scenario, experiment, config, samples = key
+        for leg in legs:
+            time = leg.get("planning_time_s") or {}
+            iterations = leg.get("planning_iterations") or {}
+            rows.append([scenario, fmt_num(experiment), data.labels.get(config, config),
+                         fmt_num(samples), fmt_num(leg.get("leg")), fmt_num(leg.get("given")),
+                         fmt_num(leg.get("reached")), fmt_num(leg.get("tree_kept")),
+                         fmt_num(time.get("mean")), fmt_num(time.get("median")),
+                         fmt_num(iterations.get("mean"))])
+    if not rows:
+        return []
+    return [Heading(2, "Goal sequences and tree reuse", "legs"),
+            Para("Per leg of a goal sequence: trials given that goal, trials that reached it, "
+                 "trials whose planner kept its tree for it, and the simulated time and "
+                 "iterations from the leg's start to its first complete global path. A "
+                 "planner that keeps its tree plans the later legs in a fraction of the "
+                 "first leg's time; one set up afresh takes about as long as for the first."),
+            Table(["Scene", "Exp", "Config", "Samples", "Leg", "Given", "Reached",
+                   "Tree kept", "Planning time mean (s)", "Median (s)", "Iterations mean"],
+                  rows, numeric=set(range(3, 11)))]
+
+
+def walk_rate_blocks(data: Dataset) -> list:
+    """Success and collisions of one scene at several random-walk rates, when the sweep has
+    scenes named <base>[walk_rate_hz=R] beside <base>."""
+    pattern = re.compile(r"^(.*)\[walk_rate_hz=([0-9.eE+-]+)\]$")
+    variants = {}
+    for scenario in data.scenarios:
+        match = pattern.match(scenario or "")
+        if match and match.group(1) in data.scenarios:
+            variants.setdefault(match.group(1), []).append((float(match.group(2)), scenario))
+    rows = []
+    for base, rated in variants.items():
+        for rate, scenario in [(0.0, base)] + sorted(rated):
+            for (s, experiment, config, samples), g in sorted(data.groups.items(),
+                                                             key=lambda kv: str(kv[0])):
+                if s != scenario or experiment != 3:
+                    continue
+                counts = g.get("collisions") or {}
+                rows.append([base, "per tick" if rate == 0.0 else f"{rate:g} Hz",
+                             data.labels.get(config, config), fmt_num(samples),
+                             fmt_num(g.get("trials")), fmt_success(g.get("success")),
+                             fmt_num(counts.get("avoidable", 0)),
+                             fmt_num(counts.get("unavoidable", 0))])
+    if not rows:
+        return []
+    return [Heading(2, "Random-walk rate sensitivity (Exp 3)", "walk-rate"),
+            Para("The same scene with its random-walk obstacles updated once per tick (the "
+                 "default: 50 Hz at dt = 0.02 s) and at higher rates, closer to the authors' "
+                 "per-frame updates (docs/scenario-format.md, Walk rate)."),
+            Table(["Scene", "Walk rate", "Config", "Samples", "Trials",
+                   "Success [Wilson 95 %]", "Avoidable collisions", "Unavoidable"], rows,
+                  numeric={3, 4, 5, 6, 7})]
+
+
 def build_document(data: Dataset, out_dir: Path, figures: dict[str, list[Figure]]) -> list:
     blocks = header_blocks(data, out_dir)
     links = [f"[Scene {s}](#scene-{slug(s)})" for s in data.scenarios]
@@ -589,9 +675,13 @@ def build_document(data: Dataset, out_dir: Path, figures: dict[str, list[Figure]
     if claims:
         links.append("[Claims](#claims)")
     blocks.append(Para("Contents: " + " · ".join(links)))
+    extra = walk_rate_blocks(data) + collision_blocks(data) + leg_blocks(data)
+    for heading in (b for b in extra if isinstance(b, Heading)):
+        links.insert(len(links) - (2 if claims else 1), f"[{heading.text}](#{heading.anchor})")
+    blocks[-1] = Para("Contents: " + " · ".join(links))
     for scenario in data.scenarios:
         blocks += scene_blocks(data, scenario, figures.get(scenario, []))
-    return blocks + comparison_blocks(data) + claims
+    return blocks + extra + comparison_blocks(data) + claims
 
 
 # ---- Markdown ----

@@ -532,11 +532,48 @@ def check_deterministic(ctx: dict) -> None:
     assert not changed, changed
 
 
+def check_traffic_sections(ctx: dict) -> None:
+    """Collisions by class, legs of goal sequences and the walk-rate table appear when the
+    summary has them, with the summary's numbers; none of them without."""
+    assert "## Collisions" not in ctx["md"] and "## Goal sequences" not in ctx["md"]
+    assert "## Random-walk rate" not in ctx["md"]
+    trials, groups = [], []
+    for scene in ("maze", "maze[walk_rate_hz=500]"):
+        members = [dict(make_trial("maze", 3, CONFIGS[0], 500, r), scenario=scene)
+                   for r in range(REPS)]
+        group = make_group((scene, 3, "rt_fmt", 500), members)
+        group["collisions"] = {"avoidable": 2 if scene == "maze" else 0, "unavoidable": 1}
+        group["legs"] = [
+            {"leg": 1, "given": 3, "reached": 3, "tree_kept": 3,
+             "planning_time_s": {"n": 3, "mean": 2.25, "median": 2.0},
+             "planning_iterations": {"n": 3, "mean": 4100.0, "median": 4000.0}},
+            {"leg": 2, "given": 3, "reached": 2, "tree_kept": 3,
+             "planning_time_s": {"n": 3, "mean": 0.0625, "median": 0.02},
+             "planning_iterations": {"n": 3, "mean": 12.5, "median": 10.0}}]
+        trials += members
+        groups.append(group)
+    summary = {"format": "rtplan-summary/2", "groups": groups, "comparisons": [],
+               "configs": [], "claim_sets": [], "claims": []}
+    out = write_dir(ctx["tmp"] / "traffic", trials, summary)
+    result = run_report(out)
+    assert result.returncode == 0, result.stderr
+    md = (out / "report.md").read_text()
+    collisions = section(md, "## Collisions")
+    assert table_row(collisions, "maze", "3", "RT-FMT", "500", "3", "2", "1") in collisions
+    legs = section(md, "## Goal sequences and tree reuse")
+    assert table_row(legs, "maze", "3", "RT-FMT", "500", "2", "3", "2", "3", "0.0625", "0.02",
+                     "12.5") in legs, legs
+    rates = section(md, "## Random-walk rate sensitivity (Exp 3)")
+    assert "| maze | per tick | RT-FMT |" in rates and "| maze | 500 Hz | RT-FMT |" in rates, rates
+    assert "(#walk-rate)" in md and "(#collisions)" in md and "(#legs)" in md
+
+
 CHECKS = [check_full_report, check_header, check_config_table, check_group_rows,
           check_statistics_come_from_summary, check_excluded_visible, check_omitted_group,
           check_error_visible, check_comparisons, check_claims_last, check_figures,
           check_ellipses_from_summary, check_html_tables, check_partial_dir, check_empty_dir,
-          check_truncated_last_line, check_bad_inputs, check_deterministic]
+          check_truncated_last_line, check_bad_inputs, check_deterministic,
+          check_traffic_sections]
 
 
 def main() -> int:
