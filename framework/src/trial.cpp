@@ -69,6 +69,13 @@ void validate(const TrialConfig& config) {
           "must be >= 0 seconds");
 }
 
+std::vector<GoalStop> goalSequence(const Scenario& scenario) {
+  if (scenario.goals.empty()) {
+    return {GoalStop{scenario.goal, 0.0}};
+  }
+  return scenario.goals;
+}
+
 PlanningProblem planningProblem(const Scenario& scenario, std::size_t samples) {
   PlanningProblem problem;
   problem.world = scenario.world;
