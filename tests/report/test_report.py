@@ -37,6 +37,8 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
 REPORT_MODULE = None  # scripts/report.py, loaded once by main()
+DATA_MODULE = None  # scripts/report_data.py, which report.py imports
+FIGURES_MODULE = None  # scripts/report_figures.py
 REPORT = REPO / "scripts" / "report.py"
 PYTHON = sys.executable
 SCENES = ("maze", "mine")
@@ -205,6 +207,11 @@ def write_dir(path: Path, trials: list[dict], summary: dict) -> Path:
 
 
 def load_report_module():
+    """scripts/report.py as the module "report". Its sibling modules (report_data.py, ...)
+    resolve as they do when it runs as a program, from its folder on sys.path."""
+    scripts = str(REPORT.parent)
+    if scripts not in sys.path:
+        sys.path.insert(0, scripts)
     spec = importlib.util.spec_from_file_location("report", REPORT)
     module = importlib.util.module_from_spec(spec)
     sys.modules["report"] = module  # dataclasses look their module up there
@@ -314,18 +321,21 @@ def check_statistics_come_from_summary(ctx: dict) -> None:
     assert f"[{100 * lo:.1f}, {100 * hi:.1f}]" in row, row
     data = dataset(ctx["dir"])
     scene, _, config, samples = PLANTED_MEAN_GROUP
-    series = {e["samples"]: e for e in REPORT_MODULE.exp1_series(data, scene, config)}
+    series = {e["samples"]: e for e in FIGURES_MODULE.exp1_series(data, scene, config)}
     assert series[samples]["mean"] == tuple(PLANTED_MEAN), series[samples]
     assert series[samples]["points"], "the single runs come from trials.jsonl"
-    source = REPORT.read_text()
-    for name in ("def wilson", "bootstrap(", "np.cov", "np.linalg", "import numpy"):
-        assert name not in source, f"report.py computes statistics itself: {name!r}"
+    sources = sorted(REPORT.parent.glob("report*.py"))
+    assert len(sources) >= 5, sources  # report.py and its modules
+    for path in sources:
+        source = path.read_text()
+        for name in ("def wilson", "bootstrap(", "np.cov", "np.linalg", "import numpy"):
+            assert name not in source, f"{path.name} computes statistics itself: {name!r}"
 
 
 def dataset(out: Path):
-    trials, warnings = REPORT_MODULE.read_trials(out / "trials.jsonl")
-    return REPORT_MODULE.build_dataset(trials, REPORT_MODULE.read_summary(out / "summary.json"),
-                                       warnings)
+    trials, warnings = DATA_MODULE.read_trials(out / "trials.jsonl")
+    return DATA_MODULE.build_dataset(trials, DATA_MODULE.read_summary(out / "summary.json"),
+                                     warnings)
 
 
 def check_config_table(ctx: dict) -> None:
@@ -412,7 +422,7 @@ def check_ellipses_from_summary(ctx: dict) -> None:
     assert ids == ["ellipse90-rt_fmt-500", "ellipse90-rt_rrt_star-1500",
                    "ellipse90-rt_rrt_star-500"], ids
     data = dataset(ctx["dir"])
-    for entry in REPORT_MODULE.exp1_series(data, "maze", "rt_fmt"):
+    for entry in FIGURES_MODULE.exp1_series(data, "maze", "rt_fmt"):
         group = find_group(ctx["summary"], ("maze", 1, "rt_fmt", entry["samples"]))
         assert entry["ellipse"] == group["ellipse90"], (entry["ellipse"], group["ellipse90"])
 
@@ -577,7 +587,7 @@ CHECKS = [check_full_report, check_header, check_config_table, check_group_rows,
 
 
 def main() -> int:
-    global REPORT_MODULE
+    global REPORT_MODULE, DATA_MODULE, FIGURES_MODULE
     parser = argparse.ArgumentParser()
     parser.add_argument("--keep", type=Path, help="build the sweep here and keep it")
     args = parser.parse_args()
@@ -588,6 +598,8 @@ def main() -> int:
               "(apt-get install -y python3-matplotlib)")
         return 0
     REPORT_MODULE = load_report_module()
+    DATA_MODULE = importlib.import_module("report_data")  # already imported by report.py
+    FIGURES_MODULE = importlib.import_module("report_figures")
     tmp = Path(tempfile.mkdtemp(prefix="rtplan_report_test_"))
     out = args.keep or tmp / "sweep"
     if args.keep and out.exists():

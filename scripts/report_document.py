@@ -1,0 +1,445 @@
+"""The report of scripts/report.py as a list of blocks (headings, paragraphs, bullet lists,
+tables, figures) that report_render.py turns into Markdown and HTML: the block types, the cell
+formatting and one builder per section, in report order (build_document).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+from pathlib import Path
+from typing import Any, Optional
+
+from report_data import (STATUSES, SUCCESS_STATUS, Dataset, describe_key, experiments_of,
+                         finite, group_key, groups_of, interval, metric_stats, slug, unique)
+
+EXPERIMENT_NAMES = {
+    1: "Exp 1 (non-real-time baseline)",
+    2: "Exp 2 (real-time, static world)",
+    3: "Exp 3 (real-time, dynamic obstacles)",
+}
+
+
+@dataclasses.dataclass(frozen=True)
+class Metric:
+    key: str
+    title: str
+    unit: str
+
+
+TABLE_METRICS = (
+    Metric("planning_time_s", "Planning time", "s"),
+    Metric("planning_cpu_s", "Planning CPU", "s"),
+    Metric("executed_cost", "Executed cost", "m"),
+    Metric("arrival_time_s", "Arrival time", "s"),
+    Metric("first_motion_s", "First motion", "s"),
+    Metric("tick_cpu_p99_us", "Tick CPU p99", "µs"),
+)
+METRIC_BY_KEY = {m.key: m for m in TABLE_METRICS + (Metric("planned_cost", "Planned cost", "m"),)}
+
+
+# --------------------------------------------------------------------------------------------
+# Document model: a list of blocks rendered both to Markdown and to HTML
+# --------------------------------------------------------------------------------------------
+
+
+@dataclasses.dataclass
+class Cell:
+    text: str
+    cls: str = ""  # HTML class: "fail", "ok", "bad"
+    sub: str = ""  # secondary line (an interval): after a space in Markdown, below in HTML
+
+
+@dataclasses.dataclass
+class Heading:
+    level: int
+    text: str
+    anchor: str = ""
+
+
+@dataclasses.dataclass
+class Para:
+    text: str  # `backticks` become code
+
+
+@dataclasses.dataclass
+class Bullets:
+    items: list[str]
+
+
+@dataclasses.dataclass
+class Table:
+    headers: list[str]
+    rows: list[list[Any]]  # str or Cell
+    numeric: set = dataclasses.field(default_factory=set)  # right-aligned column indices
+
+
+@dataclasses.dataclass
+class Figure:
+    path: Path  # absolute file
+    rel: str  # relative to DIR
+    caption: str
+
+
+
+# --------------------------------------------------------------------------------------------
+# Formatting
+# --------------------------------------------------------------------------------------------
+
+
+def fmt_num(value: Any, digits: int = 4) -> str:
+    """`digits` significant digits (trailing zeros dropped), no exponent for ordinary
+    magnitudes; integers as they are; '–' for missing."""
+    x = finite(value)
+    if x is None:
+        return "–"
+    if isinstance(value, int):
+        return str(value)
+    if x == 0:
+        return "0"
+    if abs(x) >= 1e4:
+        return f"{x:.0f}"
+    if abs(x) < 1e-3:
+        return f"{x:.{min(digits, 3)}g}"
+    return f"{x:.{digits}g}"
+
+
+def fmt_p(value: Any) -> str:
+    x = finite(value)
+    if x is None:
+        return "–"
+    return f"{x:.2g}" if x < 0.001 else f"{x:.3f}"
+
+
+def fmt_metric(stats: Optional[dict], trials: Optional[int]) -> Cell:
+    """'mean ± sd' over '[lo, hi]' (bootstrap 95 % interval of the mean), with '(n=k)' when
+    the statistics cover fewer than all of the group's trials."""
+    if stats is None:
+        return Cell("–")
+    sub = ""
+    ci = interval(stats.get("boot95"))
+    if ci:
+        sub = f"[{fmt_num(ci[0])}, {fmt_num(ci[1])}]"
+    if trials is not None and stats.get("n") != trials:
+        sub += f" (n={stats.get('n')})"
+    return Cell(f"{fmt_num(stats.get('mean'))} ± {fmt_num(stats.get('sd'), 3)}", sub=sub.strip())
+
+
+def fmt_success(success: Any) -> Cell:
+    """'rate %' over its Wilson 95 % interval."""
+    if not isinstance(success, dict) or finite(success.get("rate")) is None:
+        return Cell("–")
+    ci = interval(success.get("wilson95"))
+    sub = f"[{100 * ci[0]:.1f}, {100 * ci[1]:.1f}]" if ci else ""
+    return Cell(f"{100 * success['rate']:.1f} %", sub=sub)
+
+
+def ordered_counts(counts: dict) -> list[tuple[str, int]]:
+    """Status counts in the canonical order, unknown statuses last, zero counts dropped."""
+    names = list(STATUSES) + sorted(set(counts) - set(STATUSES))
+    return [(s, counts[s]) for s in names if counts.get(s)]
+
+
+def fmt_counts(counts: Any) -> str:
+    if not isinstance(counts, dict) or not counts:
+        return "–"
+    return ", ".join(f"{name} {n}" for name, n in ordered_counts(counts))
+
+
+def has_failures(counts: Any) -> bool:
+    return isinstance(counts, dict) and any(n for s, n in counts.items() if s != SUCCESS_STATUS)
+
+
+def fmt_holds(value: Any) -> str:
+    return {True: "✓", False: "✗"}.get(value, "–")
+
+
+
+# --------------------------------------------------------------------------------------------
+# Sections
+# --------------------------------------------------------------------------------------------
+
+
+def header_blocks(data: Dataset, out_dir: Path) -> list:
+    """Title, suite, totals, the note on failed trials, warnings and the files present."""
+    suites = unique(t.get("suite") for t in data.trials) or ["(unnamed)"]
+    totals: dict[str, int] = {}
+    for trial in data.trials:
+        totals[trial["status"]] = totals.get(trial["status"], 0) + 1
+    n = len(data.trials)
+    blocks: list = [
+        Heading(1, f"rtplan report: {', '.join(suites)}"),
+        Para(f"Suite `{'`, `'.join(suites)}`: {n} trials, "
+             f"{len(data.scenarios)} scenes, {len(data.configs)} planner configurations "
+             f"({', '.join(data.labels[c] for c in data.configs)})."),
+        status_totals_table(totals, n),
+    ]
+    blocks += config_blocks(data)
+    blocks += [
+        Para("How failed trials are treated: the success rate counts all trials of a group "
+             "(success = `reached_goal`; its interval is the Wilson 95 % score interval). "
+             "Executed cost and arrival time statistics cover only the trials that reached "
+             "the goal; the other metrics cover the trials in which they are defined (planning "
+             "time, for one, needs a complete path). The summary's `excluded` counts the rest, "
+             "and a cell shows `(n=k)` when its statistics cover only k of the group's "
+             "trials. Every status is counted in the tables; none is dropped. Cells are "
+             "mean ± sd [bootstrap 95 % interval of the mean]."),
+    ]
+    blocks += error_blocks(data.trials)
+    if data.warnings:
+        blocks += [Heading(3, "Warnings"), Bullets(data.warnings)]
+    blocks += files_blocks(out_dir)
+    return blocks
+
+
+def status_totals_table(totals: dict[str, int], n: int) -> Table:
+    rows = [[Cell(status, "fail" if status != SUCCESS_STATUS else ""), str(k),
+             f"{100 * k / n:.1f} %"] for status, k in ordered_counts(totals)]
+    return Table(["Status", "Trials", "Share"], rows or [["–", "0", "–"]], numeric={1, 2})
+
+
+def config_blocks(data: Dataset) -> list:
+    """The planner configurations of summary.json; where a planner came from (a plugin and
+    its version) only when some configuration's planner is not built in."""
+    if not data.config_info:
+        return []
+    plugins = any(c.get("planner_origin") not in (None, "", "builtin")
+                  or c.get("planner_version") for c in data.config_info)
+    headers = (["Config", "Name", "Planner"] + (["Origin", "Version"] if plugins else [])
+               + ["Trials"])
+    rows = []
+    for c in data.config_info:
+        row = [data.labels.get(c["config"], c["config"]), c["config"],
+               str(c.get("planner") or "–")]
+        if plugins:
+            row += [str(c.get("planner_origin") or "–"), str(c.get("planner_version") or "–")]
+        rows.append(row + [fmt_num(c.get("trials"))])
+    return [Heading(3, "Planner configurations"),
+            Table(headers, rows, numeric={len(headers) - 1})]
+
+
+def error_blocks(trials: list[dict]) -> list:
+    """The distinct messages of trials with status "error", with counts and one key each."""
+    messages: dict[str, list[dict]] = {}
+    for trial in trials:
+        if trial["status"] == "error":
+            messages.setdefault(str(trial.get("error") or "(no message)"), []).append(trial)
+    if not messages:
+        return []
+    rows = [[msg, str(len(ts)), ts[0].get("key") or describe_key(group_key(ts[0]))]
+            for msg, ts in messages.items()]
+    return [Heading(3, "Trials that raised an error"),
+            Table(["Error", "Trials", "First trial"], rows, numeric={1})]
+
+
+def files_blocks(out_dir: Path) -> list:
+    """A list of the machine-readable outputs found next to the report."""
+    found = [f"`{p}`" for p in ("trials.jsonl", "trials.csv", "summary.json")
+             if (out_dir / p).is_file()]
+    logs = sorted(p.relative_to(out_dir).as_posix() for p in out_dir.rglob("*.log"))
+    if logs:
+        found.append(f"{len(logs)} OMPL benchmark logs (`{logs[0]}`"
+                     + (", …)" if len(logs) > 1 else ")"))
+    return [Para("Data files in this directory: " + ", ".join(found) + ".")] if found else []
+
+
+def group_table(data: Dataset, groups: list[dict]) -> Table:
+    """One row per config × samples: counts, success, the metrics, status counts."""
+    headers = (["Config", "Samples", "Trials", "Success [Wilson 95 %]"]
+               + [f"{m.title} ({m.unit})" for m in TABLE_METRICS] + ["Status counts"])
+    rows = []
+    for g in groups:
+        trials = g.get("trials")
+        row = [data.labels.get(g["config"], g["config"]), fmt_num(g.get("samples")),
+               fmt_num(trials), fmt_success(g.get("success"))]
+        row += [fmt_metric(metric_stats(g, m.key), trials) for m in TABLE_METRICS]
+        counts = g.get("status_counts")
+        note = " (not in summary.json)" if g.get("from_trials_only") else ""
+        row.append(Cell(fmt_counts(counts) + note, "fail" if has_failures(counts) else ""))
+        rows.append(row)
+    return Table(headers, rows, numeric=set(range(1, 4 + len(TABLE_METRICS))))
+
+
+def comparison_blocks(data: Dataset) -> list:
+    """The paired Wilcoxon signed-rank tests of summary.json."""
+    blocks: list = [Heading(2, "Paired comparisons (Wilcoxon signed-rank)", "comparisons")]
+    if not data.comparisons:
+        return blocks + [Para("summary.json has no comparisons.")]
+    blocks.append(Para("Each row pairs the trials of configurations a and b that share a "
+                       "seed (same scene, experiment, sample count and repetition). Pairs "
+                       "have both values defined; Ranked are those with a non-zero "
+                       "difference. W+ and W− are the rank sums of the positive and negative "
+                       "differences a − b; z > 0 and a positive median difference mean a "
+                       "tends to be larger; p is two-sided (normal approximation); "
+                       "r = z/√n."))
+    headers = ["Scene", "Exp", "Samples", "Metric", "a", "b", "Pairs", "Ranked", "W+", "W−",
+               "z", "p", "r", "Rank-biserial", "Median a − b"]
+    rows = []
+    for c in data.comparisons:
+        metric = METRIC_BY_KEY.get(c.get("metric"))
+        rows.append([str(c.get("scenario", "–")), fmt_num(c.get("experiment")),
+                     fmt_num(c.get("samples")),
+                     f"{metric.title} ({metric.unit})" if metric else str(c.get("metric", "–")),
+                     data.labels.get(c.get("a"), str(c.get("a"))),
+                     data.labels.get(c.get("b"), str(c.get("b"))),
+                     fmt_num(c.get("pairs", c.get("n_pairs"))), fmt_num(c.get("n_pairs")),
+                     fmt_num(c.get("w_plus")),
+                     fmt_num(c.get("w_minus")), fmt_num(c.get("z")), fmt_p(c.get("p")),
+                     fmt_num(c.get("effect_r")), fmt_num(c.get("rank_biserial")),
+                     fmt_num(c.get("median_difference"))])
+    return blocks + [Table(headers, rows, numeric={1, 2} | set(range(6, 15)))]
+
+
+def claim_blocks(data: Dataset) -> list:
+    """The claims of the claim sets the suite named, as summary.json judges them; nothing when
+    it named none."""
+    if not data.claims and not data.claim_sets:
+        return []
+    blocks: list = [Heading(2, "Claims", "claims"),
+                    Para("✓ the measurement supports the claim, ✗ it contradicts it, – it "
+                         "cannot be judged from this sweep (missing data or an undecided "
+                         "interval).")]
+    sets = [cs for cs in data.claim_sets if isinstance(cs.get("name"), str)]
+    named = {cs["name"] for cs in sets}
+    # Claims of a set summary.json does not describe still get a table, under their set's name.
+    sets += [{"name": n} for n in unique(c.get("claim_set") for c in data.claims)
+             if n not in named]
+    for claim_set in sets:
+        name = claim_set["name"]
+        claims = [c for c in data.claims if c.get("claim_set") == name]
+        title = claim_set.get("title")
+        blocks.append(Heading(3, f"Claim set {name}" + (f": {title}" if title else "")))
+        blocks.append(claims_table(claims) if claims else Para("This claim set has no claims."))
+        caveats = [str(c) for c in claim_set.get("caveats") or []]
+        if caveats:
+            blocks += [Para("Why the measurements can differ from the claims' source:"),
+                       Bullets(caveats)]
+    return blocks
+
+
+def claims_table(claims: list[dict]) -> Table:
+    rows = []
+    for c in claims:
+        holds = c.get("holds")
+        rows.append([str(c.get("id", "")), str(c.get("scenario") or "–"),
+                     fmt_num(c.get("samples")), str(c.get("claim", "")), str(c.get("paper", "")),
+                     str(c.get("measured", "")), str(c.get("interval", "")),
+                     Cell(fmt_holds(holds), {True: "ok", False: "bad"}.get(holds, "")),
+                     str(c.get("note", ""))])
+    return Table(["Id", "Scene", "Samples", "Claim", "Paper", "Measured", "Interval", "Holds",
+                  "Note"], rows, numeric={2})
+
+
+def scene_blocks(data: Dataset, scenario: str, figures: list[Figure]) -> list:
+    blocks: list = [Heading(2, f"Scene {scenario}", f"scene-{slug(scenario)}")]
+    if figures:
+        blocks.append(Heading(3, "Figures"))
+        blocks += figures
+    for experiment in experiments_of(data, scenario):
+        name = EXPERIMENT_NAMES.get(experiment, f"Exp {experiment}")
+        blocks += [Heading(3, f"{scenario}: {name}"),
+                   group_table(data, groups_of(data, scenario, experiment))]
+    return blocks
+
+
+def collision_blocks(data: Dataset) -> list:
+    """Collisions per group by class (summary.json's `collisions`); nothing without any."""
+    rows = []
+    for key in sorted(data.groups, key=lambda k: tuple(str(x) for x in k)):
+        counts = data.groups[key].get("collisions") or {}
+        avoidable, unavoidable = counts.get("avoidable", 0), counts.get("unavoidable", 0)
+        if avoidable or unavoidable:
+            scenario, experiment, config, samples = key
+            rows.append([scenario, fmt_num(experiment), data.labels.get(config, config),
+                         fmt_num(samples), fmt_num(data.groups[key].get("trials")),
+                         Cell(fmt_num(avoidable), "bad" if avoidable else ""),
+                         fmt_num(unavoidable)])
+    if not rows:
+        return []
+    return [Heading(2, "Collisions", "collisions"),
+            Para("Each collision record is classified (docs/trial-record.md): avoidable when "
+                 "the obstacle had been sensed for at least 0.5 s and the robot was driving "
+                 "toward it; unavoidable when it stood still, was hit from behind or the "
+                 "side, or sensed the obstacle too late."),
+            Table(["Scene", "Exp", "Config", "Samples", "Trials", "Avoidable", "Unavoidable"],
+                  rows, numeric={1, 3, 4, 5, 6})]
+
+
+def leg_blocks(data: Dataset) -> list:
+    """Goal sequences: planning time per leg (summary.json's `legs`); the second leg against
+    the first shows tree reuse. Nothing when no group has more than one leg."""
+    rows = []
+    for key in sorted(data.groups, key=lambda k: tuple(str(x) for x in k)):
+        legs = data.groups[key].get("legs") or []
+        if len(legs) < 2:
+            continue
+        scenario, experiment, config, samples = key
+        for leg in legs:
+            time = leg.get("planning_time_s") or {}
+            iterations = leg.get("planning_iterations") or {}
+            rows.append([scenario, fmt_num(experiment), data.labels.get(config, config),
+                         fmt_num(samples), fmt_num(leg.get("leg")), fmt_num(leg.get("given")),
+                         fmt_num(leg.get("reached")), fmt_num(leg.get("tree_kept")),
+                         fmt_num(time.get("mean")), fmt_num(time.get("median")),
+                         fmt_num(iterations.get("mean"))])
+    if not rows:
+        return []
+    return [Heading(2, "Goal sequences and tree reuse", "legs"),
+            Para("Per leg of a goal sequence: trials given that goal, trials that reached it, "
+                 "trials whose planner kept its tree for it, and the simulated time and "
+                 "iterations from the leg's start to its first complete global path. A "
+                 "planner that keeps its tree plans the later legs in a fraction of the "
+                 "first leg's time; one set up afresh takes about as long as for the first."),
+            Table(["Scene", "Exp", "Config", "Samples", "Leg", "Given", "Reached",
+                   "Tree kept", "Planning time mean (s)", "Median (s)", "Iterations mean"],
+                  rows, numeric=set(range(3, 11)))]
+
+
+def walk_rate_blocks(data: Dataset) -> list:
+    """Success and collisions of one scene at several random-walk rates, when the sweep has
+    scenes named <base>[walk_rate_hz=R] beside <base>."""
+    pattern = re.compile(r"^(.*)\[walk_rate_hz=([0-9.eE+-]+)\]$")
+    variants = {}
+    for scenario in data.scenarios:
+        match = pattern.match(scenario or "")
+        if match and match.group(1) in data.scenarios:
+            variants.setdefault(match.group(1), []).append((float(match.group(2)), scenario))
+    rows = []
+    for base, rated in variants.items():
+        for rate, scenario in [(0.0, base)] + sorted(rated):
+            for (s, experiment, config, samples), g in sorted(data.groups.items(),
+                                                             key=lambda kv: str(kv[0])):
+                if s != scenario or experiment != 3:
+                    continue
+                counts = g.get("collisions") or {}
+                rows.append([base, "per tick" if rate == 0.0 else f"{rate:g} Hz",
+                             data.labels.get(config, config), fmt_num(samples),
+                             fmt_num(g.get("trials")), fmt_success(g.get("success")),
+                             fmt_num(counts.get("avoidable", 0)),
+                             fmt_num(counts.get("unavoidable", 0))])
+    if not rows:
+        return []
+    return [Heading(2, "Random-walk rate sensitivity (Exp 3)", "walk-rate"),
+            Para("The same scene with its random-walk obstacles updated once per tick (the "
+                 "default: 50 Hz at dt = 0.02 s) and at higher rates, closer to the authors' "
+                 "per-frame updates (docs/scenario-format.md, Walk rate)."),
+            Table(["Scene", "Walk rate", "Config", "Samples", "Trials",
+                   "Success [Wilson 95 %]", "Avoidable collisions", "Unavoidable"], rows,
+                  numeric={3, 4, 5, 6, 7})]
+
+
+def build_document(data: Dataset, out_dir: Path, figures: dict[str, list[Figure]]) -> list:
+    blocks = header_blocks(data, out_dir)
+    links = [f"[Scene {s}](#scene-{slug(s)})" for s in data.scenarios]
+    links.append("[Comparisons](#comparisons)")
+    claims = claim_blocks(data)
+    if claims:
+        links.append("[Claims](#claims)")
+    blocks.append(Para("Contents: " + " · ".join(links)))
+    extra = walk_rate_blocks(data) + collision_blocks(data) + leg_blocks(data)
+    for heading in (b for b in extra if isinstance(b, Heading)):
+        links.insert(len(links) - (2 if claims else 1), f"[{heading.text}](#{heading.anchor})")
+    blocks[-1] = Para("Contents: " + " · ".join(links))
+    for scenario in data.scenarios:
+        blocks += scene_blocks(data, scenario, figures.get(scenario, []))
+    return blocks + extra + comparison_blocks(data) + claims
