@@ -14,4 +14,10 @@ rtplan_data_files(rtplan DESTINATION scenarios FILES ${scenarioFiles})
 rtplan_data_files(rtplan DESTINATION suites FILES
   "${PROJECT_SOURCE_DIR}/bench/suites/paper.json"
   "${PROJECT_SOURCE_DIR}/bench/suites/quick.json")
-rtplan_data_files(rtplan DESTINATION scripts FILES "${PROJECT_SOURCE_DIR}/scripts/report.py")
+# report.py imports the modules beside it, so they are installed together.
+rtplan_data_files(rtplan DESTINATION scripts FILES
+  "${PROJECT_SOURCE_DIR}/scripts/report.py"
+  "${PROJECT_SOURCE_DIR}/scripts/report_data.py"
+  "${PROJECT_SOURCE_DIR}/scripts/report_document.py"
+  "${PROJECT_SOURCE_DIR}/scripts/report_figures.py"
+  "${PROJECT_SOURCE_DIR}/scripts/report_render.py")
