@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""End-to-end test of scripts/report.py on a synthetic sweep directory.
+"""End-to-end test of scripts/report.py (and the report_*.py modules it imports) on a
+synthetic sweep directory.
 
 Builds DIR/trials.jsonl (72 trials: 2 scenes x 3 experiments x 2 configs x 2 sample counts x
 3 repetitions, with collisions, planner failures, a timeout and an error) and a matching
