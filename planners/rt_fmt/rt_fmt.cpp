@@ -188,6 +188,7 @@ std::vector<std::pair<std::string, std::string>> RtFmt::resolvedSettings() const
       {"blocked_path", std::string(enumName(kBlockedPathNames, p.blockedPath))},
       {"reopen_rule", std::string(enumName(kReopenRuleNames, p.reopenRule))},
       {"root_hand_back", std::string(enumName(kRootHandBackNames, p.rootHandBack))},
+      {"root_blocking", std::string(enumName(kRootBlockingNames, p.rootBlocking))},
       {"r_n", fmt::format("{:.6g}", radius_)},
       {"free_measure_m2", fmt::format("{:.6g}", freeMeasure_)},
   };

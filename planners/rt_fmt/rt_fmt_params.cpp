@@ -29,6 +29,9 @@ ParamSchema RtFmtParams::schema() {
       .addEnum("root_hand_back", kRootHandBackNames, RootHandBack::kAllow,
                "local path may step back into the former root (allow, as code and paper) or "
                "only a global path may (global_path_only)")
+      .addEnum("root_blocking", kRootBlockingNames, RootBlocking::kBlocked,
+               "the root can be blocked by a sensed obstacle like any node (blocked, as the "
+               "code) or never (exempt)")
       .addInt("reopen_guard_passes", 3, 0, 1000000,
               "fail after this many fruitless reopen passes; 0 = never (the code's endless loop)")
       .addInt("max_trials_per_sample", 1000, 1, 1000000,
@@ -59,6 +62,7 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
   p.reopenRule =
       pick("reopen_rule", kReopenRuleNames, ReopenRule::kAnyUnvisited, ReopenRule::kWhileBlocked);
   p.rootHandBack = set.enumeration("root_hand_back", kRootHandBackNames);
+  p.rootBlocking = set.enumeration("root_blocking", kRootBlockingNames);
   p.reopenGuardPasses = set.integer("reopen_guard_passes");
   p.maxTrialsPerSample = set.integer("max_trials_per_sample");
   return p;

@@ -51,6 +51,17 @@ enum class RootHandBack {
 inline constexpr EnumTable<RootHandBack, 2> kRootHandBackNames{
     {{RootHandBack::kAllow, "allow"}, {RootHandBack::kGlobalPathOnly, "global_path_only"}}};
 
+/// Whether the root itself can be blocked by a sensed obstacle (docs/rt-fmt.md, "Root
+/// blocking"; issue 11's fidelity switch).
+enum class RootBlocking {
+  kBlocked,  ///< authors' code: the root is blocked like any node; the whole tree then has
+             ///< c = inf and the robot follows its last path
+  kExempt,   ///< the root (where the robot is) is never obstructed, so the tree keeps its
+             ///< costs around it and the planner can replan away from the obstacle
+};
+inline constexpr EnumTable<RootBlocking, 2> kRootBlockingNames{
+    {{RootBlocking::kBlocked, "blocked"}, {RootBlocking::kExempt, "exempt"}}};
+
 /// Which text the `auto` switches follow.
 enum class RtFmtPreset { kReferenceCode, kPaper };
 inline constexpr EnumTable<RtFmtPreset, 2> kRtFmtPresetNames{
@@ -68,6 +79,7 @@ struct RtFmtParams {
   BlockedPath blockedPath = BlockedPath::kFollow;
   ReopenRule reopenRule = ReopenRule::kAnyUnvisited;
   RootHandBack rootHandBack = RootHandBack::kAllow;
+  RootBlocking rootBlocking = RootBlocking::kBlocked;
   /// Declare failure after this many consecutive reopen passes that connect no node while
   /// nothing else changes (0: never, which can loop forever as the authors' code does).
   std::int64_t reopenGuardPasses = 3;

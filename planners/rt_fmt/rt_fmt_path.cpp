@@ -149,7 +149,15 @@ void RtFmt::setRoot(Id node) {
   formerRoot_ = static_cast<std::int32_t>(old);
   // Every cost-to-come changes with the root. The authors' code recomputes them all, O(|T|);
   // here they are recomputed when read (rt_fmt_costs.cpp), and only the blocked flags move.
-  setRootBlocking(old, node);
+  if (params_.rootBlocking == RootBlocking::kExempt && obstructed_[node] != 0) {
+    // root_blocking=exempt: the new root sheds its obstruction, and the part of the tree that
+    // only it blocked is free again (the old root, now its child, was never obstructed).
+    obstructed_[node] = 0;
+    obstructedList_.erase(std::find(obstructedList_.begin(), obstructedList_.end(), node));
+    unblockSubtree(node);
+  } else {
+    setRootBlocking(old, node);
+  }
   invalidateAllCosts();
   qRoot_.clear();
   qRootHead_ = 0;

@@ -35,9 +35,13 @@ void RtFmt::updateContext(const PlannerContext& context) {
   obstructedNow_.clear();
   newlyObstructed_.clear();
   freed_.clear();
+  const bool rootExempt = params_.rootBlocking == RootBlocking::kExempt;
   for (const ObstacleObservation& obstacle : context.obstacles) {
     obstacleCenters_.push_back(obstacle.center);
     blockingGrid_.forEachWithin(obstacle.center, params_.blockingRadius, [&](Id x) {
+      if (x == root_ && rootExempt) {
+        return;  // root_blocking=exempt
+      }
       if (inTree_[x] != 0 && sensedStamp_[x] != sensedEpoch_) {
         sensedStamp_[x] = sensedEpoch_;
         obstructedNow_.push_back(x);
