@@ -47,6 +47,7 @@ RtRrtStar::RtRrtStar(const PlanningProblem& problem, const RtRrtStarParams& para
     index_ = std::make_unique<KdTreeTreeIndex>();
   }
   robotRadius_ = problem.robotRadius;
+  robot_ = problem.start;
   area_ = problem.world->bounds().area();
   // The paper's r_b is 3 r ([N]); the RT-FMT authors' copy takes the scene's, which is this
   // parameter's default. An explicit value always wins.

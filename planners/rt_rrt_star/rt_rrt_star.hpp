@@ -94,7 +94,8 @@ class RtRrtStar final : public Planner {
   Rng rng_;
   std::unique_ptr<TreeIndex> index_;
   double robotRadius_ = 0.5;
-  double area_ = 1.0;  // mu(X): the bounding-box area
+  Vec2 robot_{0.0, 0.0};  // where handOverRoot last saw the robot (the start before that)
+  double area_ = 1.0;     // mu(X): the bounding-box area
   double blockingRadius_ = 2.0;
   double densityDistance_ = 0.5;
   double searchBallFloor_ = 0.5;

@@ -46,6 +46,9 @@ ParamSchema RtRrtStarParams::schema() {
       .addBool("connect_new_goal", true,
                "on a goal change, connect the goal to its closest node when the edge is free "
                "([A]; never fires in [F], whose goal is fixed)")
+      .addEnum("planned_cost_from", kPlannedCostFromNames, PlannedCostFrom::kRoot,
+               "the plan's cost from the root (the code; the root can be a whole edge ahead "
+               "of the robot) or from the robot (its distance to the root added)")
       .addInt("path_horizon", 100, 1, 100000, "k of Algorithm 6: steps of a local path")
       .addInt("rewire_random_steps", 8, 0, 100000,
               "Q_r pops per iteration: our virtual-time stand-in for [A]'s 1 ms slice")
@@ -83,6 +86,7 @@ RtRrtStarParams RtRrtStarParams::fromParamSet(const ParamSet& set) {
       RootRewirePush::kOutward;
   p.exemptRoot = set.flag("exempt_root");
   p.connectNewGoal = set.flag("connect_new_goal");
+  p.plannedCostFrom = set.enumeration("planned_cost_from", kPlannedCostFromNames);
   p.pathHorizon = set.integer("path_horizon");
   p.rewireRandomSteps = set.integer("rewire_random_steps");
   p.rewireRootSteps = set.integer("rewire_root_steps");

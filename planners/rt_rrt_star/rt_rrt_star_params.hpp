@@ -32,6 +32,14 @@ inline constexpr EnumTable<RootRewirePush, 2> kRootRewirePushNames{
 
 /// Every value resolved: the `auto` choices replaced by what the preset says. Radii left at 0
 /// in the schema are resolved by the planner against the problem (the robot radius).
+/// Where the plan's cost (and so the record's planned_cost) is measured from (issue 11).
+enum class PlannedCostFrom {
+  kRoot,   ///< authors' code: from the root, which can run a whole edge ahead of the robot
+  kRobot,  ///< from the robot: its distance to the root plus the path's cost from the root
+};
+inline constexpr EnumTable<PlannedCostFrom, 2> kPlannedCostFromNames{
+    {{PlannedCostFrom::kRoot, "root"}, {PlannedCostFrom::kRobot, "robot"}}};
+
 struct RtRrtStarParams {
   RtRrtPreset preset = RtRrtPreset::kRtfmtBaseline;
   RtRrtIndex spatialIndex = RtRrtIndex::kGrid;
@@ -50,6 +58,7 @@ struct RtRrtStarParams {
   bool outwardOnlyRootRewire = true;
   bool exemptRoot = true;
   bool connectNewGoal = true;
+  PlannedCostFrom plannedCostFrom = PlannedCostFrom::kRoot;
   std::int64_t pathHorizon = 100;
   std::int64_t rewireRandomSteps = 8;
   std::int64_t rewireRootSteps = 8;

@@ -169,6 +169,9 @@ void RtRrtStar::generatePath() {
   }
   const double end = cost(planNodes_.back());
   plan_.cost = std::isinf(end) ? 0.0 : end - (std::isinf(rootCost()) ? 0.0 : rootCost());
+  if (params_.plannedCostFrom == PlannedCostFrom::kRobot) {
+    plan_.cost += (position_[planNodes_.front()] - robot_).norm();
+  }
   // Planning is complete when the k attempts are spent with the goal in reach (the RT-FMT
   // authors' harness, rt-fmt.md 4.4); a goal path before that is still being improved.
   if (failed_) {
@@ -184,6 +187,7 @@ void RtRrtStar::generatePath() {
 void RtRrtStar::handOverRoot(const Vec2& robot) {
   // x_0 <- x_1 when the robot is near x_0 ([N] Algorithm 1; [F]: within r of its target, which
   // is the root). The edge is reversed, so the old root becomes x_1's child; nothing is pruned.
+  robot_ = robot;
   if (planNodes_.size() < 2 || (robot - position_[root_]).norm() >= robotRadius_) {
     return;
   }
