@@ -189,6 +189,10 @@ std::vector<std::pair<std::string, std::string>> RtFmt::resolvedSettings() const
       {"reopen_rule", std::string(enumName(kReopenRuleNames, p.reopenRule))},
       {"root_hand_back", std::string(enumName(kRootHandBackNames, p.rootHandBack))},
       {"root_blocking", std::string(enumName(kRootBlockingNames, p.rootBlocking))},
+      {"blocking_shape", std::string(enumName(kBlockingShapeNames, p.blockingShape))},
+      {"predictive_blocking",
+       std::string(enumName(kPredictiveBlockingNames, p.predictiveBlocking))},
+      {"edge_guard", std::string(enumName(kEdgeGuardNames, p.edgeGuard))},
       {"r_n", fmt::format("{:.6g}", radius_)},
       {"free_measure_m2", fmt::format("{:.6g}", freeMeasure_)},
   };

@@ -60,6 +60,10 @@ class RtFmt final : public Planner {
   std::uint64_t rootChanges() const { return rootChanges_; }
   /// Root changes that made a former root (the one before the current) the root again.
   std::uint64_t rootHandBacks() const { return rootHandBacks_; }
+  /// Ticks at which edge_guard cut the plan to the root.
+  std::uint64_t edgeGuardStops() const { return edgeGuardStops_; }
+  /// Whether node `id` is obstructed by the last context's obstacles (tests).
+  bool isObstructed(std::size_t id) const { return obstructed_[id] != 0; }
   /// Tree nodes found within r_b of a sensed obstacle, summed over the contexts so far, and
   /// how many of them changed state (newly obstructed or freed): UpdateContext's work.
   std::uint64_t sensedNodes() const { return sensedNodes_; }
@@ -132,6 +136,8 @@ class RtFmt final : public Planner {
 
   // GeneratePath and UpdateRoot (rt_fmt_path.cpp).
   std::vector<Id> pathToRoot(Id node) const;
+  /// edge_guard: path_[0] -> path_[1] within the robot's radius of a sensed footprint.
+  bool firstEdgeIsUnsafe() const;
   std::vector<Id> greedyDescent();
   std::vector<Id> argminCostToGo() const;
   void setRoot(Id node);
@@ -219,7 +225,8 @@ class RtFmt final : public Planner {
   std::size_t blockedCount_ = 0;
 
   // Context and path.
-  std::vector<Vec2> obstacleCenters_;
+  std::vector<ObstacleObservation> sensedObstacles_;  ///< the last context's obstacles
+  std::vector<Vec2> blockingCentres_;  ///< scratch: one obstacle's current and predicted centres
   std::vector<Id> obstructedList_;
   std::vector<Id> obstructedNow_;
   std::vector<Id> newlyObstructed_;
@@ -229,9 +236,11 @@ class RtFmt final : public Planner {
   std::int64_t contextCount_ = 0;
   std::vector<Id> path_;
   std::int32_t lastRootCandidate_ = kNone;
-  std::int32_t formerRoot_ = kNone;  ///< the root before the current one
+  std::int32_t formerRoot_ = kNone;   ///< the root before the current one
+  std::int32_t contextRoot_ = kNone;  ///< the root at the last UpdateContext
   std::uint64_t rootChanges_ = 0;
   std::uint64_t rootHandBacks_ = 0;
+  std::uint64_t edgeGuardStops_ = 0;  ///< ticks at which edge_guard kept the robot at the root
   std::uint64_t sensedNodes_ = 0;
   std::uint64_t obstructionChanges_ = 0;
   std::uint64_t openScans_ = 0;

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "rt_fmt/rt_fmt.hpp"
+#include "rt_fmt/rt_fmt_blocking.hpp"
 
 namespace rtplan::planners {
 namespace {
@@ -88,15 +89,24 @@ std::vector<std::string> RtFmt::checkInvariants() const {
   if (inTree != treeSize_) {
     fail(fmt::format("tree size {} but {} nodes are in the tree", treeSize_, inTree));
   }
-  // Obstructed = tree nodes within r_b of a sensed obstacle centre (nodes connected since the
+  // Obstructed = tree nodes within r_b of a sensed obstacle's centre or footprint, current or
+  // predicted (rt_fmt_blocking.hpp; an exempt root excepted; nodes connected since the
   // last UpdateContext are only checked at the next one, as in the authors' code).
   for (Id i = 0; i < nodeCount(); ++i) {
     if (inTree_[i] == 0 || addedInContext_[i] == contextCount_) {
       continue;
     }
+    if (params_.rootBlocking == RootBlocking::kExempt &&
+        (i == root_ || static_cast<std::int32_t>(i) == contextRoot_)) {
+      continue;  // exempt: the root now, or the root the last UpdateContext skipped
+    }
     bool within = false;
-    for (const Vec2& c : obstacleCenters_) {
-      within = within || (position_[i] - c).norm() < params_.blockingRadius;
+    std::vector<Vec2> centres;
+    for (const ObstacleObservation& obstacle : sensedObstacles_) {
+      blockingCentres(obstacle, params_, centres);
+      for (const Vec2& c : centres) {
+        within = within || obstructs(position_[i], c, obstacle.shape, params_);
+      }
     }
     if (within != (obstructed_[i] != 0)) {
       fail(fmt::format("node {}: obstructed {} but within r_b of an obstacle {}", i, obstructed_[i],

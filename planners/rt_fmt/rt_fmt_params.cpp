@@ -5,7 +5,8 @@ namespace rtplan::planners {
 ParamSchema RtFmtParams::schema() {
   ParamSchema s;
   s.addEnum("preset", kRtFmtPresetNames, RtFmtPreset::kReferenceCode,
-            "defaults for every 'auto' switch: the authors' code or the paper's text")
+            "defaults for every 'auto' switch: the authors' code, the paper's text, or our "
+            "safe planner (safe)")
       .addReal("gamma_s", 1.1, 0.1, 50.0, "radius multiplier gamma_s of eq. (1)")
       .addReal("blocking_radius", 2.0, 1e-3, 1e6,
                "r_b [m]: tree nodes closer than this to a sensed obstacle are blocked; "
@@ -29,9 +30,21 @@ ParamSchema RtFmtParams::schema() {
       .addEnum("root_hand_back", kRootHandBackNames, RootHandBack::kAllow,
                "local path may step back into the former root (allow, as code and paper) or "
                "only a global path may (global_path_only)")
-      .addEnum("root_blocking", kRootBlockingNames, RootBlocking::kBlocked,
-               "the root can be blocked by a sensed obstacle like any node (blocked, as the "
-               "code) or never (exempt)")
+      .addEnumOrAuto("root_blocking", kRootBlockingNames,
+                     "the root can be blocked by a sensed obstacle like any node (blocked, as "
+                     "the code and the paper) or never (exempt; safe)")
+      .addEnumOrAuto("blocking_shape", kBlockingShapeNames,
+                     "nodes within r_b of a sensed obstacle's centre (center, as the code and "
+                     "the paper) or of its footprint (footprint; safe)")
+      .addEnumOrAuto("predictive_blocking", kPredictiveBlockingNames,
+                     "also block along the obstacle's velocity over prediction_horizon_s (on; "
+                     "safe) or not (off, as the code and the paper)")
+      .addReal("prediction_horizon_s", 2.0, 0.0, 60.0,
+               "horizon H [s] of predictive_blocking: positions centre + velocity * t, t <= H")
+      .addEnumOrAuto("edge_guard", kEdgeGuardNames,
+                     "stay at the root when the plan's first edge passes within the robot's "
+                     "radius of a sensed obstacle (on; safe) or not (off, as the code and the "
+                     "paper)")
       .addInt("reopen_guard_passes", 3, 0, 1000000,
               "fail after this many fruitless reopen passes; 0 = never (the code's endless loop)")
       .addInt("max_trials_per_sample", 1000, 1, 1000000,
@@ -43,9 +56,15 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
   RtFmtParams p;
   p.preset = set.enumeration("preset", kRtFmtPresetNames);
   const bool paper = p.preset == RtFmtPreset::kPaper;
-  // What each `auto` switch means under the two presets: (code, paper).
+  const bool safe = p.preset == RtFmtPreset::kSafe;
+  // What each `auto` switch means under the presets: (code, paper); `safe` takes the code's
+  // value except where pickSafe names its own.
+  const auto pickSafe = [&](std::string_view key, const auto& table, auto codeValue,
+                            auto paperValue, auto safeValue) {
+    return set.enumerationOr(key, table, safe ? safeValue : paper ? paperValue : codeValue);
+  };
   const auto pick = [&](std::string_view key, const auto& table, auto codeValue, auto paperValue) {
-    return set.enumerationOr(key, table, paper ? paperValue : codeValue);
+    return pickSafe(key, table, codeValue, paperValue, codeValue);
   };
   p.gammaS = set.real("gamma_s");
   p.blockingRadius = set.real("blocking_radius");
@@ -57,12 +76,21 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
                       InnerOrder::kExpandObstaclesRoot);
   p.localPath =
       pick("local_path", kLocalPathNames, LocalPath::kGreedyDescent, LocalPath::kArgminCostToGo);
-  p.blockedPath =
-      pick("blocked_path", kBlockedPathNames, BlockedPath::kFollow, BlockedPath::kFollow);
+  p.blockedPath = pickSafe("blocked_path", kBlockedPathNames, BlockedPath::kFollow,
+                           BlockedPath::kFollow, BlockedPath::kStop);
   p.reopenRule =
       pick("reopen_rule", kReopenRuleNames, ReopenRule::kAnyUnvisited, ReopenRule::kWhileBlocked);
   p.rootHandBack = set.enumeration("root_hand_back", kRootHandBackNames);
-  p.rootBlocking = set.enumeration("root_blocking", kRootBlockingNames);
+  p.rootBlocking = pickSafe("root_blocking", kRootBlockingNames, RootBlocking::kBlocked,
+                            RootBlocking::kBlocked, RootBlocking::kExempt);
+  p.blockingShape = pickSafe("blocking_shape", kBlockingShapeNames, BlockingShape::kCenter,
+                             BlockingShape::kCenter, BlockingShape::kFootprint);
+  p.predictiveBlocking =
+      pickSafe("predictive_blocking", kPredictiveBlockingNames, PredictiveBlocking::kOff,
+               PredictiveBlocking::kOff, PredictiveBlocking::kOn);
+  p.predictionHorizonS = set.real("prediction_horizon_s");
+  p.edgeGuard =
+      pickSafe("edge_guard", kEdgeGuardNames, EdgeGuard::kOff, EdgeGuard::kOff, EdgeGuard::kOn);
   p.reopenGuardPasses = set.integer("reopen_guard_passes");
   p.maxTrialsPerSample = set.integer("max_trials_per_sample");
   return p;

@@ -62,10 +62,33 @@ enum class RootBlocking {
 inline constexpr EnumTable<RootBlocking, 2> kRootBlockingNames{
     {{RootBlocking::kBlocked, "blocked"}, {RootBlocking::kExempt, "exempt"}}};
 
-/// Which text the `auto` switches follow.
-enum class RtFmtPreset { kReferenceCode, kPaper };
-inline constexpr EnumTable<RtFmtPreset, 2> kRtFmtPresetNames{
-    {{RtFmtPreset::kReferenceCode, "reference_code"}, {RtFmtPreset::kPaper, "paper"}}};
+/// Which part of a sensed obstacle blocks the nodes within r_b (docs/rt-fmt.md, "Blocking
+/// shape"; issue 11's fidelity switch).
+enum class BlockingShape {
+  kCenter,     ///< authors' code: nodes within r_b of the obstacle's centre
+  kFootprint,  ///< nodes within r_b of its footprint (the box, or the disc's surface)
+};
+inline constexpr EnumTable<BlockingShape, 2> kBlockingShapeNames{
+    {{BlockingShape::kCenter, "center"}, {BlockingShape::kFootprint, "footprint"}}};
+
+/// Whether a sensed obstacle also blocks along its observed velocity (docs/rt-fmt.md, "Safe
+/// preset"): at centre + velocity * t for t in (0, prediction_horizon_s].
+enum class PredictiveBlocking { kOff, kOn };
+inline constexpr EnumTable<PredictiveBlocking, 2> kPredictiveBlockingNames{
+    {{PredictiveBlocking::kOff, "off"}, {PredictiveBlocking::kOn, "on"}}};
+
+/// Whether the plan is cut to the root alone when its first edge passes within the robot's
+/// radius of a sensed obstacle's footprint (docs/rt-fmt.md, "Safe preset").
+enum class EdgeGuard { kOff, kOn };
+inline constexpr EnumTable<EdgeGuard, 2> kEdgeGuardNames{
+    {{EdgeGuard::kOff, "off"}, {EdgeGuard::kOn, "on"}}};
+
+/// Which text the `auto` switches follow; `safe` is ours (docs/rt-fmt.md, "Safe preset").
+enum class RtFmtPreset { kReferenceCode, kPaper, kSafe };
+inline constexpr EnumTable<RtFmtPreset, 3> kRtFmtPresetNames{
+    {{RtFmtPreset::kReferenceCode, "reference_code"},
+     {RtFmtPreset::kPaper, "paper"},
+     {RtFmtPreset::kSafe, "safe"}}};
 
 struct RtFmtParams {
   RtFmtPreset preset = RtFmtPreset::kReferenceCode;
@@ -80,6 +103,10 @@ struct RtFmtParams {
   ReopenRule reopenRule = ReopenRule::kAnyUnvisited;
   RootHandBack rootHandBack = RootHandBack::kAllow;
   RootBlocking rootBlocking = RootBlocking::kBlocked;
+  BlockingShape blockingShape = BlockingShape::kCenter;
+  PredictiveBlocking predictiveBlocking = PredictiveBlocking::kOff;
+  double predictionHorizonS = 2.0;  ///< H of predictive blocking [s]
+  EdgeGuard edgeGuard = EdgeGuard::kOff;
   /// Declare failure after this many consecutive reopen passes that connect no node while
   /// nothing else changes (0: never, which can loop forever as the authors' code does).
   std::int64_t reopenGuardPasses = 3;

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "rt_fmt/rt_fmt.hpp"
+#include "rt_fmt/rt_fmt_blocking.hpp"
 
 namespace rtplan::planners {
 namespace {
@@ -104,6 +105,13 @@ void RtFmt::generatePath() {
       path_ = candidate;
     }
   }
+  if (params_.edgeGuard == EdgeGuard::kOn && path_.size() >= 2 && firstEdgeIsUnsafe()) {
+    // edge_guard=on: the first edge passes within the robot's radius of a sensed obstacle's
+    // footprint; the robot stays at the root (the edge is not committed) until it is clear.
+    path_.resize(1);
+    reachesGoal = false;
+    ++edgeGuardStops_;
+  }
   // The goal joining the tree completes RT-FMT's planning (the authors' drivers start the
   // robot of Experiment 1 then); a global path cut before a blocked node is a local one.
   plan_.status = reachesGoal ? PlanStatus::kSolved : PlanStatus::kLocalPath;
@@ -115,6 +123,15 @@ void RtFmt::generatePath() {
       plan_.cost += edge(path_[i - 1], path_[i]);
     }
   }
+}
+
+bool RtFmt::firstEdgeIsUnsafe() const {
+  const Vec2& a = position_[path_[0]];
+  const Vec2& b = position_[path_[1]];
+  return std::any_of(
+      sensedObstacles_.begin(), sensedObstacles_.end(), [&](const ObstacleObservation& o) {
+        return segmentDistanceToFootprint(a, b, o.center, o.shape) < problem_.robotRadius;
+      });
 }
 
 void RtFmt::handOverRoot(const Vec2& robot) {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "rt_fmt/rt_fmt.hpp"
+#include "rt_fmt/rt_fmt_blocking.hpp"
 
 namespace rtplan::planners {
 namespace {
@@ -31,25 +32,33 @@ void RtFmt::updateContext(const PlannerContext& context) {
   // (the order in which the code blocks them), the freed ones in any order (unblocking
   // gives the same flags and costs in every order).
   ++sensedEpoch_;
-  obstacleCenters_.clear();
+  sensedObstacles_ = context.obstacles;
   obstructedNow_.clear();
   newlyObstructed_.clear();
   freed_.clear();
   const bool rootExempt = params_.rootBlocking == RootBlocking::kExempt;
+  contextRoot_ = static_cast<std::int32_t>(root_);
+  const bool byCentre = params_.blockingShape == BlockingShape::kCenter;
   for (const ObstacleObservation& obstacle : context.obstacles) {
-    obstacleCenters_.push_back(obstacle.center);
-    blockingGrid_.forEachWithin(obstacle.center, params_.blockingRadius, [&](Id x) {
-      if (x == root_ && rootExempt) {
-        return;  // root_blocking=exempt
-      }
-      if (inTree_[x] != 0 && sensedStamp_[x] != sensedEpoch_) {
-        sensedStamp_[x] = sensedEpoch_;
-        obstructedNow_.push_back(x);
-        if (obstructed_[x] == 0) {
-          newlyObstructed_.push_back(x);
+    // blocking_shape=footprint queries r_b plus the circumradius and keeps the nodes within
+    // r_b of the footprint; center keeps every node of the r_b query (the code's rule).
+    const double queryRadius = blockingQueryRadius(obstacle.shape, params_);
+    blockingCentres(obstacle, params_, blockingCentres_);
+    for (const Vec2& centre : blockingCentres_) {
+      blockingGrid_.forEachWithin(centre, queryRadius, [&](Id x) {
+        if (x == root_ && rootExempt) {
+          return;  // root_blocking=exempt
         }
-      }
-    });
+        if (inTree_[x] != 0 && sensedStamp_[x] != sensedEpoch_ &&
+            (byCentre || obstructs(position_[x], centre, obstacle.shape, params_))) {
+          sensedStamp_[x] = sensedEpoch_;
+          obstructedNow_.push_back(x);
+          if (obstructed_[x] == 0) {
+            newlyObstructed_.push_back(x);
+          }
+        }
+      });
+    }
   }
   for (Id x : obstructedList_) {
     if (sensedStamp_[x] != sensedEpoch_) {
