@@ -193,6 +193,7 @@ std::vector<std::pair<std::string, std::string>> RtFmt::resolvedSettings() const
       {"predictive_blocking",
        std::string(enumName(kPredictiveBlockingNames, p.predictiveBlocking))},
       {"edge_guard", std::string(enumName(kEdgeGuardNames, p.edgeGuard))},
+      {"evasion", std::string(enumName(kEvasionNames, p.evasion))},
       {"r_n", fmt::format("{:.6g}", radius_)},
       {"free_measure_m2", fmt::format("{:.6g}", freeMeasure_)},
   };

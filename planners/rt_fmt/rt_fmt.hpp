@@ -62,6 +62,8 @@ class RtFmt final : public Planner {
   std::uint64_t rootHandBacks() const { return rootHandBacks_; }
   /// Ticks at which edge_guard cut the plan to the root.
   std::uint64_t edgeGuardStops() const { return edgeGuardStops_; }
+  /// Ticks at which evasion published a step away from the obstacles.
+  std::uint64_t evasionSteps() const { return evasionSteps_; }
   /// Whether node `id` is obstructed by the last context's obstacles (tests).
   bool isObstructed(std::size_t id) const { return obstructed_[id] != 0; }
   /// Tree nodes found within r_b of a sensed obstacle, summed over the contexts so far, and
@@ -138,6 +140,12 @@ class RtFmt final : public Planner {
   std::vector<Id> pathToRoot(Id node) const;
   /// edge_guard: path_[0] -> path_[1] within the robot's radius of a sensed footprint.
   bool firstEdgeIsUnsafe() const;
+  /// edge_guard: the segment [a, b] passes within the robot's radius of a sensed footprint.
+  bool segmentIsUnsafe(const Vec2& a, const Vec2& b) const;
+  /// Distance from p to the nearest current or predicted footprint of a sensed obstacle.
+  double clearance(const Vec2& p) const;
+  /// evasion: the root's child to step to (kNone: stay).
+  std::int32_t evasionStep() const;
   std::vector<Id> greedyDescent();
   std::vector<Id> argminCostToGo() const;
   void setRoot(Id node);
@@ -240,6 +248,7 @@ class RtFmt final : public Planner {
   std::int32_t contextRoot_ = kNone;  ///< the root at the last UpdateContext
   std::uint64_t rootChanges_ = 0;
   std::uint64_t rootHandBacks_ = 0;
+  std::uint64_t evasionSteps_ = 0;    ///< ticks at which evasion stepped away from the obstacles
   std::uint64_t edgeGuardStops_ = 0;  ///< ticks at which edge_guard kept the robot at the root
   std::uint64_t sensedNodes_ = 0;
   std::uint64_t obstructionChanges_ = 0;

@@ -45,6 +45,9 @@ ParamSchema RtFmtParams::schema() {
                      "stay at the root when the plan's first edge passes within the robot's "
                      "radius of a sensed obstacle (on; safe) or not (off, as the code and the "
                      "paper)")
+      .addEnumOrAuto("evasion", kEvasionNames,
+                     "with no path and the root obstructed, step to the root's child farthest "
+                     "from the obstacles (on; safe) or stay (off, as the code and the paper)")
       .addInt("reopen_guard_passes", 3, 0, 1000000,
               "fail after this many fruitless reopen passes; 0 = never (the code's endless loop)")
       .addInt("max_trials_per_sample", 1000, 1, 1000000,
@@ -91,6 +94,7 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
   p.predictionHorizonS = set.real("prediction_horizon_s");
   p.edgeGuard =
       pickSafe("edge_guard", kEdgeGuardNames, EdgeGuard::kOff, EdgeGuard::kOff, EdgeGuard::kOn);
+  p.evasion = pickSafe("evasion", kEvasionNames, Evasion::kOff, Evasion::kOff, Evasion::kOn);
   p.reopenGuardPasses = set.integer("reopen_guard_passes");
   p.maxTrialsPerSample = set.integer("max_trials_per_sample");
   return p;

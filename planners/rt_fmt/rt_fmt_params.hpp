@@ -83,6 +83,13 @@ enum class EdgeGuard { kOff, kOn };
 inline constexpr EnumTable<EdgeGuard, 2> kEdgeGuardNames{
     {{EdgeGuard::kOff, "off"}, {EdgeGuard::kOn, "on"}}};
 
+/// What the robot does when it has no path to follow and its root is obstructed (it would be
+/// under root_blocking=blocked): stay, or step to the root's child farthest from the sensed
+/// obstacles' current and predicted footprints (docs/rt-fmt.md, "Safe preset").
+enum class Evasion { kOff, kOn };
+inline constexpr EnumTable<Evasion, 2> kEvasionNames{
+    {{Evasion::kOff, "off"}, {Evasion::kOn, "on"}}};
+
 /// Which text the `auto` switches follow; `safe` is ours (docs/rt-fmt.md, "Safe preset").
 enum class RtFmtPreset { kReferenceCode, kPaper, kSafe };
 inline constexpr EnumTable<RtFmtPreset, 3> kRtFmtPresetNames{
@@ -107,6 +114,7 @@ struct RtFmtParams {
   PredictiveBlocking predictiveBlocking = PredictiveBlocking::kOff;
   double predictionHorizonS = 2.0;  ///< H of predictive blocking [s]
   EdgeGuard edgeGuard = EdgeGuard::kOff;
+  Evasion evasion = Evasion::kOff;
   /// Declare failure after this many consecutive reopen passes that connect no node while
   /// nothing else changes (0: never, which can loop forever as the authors' code does).
   std::int64_t reopenGuardPasses = 3;

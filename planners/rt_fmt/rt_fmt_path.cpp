@@ -112,6 +112,14 @@ void RtFmt::generatePath() {
     reachesGoal = false;
     ++edgeGuardStops_;
   }
+  if (params_.evasion == Evasion::kOn && path_.size() < 2) {
+    const std::int32_t step = evasionStep();
+    if (step != kNone) {
+      path_ = {root_, static_cast<Id>(step)};
+      reachesGoal = false;
+      ++evasionSteps_;
+    }
+  }
   // The goal joining the tree completes RT-FMT's planning (the authors' drivers start the
   // robot of Experiment 1 then); a global path cut before a blocked node is a local one.
   plan_.status = reachesGoal ? PlanStatus::kSolved : PlanStatus::kLocalPath;
@@ -126,12 +134,52 @@ void RtFmt::generatePath() {
 }
 
 bool RtFmt::firstEdgeIsUnsafe() const {
-  const Vec2& a = position_[path_[0]];
-  const Vec2& b = position_[path_[1]];
+  return segmentIsUnsafe(position_[path_[0]], position_[path_[1]]);
+}
+
+bool RtFmt::segmentIsUnsafe(const Vec2& a, const Vec2& b) const {
   return std::any_of(
       sensedObstacles_.begin(), sensedObstacles_.end(), [&](const ObstacleObservation& o) {
         return segmentDistanceToFootprint(a, b, o.center, o.shape) < problem_.robotRadius;
       });
+}
+
+double RtFmt::clearance(const Vec2& p) const {
+  double nearest = kInf;
+  std::vector<Vec2> centres;
+  for (const ObstacleObservation& o : sensedObstacles_) {
+    blockingCentres(o, params_, centres);
+    for (const Vec2& c : centres) {
+      nearest = std::min(nearest, distanceToFootprint(p, c, o.shape));
+    }
+  }
+  return nearest;
+}
+
+std::int32_t RtFmt::evasionStep() const {
+  // Only when the root is where an obstacle blocks (now or, with prediction, soon): then the
+  // root's child with the largest clearance, if it gains clearance and its edge is safe.
+  const Vec2& here = position_[root_];
+  const bool threatened =
+      std::any_of(sensedObstacles_.begin(), sensedObstacles_.end(), [&](const auto& o) {
+        std::vector<Vec2> centres;
+        blockingCentres(o, params_, centres);
+        return std::any_of(centres.begin(), centres.end(),
+                           [&](const Vec2& c) { return obstructs(here, c, o.shape, params_); });
+      });
+  if (!threatened) {
+    return kNone;
+  }
+  std::int32_t best = kNone;
+  double bestClearance = clearance(here);
+  for (Id c : children_[root_]) {  // in child order: deterministic ties
+    const double gained = clearance(position_[c]);
+    if (gained > bestClearance && !segmentIsUnsafe(here, position_[c])) {
+      bestClearance = gained;
+      best = static_cast<std::int32_t>(c);
+    }
+  }
+  return best;
 }
 
 void RtFmt::handOverRoot(const Vec2& robot) {
