@@ -204,6 +204,11 @@ double RtFmt::costNear(const Vec2& p) const {
   return nearest ? cost(nearest->id) : std::numeric_limits<double>::infinity();
 }
 
+bool RtFmt::obstructedNear(const Vec2& p) const {
+  const auto nearest = index_->nearest(p);
+  return nearest && obstructed_[nearest->id] != 0;
+}
+
 TreeSnapshot RtFmt::tree() const {
   TreeSnapshot snapshot;
   std::vector<std::int32_t> remap(nodeCount(), TreeSnapshot::kNoParent);

@@ -64,8 +64,8 @@ class RtFmt final : public Planner {
   std::uint64_t edgeGuardStops() const { return edgeGuardStops_; }
   /// Ticks at which evasion published a step away from the obstacles.
   std::uint64_t evasionSteps() const { return evasionSteps_; }
-  /// Whether node `id` is obstructed by the last context's obstacles (tests).
-  bool isObstructed(std::size_t id) const { return obstructed_[id] != 0; }
+  /// Whether the node nearest to p is obstructed by the last context's obstacles (tests).
+  bool obstructedNear(const Vec2& p) const;
   /// Tree nodes found within r_b of a sensed obstacle, summed over the contexts so far, and
   /// how many of them changed state (newly obstructed or freed): UpdateContext's work.
   std::uint64_t sensedNodes() const { return sensedNodes_; }

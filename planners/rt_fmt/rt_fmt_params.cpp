@@ -39,7 +39,7 @@ ParamSchema RtFmtParams::schema() {
       .addEnumOrAuto("predictive_blocking", kPredictiveBlockingNames,
                      "also block along the obstacle's velocity over prediction_horizon_s (on; "
                      "safe) or not (off, as the code and the paper)")
-      .addReal("prediction_horizon_s", 2.0, 0.0, 60.0,
+      .addReal("prediction_horizon_s", 0.5, 0.0, 60.0,
                "horizon H [s] of predictive_blocking: positions centre + velocity * t, t <= H")
       .addEnumOrAuto("edge_guard", kEdgeGuardNames,
                      "stay at the root when the plan's first edge passes within the robot's "
@@ -48,6 +48,9 @@ ParamSchema RtFmtParams::schema() {
       .addEnumOrAuto("evasion", kEvasionNames,
                      "with no path and the root obstructed, step to the root's child farthest "
                      "from the obstacles (on; safe) or stay (off, as the code and the paper)")
+      .addReal("evasion_distance", 0.0, 0.0, 1e6,
+               "evasion steps away when the root is closer than this [m] to a current or "
+               "predicted footprint; 0 = whenever the root is within r_b of one")
       .addInt("reopen_guard_passes", 3, 0, 1000000,
               "fail after this many fruitless reopen passes; 0 = never (the code's endless loop)")
       .addInt("max_trials_per_sample", 1000, 1, 1000000,
@@ -94,6 +97,7 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
   p.predictionHorizonS = set.real("prediction_horizon_s");
   p.edgeGuard =
       pickSafe("edge_guard", kEdgeGuardNames, EdgeGuard::kOff, EdgeGuard::kOff, EdgeGuard::kOn);
+  p.evasionDistance = set.real("evasion_distance");
   p.evasion = pickSafe("evasion", kEvasionNames, Evasion::kOff, Evasion::kOff, Evasion::kOn);
   p.reopenGuardPasses = set.integer("reopen_guard_passes");
   p.maxTrialsPerSample = set.integer("max_trials_per_sample");

@@ -112,9 +112,12 @@ struct RtFmtParams {
   RootBlocking rootBlocking = RootBlocking::kBlocked;
   BlockingShape blockingShape = BlockingShape::kCenter;
   PredictiveBlocking predictiveBlocking = PredictiveBlocking::kOff;
-  double predictionHorizonS = 2.0;  ///< H of predictive blocking [s]
+  double predictionHorizonS = 0.5;  ///< H of predictive blocking [s]
   EdgeGuard edgeGuard = EdgeGuard::kOff;
   Evasion evasion = Evasion::kOff;
+  /// evasion steps away when the root is closer than this to a current or predicted
+  /// footprint [m]; 0 = whenever the root is obstructed (within r_b)
+  double evasionDistance = 0.0;
   /// Declare failure after this many consecutive reopen passes that connect no node while
   /// nothing else changes (0: never, which can loop forever as the authors' code does).
   std::int64_t reopenGuardPasses = 3;

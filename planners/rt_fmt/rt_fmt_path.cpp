@@ -161,12 +161,15 @@ std::int32_t RtFmt::evasionStep() const {
   // root's child with the largest clearance, if it gains clearance and its edge is safe.
   const Vec2& here = position_[root_];
   const bool threatened =
-      std::any_of(sensedObstacles_.begin(), sensedObstacles_.end(), [&](const auto& o) {
-        std::vector<Vec2> centres;
-        blockingCentres(o, params_, centres);
-        return std::any_of(centres.begin(), centres.end(),
-                           [&](const Vec2& c) { return obstructs(here, c, o.shape, params_); });
-      });
+      params_.evasionDistance > 0.0
+          ? clearance(here) < params_.evasionDistance
+          : std::any_of(sensedObstacles_.begin(), sensedObstacles_.end(), [&](const auto& o) {
+              std::vector<Vec2> centres;
+              blockingCentres(o, params_, centres);
+              return std::any_of(centres.begin(), centres.end(), [&](const Vec2& c) {
+                return obstructs(here, c, o.shape, params_);
+              });
+            });
   if (!threatened) {
     return kNone;
   }

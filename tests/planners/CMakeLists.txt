@@ -5,6 +5,7 @@ rtplan_add_test(rtplan_planners_test LIBS rtplan::conformance SOURCES
   rt_fmt_test.cpp
   goal_sequence_planners_test.cpp
   rt_fmt_fidelity_test.cpp
+  rt_fmt_safe_test.cpp
   rt_rrt_star_fidelity_test.cpp
 )
 # Multi-seed acceptance runs on the real scenes; skipped by the sanitizer preset.

@@ -1,0 +1,122 @@
+// RT-FMT's blocking_shape and predictive_blocking switches on a hand-placed obstacle, and the
+// safe preset (docs/rt-fmt.md, "Blocking shape" and "Safe preset") over a maze Experiment 3
+// trial with the planner invariants checked after every tick.
+#include <algorithm>
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "rt_fmt/rt_fmt.hpp"
+#include "rtplan/framework/trial.hpp"
+#include "test_support.hpp"
+
+namespace rtplan {
+namespace {
+
+using ::testing::IsEmpty;
+
+/// A maze tree with the goal in it (ticked by hand, no robot motion), and its global path.
+struct PlannedMaze {
+  Scenario maze = testing::scenario("maze");
+  std::unique_ptr<planners::RtFmt> planner;
+  std::vector<Vec2> path;
+
+  explicit PlannedMaze(const planners::RtFmtParams& params) {
+    planner = std::make_unique<planners::RtFmt>(planningProblem(maze, 1500), params, Rng(4));
+    PlannerContext context;
+    context.goal = maze.goal;
+    for (int tick = 0; tick < 5000 && !reachesGoal(testing::generate(*planner).status); ++tick) {
+      planner->updateContext(context);
+      for (int i = 0; i < 32; ++i) {
+        planner->iterate();
+      }
+    }
+    path = planner->currentPlan().waypoints;
+  }
+
+  void sense(const ObstacleObservation& obstacle) {
+    PlannerContext context;
+    context.goal = maze.goal;
+    context.obstacles = {obstacle};
+    planner->updateContext(context);
+  }
+};
+
+planners::RtFmtParams withShape(planners::BlockingShape shape) {
+  planners::RtFmtParams params;
+  params.blockingShape = shape;
+  return params;
+}
+
+TEST(RtFmtBlockingShape, ABoxBlocksANodeInsideItsFootprintOnlyUnderFootprint) {
+  // A 6 m x 0.5 m box whose centre is 2.5 m (> r_b = 2 m) from a node of the global path
+  // that lies inside the box: the code's centre rule misses the node, the footprint rule
+  // blocks it.
+  for (const auto shape : {planners::BlockingShape::kCenter, planners::BlockingShape::kFootprint}) {
+    PlannedMaze m(withShape(shape));
+    ASSERT_GE(m.path.size(), 4U);
+    const Vec2 node = m.path[m.path.size() / 2];
+    const ObstacleObservation box{node + Vec2(2.5, 0.0), Vec2::Zero(), BoxShape{{6.0, 0.5}}};
+    m.sense(box);
+    EXPECT_THAT(m.planner->checkInvariants(), IsEmpty());
+    EXPECT_EQ(m.planner->obstructedNear(node), shape == planners::BlockingShape::kFootprint)
+        << enumName(planners::kBlockingShapeNames, shape);
+  }
+}
+
+TEST(RtFmtPredictiveBlocking, BlocksTheObstaclesPredictedTrackButNotBehindIt) {
+  for (const auto predictive :
+       {planners::PredictiveBlocking::kOff, planners::PredictiveBlocking::kOn}) {
+    planners::RtFmtParams params;
+    params.predictiveBlocking = predictive;
+    params.predictionHorizonS = 2.0;
+    PlannedMaze m(params);
+    ASSERT_GE(m.path.size(), 4U);
+    // Two path nodes at least 7 m apart: the obstacle starts 3 m ahead of `behind`, heading
+    // for `ahead`, and reaches it at t = H.
+    const Vec2 behind = m.path[1];
+    const auto far = std::find_if(m.path.begin(), m.path.end(),
+                                  [&](const Vec2& p) { return (p - behind).norm() > 7.0; });
+    ASSERT_NE(far, m.path.end());
+    const Vec2 ahead = *far;
+    const Vec2 heading = (ahead - behind).normalized();
+    const Vec2 start = behind + 3.0 * heading;
+    const Vec2 velocity = (ahead - start) / params.predictionHorizonS;
+    m.sense(ObstacleObservation{start, velocity, DiscShape{0.5}});
+    EXPECT_THAT(m.planner->checkInvariants(), IsEmpty());
+    const bool on = predictive == planners::PredictiveBlocking::kOn;
+    EXPECT_EQ(m.planner->obstructedNear(ahead), on);  // on the predicted track, > r_b away now
+    EXPECT_FALSE(m.planner->obstructedNear(behind));  // 3 m behind: never on the track
+    const Vec2 midway = 0.5 * (start + ahead);
+    if ((midway - start).norm() > params.blockingRadius) {
+      EXPECT_EQ(m.planner->obstructedNear(midway), on);
+    }
+  }
+}
+
+TEST(RtFmtSafePreset, KeepsThePlannerInvariantsOverAMazeExperiment3Trial) {
+  TrialConfig config;
+  config.experiment = Experiment::kDynamic;
+  config.samples = 4500;
+  config.seed = 14;  // under blocked_path=stop alone the robot waits here and is hit
+  config.plannerParams = {{"preset", "safe"}};
+  std::int64_t checked = 0;
+  std::uint64_t evasionSteps = 0;
+  const TrialRecord r =
+      testing::runTicked(testing::scenario("maze"), testing::builtins().planners.get("rt_fmt"),
+                         config,
+                         [&](const Planner& planner, std::int64_t tick) {
+                           ++checked;
+                           ASSERT_THAT(planner.checkInvariants(), IsEmpty()) << "tick " << tick;
+                           const auto& rtFmt = dynamic_cast<const planners::RtFmt&>(planner);
+                           evasionSteps = rtFmt.evasionSteps();
+                         })
+          .record;
+  EXPECT_EQ(r.status, TrialStatus::kReachedGoal);
+  EXPECT_EQ(checked, r.ticks);
+  EXPECT_GT(evasionSteps, 0U);  // the obstacle came at the waiting robot, and it stepped away
+}
+
+}  // namespace
+}  // namespace rtplan
