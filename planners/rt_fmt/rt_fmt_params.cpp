@@ -34,8 +34,8 @@ ParamSchema RtFmtParams::schema() {
                      "the root can be blocked by a sensed obstacle like any node (blocked, as "
                      "the code and the paper) or never (exempt; safe)")
       .addEnumOrAuto("blocking_shape", kBlockingShapeNames,
-                     "nodes within r_b of a sensed obstacle's centre (center, as the code and "
-                     "the paper) or of its footprint (footprint; safe)")
+                     "nodes within r_b of a sensed obstacle's centre (center, as the code, the "
+                     "paper and safe) or of its footprint (footprint)")
       .addEnumOrAuto("predictive_blocking", kPredictiveBlockingNames,
                      "also block along the obstacle's velocity over prediction_horizon_s (on; "
                      "safe) or not (off, as the code and the paper)")
@@ -89,8 +89,10 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
   p.rootHandBack = set.enumeration("root_hand_back", kRootHandBackNames);
   p.rootBlocking = pickSafe("root_blocking", kRootBlockingNames, RootBlocking::kBlocked,
                             RootBlocking::kBlocked, RootBlocking::kExempt);
-  p.blockingShape = pickSafe("blocking_shape", kBlockingShapeNames, BlockingShape::kCenter,
-                             BlockingShape::kCenter, BlockingShape::kFootprint);
+  // safe keeps the centre rule: measured over 50 seeds it reaches the goal in every maze and
+  // mine trial, footprint in 49 of 50 mine trials (docs/rt-fmt.md, "Safe preset").
+  p.blockingShape =
+      pick("blocking_shape", kBlockingShapeNames, BlockingShape::kCenter, BlockingShape::kCenter);
   p.predictiveBlocking =
       pickSafe("predictive_blocking", kPredictiveBlockingNames, PredictiveBlocking::kOff,
                PredictiveBlocking::kOff, PredictiveBlocking::kOn);
