@@ -25,8 +25,9 @@ TEST(Registry, BuiltinPlannersAreExactlyThese) {
 }
 
 TEST(Registry, BuiltinEnvironmentsAreExactlyThese) {
-  EXPECT_THAT(testing::builtins().environments.names(),
-              ElementsAre("dynamic", "maze", "maze_tour", "mine", "mine_tour", "random_boxes", "wall"));
+  EXPECT_THAT(
+      testing::builtins().environments.names(),
+      ElementsAre("dynamic", "maze", "maze_tour", "mine", "mine_tour", "random_boxes", "wall"));
 }
 
 TEST(Registry, UnknownNameListsTheKnownOnes) {

@@ -1,10 +1,9 @@
 #pragma once
 
 #include <optional>
-#include <utility>
-
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
