@@ -1,6 +1,6 @@
 // The planner contract (rtplan::conformance) for every built-in planner with its defaults,
-// plus the paper presets of the real-time planners. A newly registered planner gets these
-// tests without any change here.
+// plus the paper presets of the real-time planners and RT-FMT's safe preset. A newly registered
+// planner gets these tests without any change here.
 #include "rtplan/conformance/planner_contract.hpp"
 #include "test_support.hpp"
 
@@ -18,6 +18,9 @@ std::vector<conformance::PlannerCase> builtinCases() {
       conformance::withParams(planners.get("rt_fmt"), "rt_fmt_paper", {{"preset", "paper"}});
   rtFmtPaper.capabilities.movesBeforeGlobalPath = false;
   cases.push_back(rtFmtPaper);
+  // Our safe real-time planner (docs/rt-fmt.md, "Safe preset").
+  cases.push_back(
+      conformance::withParams(planners.get("rt_fmt"), "rt_fmt_safe", {{"preset", "safe"}}));
   return cases;
 }
 
