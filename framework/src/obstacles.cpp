@@ -120,8 +120,11 @@ Vec2 DynamicObstacle::followRoute(double speed, double dt) {
   return (target - position_) / dt;
 }
 
-Vec2 DynamicObstacle::desiredVelocity(double dt) {
+Vec2 DynamicObstacle::desiredVelocity(double dt, bool redraw) {
   if (auto* walk = std::get_if<RandomWalkMotion>(&spec_.motion)) {
+    if (!redraw) {
+      return memory_;
+    }
     // x is drawn before z, as in RandomMotion.cs.
     const auto nx = static_cast<double>(rng_.uniformInt(0, 1999));
     const auto nz = static_cast<double>(rng_.uniformInt(0, 1999));
@@ -176,15 +179,7 @@ void DynamicObstacle::advance(double dt, const StaticWorld& world) {
   const std::int64_t updates = updatesUpTo(tick_ + 1) - updatesUpTo(tick_);
   ++tick_;
   if (updates == 0) {
-    // No update in this tick: coast with the last velocity (stopped by walls as usual).
-    const Vec2 old = position_;
-    const Vec2 next = old + memory_ * dt;
-    if (!spec_.collidesWithStatic || !fits(old, world) || fits(next, world)) {
-      position_ = next;
-      velocity_ = memory_;
-    } else {
-      velocity_ = Vec2::Zero();
-    }
+    move(dt, world, /*redraw=*/false);  // no update in this tick: coast, walls as usual
     return;
   }
   for (std::int64_t i = 0; i < updates; ++i) {
@@ -192,10 +187,10 @@ void DynamicObstacle::advance(double dt, const StaticWorld& world) {
   }
 }
 
-void DynamicObstacle::move(double h, const StaticWorld& world) {
+void DynamicObstacle::move(double h, const StaticWorld& world, bool redraw) {
   const std::size_t waypointBefore = nextWaypoint_;
   const Vec2 old = position_;
-  const Vec2 desired = desiredVelocity(h);
+  const Vec2 desired = desiredVelocity(h, redraw);
   const Vec2 step = desired * h;
   Vec2 next = old + step;
   // An obstacle that already overlaps static geometry (a badly placed start) moves freely

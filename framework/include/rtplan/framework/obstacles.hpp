@@ -123,12 +123,14 @@ class DynamicObstacle {
   ObstacleObservation observe() const { return {position_, velocity_, spec_.shape}; }
 
  private:
-  Vec2 desiredVelocity(double dt);
+  /// The velocity the model chooses for a step of dt; a random walk without `redraw` keeps
+  /// its last velocity (a tick between two updates of a rated walk).
+  Vec2 desiredVelocity(double dt, bool redraw = true);
   Vec2 followRoute(double speed, double dt);
   void placeOnRoute(bool closed);
   bool fits(const Vec2& center, const StaticWorld& world) const;
   /// Moves by one step of length h with the velocity the motion model chooses.
-  void move(double h, const StaticWorld& world);
+  void move(double h, const StaticWorld& world, bool redraw = true);
 
   DynamicObstacleSpec spec_;
   Rng rng_;
