@@ -92,6 +92,9 @@ RtRrtStar::Id RtRrtStar::addNode(const Vec2& x, Id parent) {
   blocked_.push_back(0);
   qsEpoch_.push_back(0);
   deadEpoch_.push_back(0);
+  nearOffset_.push_back(0);
+  nearCount_.push_back(0);
+  nearEpoch_.push_back(0);
   index_->add(id, x);
   if (blockedByRule(id) && !(params_.exemptRoot && parent == kNone)) {
     blocked_[id] = 1;  // a node inserted inside an obstacle's r_b is blocked at once
@@ -112,7 +115,7 @@ RtRrtStar::Id RtRrtStar::addNode(const Vec2& x, Id parent) {
 
 double RtRrtStar::rootCost() const { return blocked_[root_] ? kInf : 0.0; }
 
-double RtRrtStar::cost(Id node) {
+double RtRrtStar::walkCost(Id node) {
   // Section 4.4's lazy cost-to-reach: walk up to the nearest ancestor whose cost is current
   // (or the root), then fill the chain back down. A blocked node is infinite, and so is
   // everything below it. Work: O(depth) after an invalidation, O(1) when current.
@@ -164,6 +167,28 @@ void RtRrtStar::reviveAncestors(Id node) {
       deadEpoch_[y] = 0;
     }
   }
+}
+
+RtRrtStar::NearRange RtRrtStar::nearOfNode(Id node) {
+  // The rewiring queues visit the same nodes again and again once the tree has stopped
+  // growing (the steady state of a trial); their balls are then answered from the arena. A
+  // list is the index's answer itself, in its order, so every result is unchanged.
+  if (nearCacheNodes_ != position_.size()) {
+    nearCacheNodes_ = position_.size();
+    ++nearCacheEpoch_;
+    nearArena_.clear();
+  }
+  if (nearEpoch_[node] != nearCacheEpoch_) {
+    index_->near(position_[node], searchBall(), near_);
+    nearEpoch_[node] = nearCacheEpoch_;
+    nearOffset_[node] = static_cast<std::uint32_t>(nearArena_.size());
+    nearCount_[node] = static_cast<std::uint32_t>(near_.size());
+    for (Id x : near_) {
+      nearArena_.push_back({x, nodeDistance(x, node)});
+    }
+  }
+  const Near* first = nearArena_.data() + nearOffset_[node];
+  return {first, first + nearCount_[node]};
 }
 
 bool RtRrtStar::collisionFree(const Vec2& a, const Vec2& b) {
@@ -321,12 +346,11 @@ void RtRrtStar::rewireRandomNode() {
     if (std::isinf(cr)) {
       continue;
     }
-    index_->near(position_[xr], searchBall(), near_);
-    for (Id xNear : near_) {
+    for (const auto& [xNear, distance] : nearOfNode(xr)) {
       if (xNear == xr || xNear == root_ || blocked_[xNear] || xNear == parent_[xr]) {
         continue;
       }
-      const double through = cr + nodeDistance(xNear, xr);
+      const double through = cr + distance;
       if (through < cost(xNear) && collisionFree(position_[xr], position_[xNear])) {
         reparent(xNear, xr);
         qr_.push_back(xNear);
@@ -359,13 +383,12 @@ void RtRrtStar::rewireFromRoot() {
     if (!std::isinf(cs)) {
       circleCost_ = cs;
     }
-    index_->near(position_[xs], searchBall(), near_);
-    for (Id xNear : near_) {
+    for (const auto& [xNear, distance] : nearOfNode(xs)) {
       if (xNear == xs || xNear == root_) {
         continue;
       }
       const double old = cost(xNear);
-      const double through = cs + nodeDistance(xNear, xs);
+      const double through = cs + distance;
       if (!blocked_[xNear] && through < old && collisionFree(position_[xs], position_[xNear])) {
         reparent(xNear, xs);
       }

@@ -77,7 +77,10 @@ class RtRrtStar final : public Planner {
 
   Id addNode(const Vec2& x, Id parent);
   void reparent(Id node, Id newParent);
-  double cost(Id node);
+  double cost(Id node) {  // the current cached value inline; the lazy walk out of line
+    return node != root_ && nodeStamp_[node] == costStamp_ ? cost_[node] : walkCost(node);
+  }
+  double walkCost(Id node);
   double rootCost() const;
   void invalidateCosts() { ++costStamp_; }
   bool collisionFree(const Vec2& a, const Vec2& b);
@@ -88,6 +91,18 @@ class RtRrtStar final : public Planner {
   bool isDeadEnd(Id node) const { return deadEpoch_[node] == goalEpoch_; }
   double h(Id node) const;
   double nodeDistance(Id a, Id b) const;
+  /// A member of a tree node's X_near with its distance to that node (nodeDistance(id, node)).
+  struct Near {
+    Id id;
+    double distance;
+  };
+  struct NearRange {
+    const Near* first;
+    const Near* last;
+    const Near* begin() const { return first; }
+    const Near* end() const { return last; }
+  };
+  NearRange nearOfNode(Id node);
 
   PlanningProblem problem_;
   RtRrtStarParams params_;
@@ -143,6 +158,15 @@ class RtRrtStar final : public Planner {
   bool failed_ = false;
   PlannerCounters counters_;
   std::vector<Id> near_;
+  // X_near of tree nodes (nearOfNode): the ball of eq. (2) and the index depend only on the
+  // node count, so a node's X_near stays valid until the next node is added. Lists live in one
+  // arena, cleared when the tree grows; nearEpoch_[x] == nearCacheEpoch_ marks a valid list.
+  std::vector<Near> nearArena_;
+  std::vector<std::uint32_t> nearOffset_;
+  std::vector<std::uint32_t> nearCount_;
+  std::vector<std::uint64_t> nearEpoch_;
+  std::uint64_t nearCacheEpoch_ = 1;
+  std::size_t nearCacheNodes_ = 0;
   std::vector<Id> planNodes_;
   Plan plan_;
 };
