@@ -92,7 +92,7 @@ RtRrtStar::Id RtRrtStar::addNode(const Vec2& x, Id parent) {
   blocked_.push_back(0);
   qsEpoch_.push_back(0);
   deadEpoch_.push_back(0);
-  nearOffset_.push_back(0);
+  nearFirst_.push_back(nullptr);
   nearCount_.push_back(0);
   nearEpoch_.push_back(0);
   index_->add(id, x);
@@ -176,18 +176,32 @@ RtRrtStar::NearRange RtRrtStar::nearOfNode(Id node) {
   if (nearCacheNodes_ != position_.size()) {
     nearCacheNodes_ = position_.size();
     ++nearCacheEpoch_;
-    nearArena_.clear();
+    for (std::size_t b = 0; b < nearBlocksUsed_; ++b) {
+      nearBlocks_[b].clear();  // keeps the capacity
+    }
+    nearBlocksUsed_ = 0;
   }
   if (nearEpoch_[node] != nearCacheEpoch_) {
     index_->near(position_[node], searchBall(), near_);
-    nearEpoch_[node] = nearCacheEpoch_;
-    nearOffset_[node] = static_cast<std::uint32_t>(nearArena_.size());
-    nearCount_[node] = static_cast<std::uint32_t>(near_.size());
-    for (Id x : near_) {
-      nearArena_.push_back({x, nodeDistance(x, node)});
+    // The current block if the list fits, else the next one (reserved once, reused after).
+    if (nearBlocksUsed_ == 0 || nearBlocks_[nearBlocksUsed_ - 1].size() + near_.size() >
+                                    nearBlocks_[nearBlocksUsed_ - 1].capacity()) {
+      if (nearBlocksUsed_ == nearBlocks_.size()) {
+        nearBlocks_.emplace_back();
+      }
+      std::vector<Near>& block = nearBlocks_[nearBlocksUsed_++];
+      block.reserve(std::max(kNearBlock, near_.size()));
     }
+    std::vector<Near>& block = nearBlocks_[nearBlocksUsed_ - 1];
+    const std::size_t start = block.size();
+    for (Id x : near_) {
+      block.push_back({x, nodeDistance(x, node)});
+    }
+    nearEpoch_[node] = nearCacheEpoch_;
+    nearFirst_[node] = block.data() + start;
+    nearCount_[node] = static_cast<std::uint32_t>(near_.size());
   }
-  const Near* first = nearArena_.data() + nearOffset_[node];
+  const Near* first = nearFirst_[node];
   return {first, first + nearCount_[node]};
 }
 

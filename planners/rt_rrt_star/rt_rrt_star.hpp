@@ -159,10 +159,13 @@ class RtRrtStar final : public Planner {
   PlannerCounters counters_;
   std::vector<Id> near_;
   // X_near of tree nodes (nearOfNode): the ball of eq. (2) and the index depend only on the
-  // node count, so a node's X_near stays valid until the next node is added. Lists live in one
-  // arena, cleared when the tree grows; nearEpoch_[x] == nearCacheEpoch_ marks a valid list.
-  std::vector<Near> nearArena_;
-  std::vector<std::uint32_t> nearOffset_;
+  // node count, so a node's X_near stays valid until the next node is added. Lists live in
+  // fixed-capacity blocks that are reused and never reallocated (no tick pays for copying a
+  // grown arena); nearEpoch_[x] == nearCacheEpoch_ marks a valid list.
+  static constexpr std::size_t kNearBlock = 4096;
+  std::vector<std::vector<Near>> nearBlocks_;
+  std::size_t nearBlocksUsed_ = 0;  // blocks [0, used) hold lists of the current epoch
+  std::vector<const Near*> nearFirst_;
   std::vector<std::uint32_t> nearCount_;
   std::vector<std::uint64_t> nearEpoch_;
   std::uint64_t nearCacheEpoch_ = 1;
