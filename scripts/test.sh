@@ -5,19 +5,29 @@
 # RTPLAN_SKIP_ASAN=1 the sanitizer preset.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/install-deps.sh
+# Each phase prints its wall time at the end (CI's budget is about 15 minutes in all).
+phases=()
+phase() {  # phase NAME COMMAND...
+  local name=$1 start=$SECONDS
+  shift
+  "$@"
+  phases+=("$name $((SECONDS - start)) s")
+}
+phase install-deps scripts/install-deps.sh
 jobs=$(nproc)
-cmake --preset ci
-cmake --build --preset ci -j "$jobs"
-ctest --preset ci -j "$jobs"
-scripts/format-check.sh
+phase ci-configure cmake --preset ci
+phase ci-build cmake --build --preset ci -j "$jobs"
+phase ci-test ctest --preset ci -j "$jobs"
+phase format scripts/format-check.sh
 if [[ "${RTPLAN_SKIP_FUZZ:-0}" != 1 ]]; then
-  scripts/fuzz.sh "${RTPLAN_FUZZ_RUNS:-200000}"
+  phase fuzz scripts/fuzz.sh "${RTPLAN_FUZZ_RUNS:-200000}"
 fi
 if [[ "${RTPLAN_SKIP_ASAN:-0}" != 1 ]]; then
-  cmake --preset asan
-  cmake --build --preset asan -j "$jobs"
+  phase asan-configure cmake --preset asan
+  phase asan-build cmake --build --preset asan -j "$jobs"
   # The package tests build and install whole consumer projects: they check the CMake
   # package, not memory safety, and the ci preset runs them already.
-  ctest --preset asan -j "$jobs" -LE 'bench|package|rtplan_rt_fmt_paper_test|rtplan_rt_rrt_star_test|rtplan_pinned_records_test'
+  phase asan-test ctest --preset asan -j "$jobs" \
+    -LE 'bench|package|rtplan_rt_fmt_paper_test|rtplan_rt_rrt_star_test|rtplan_pinned_records_test'
 fi
+echo "test.sh: all passed in $SECONDS s: ${phases[*]/%/;}"

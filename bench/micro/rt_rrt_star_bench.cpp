@@ -52,10 +52,10 @@ void tickCounters(benchmark::State& state, const std::string& prefix, std::vecto
 }
 
 /// A planner whose k = `samples` attempts are spent, the robot still at the start.
-std::unique_ptr<Planner> grownPlanner(const Scenario& scenario, const std::string& preset,
+std::unique_ptr<Planner> grownPlanner(const Scenario& scenario, const ParamOverrides& params,
                                       std::size_t samples) {
   std::unique_ptr<Planner> planner =
-      makePlanner(planners::RtRrtStar::entry(), scenario, samples, 1, {{"preset", preset}});
+      makePlanner(planners::RtRrtStar::entry(), scenario, samples, 1, params);
   PlannerContext context;
   context.goal = scenario.goal;
   const auto ticks = static_cast<int>(samples / kIterationsPerTick) + 2;
@@ -71,7 +71,7 @@ std::unique_ptr<Planner> grownPlanner(const Scenario& scenario, const std::strin
 
 void iterationBench(benchmark::State& state, const Scenario& scenario, const std::string& preset,
                     std::size_t samples) {
-  std::unique_ptr<Planner> planner = grownPlanner(scenario, preset, samples);
+  std::unique_ptr<Planner> planner = grownPlanner(scenario, {{"preset", preset}}, samples);
   const PlannerCounters before = planner->counters();
   for (auto _ : state) {
     benchmark::DoNotOptimize(planner->iterate());
@@ -125,9 +125,9 @@ void tickBench(benchmark::State& state, const Scenario& scenario, const std::str
 /// Steady-state ticks of Experiment 3: the tree grown first (robot at the start), then the
 /// calls of TrialSimulation::step() by hand: obstacles, context, N_e iterations, GeneratePath,
 /// the robot's step and the root hand-over; per-tick thread CPU covers the planner's calls.
-void steadyTickBench(benchmark::State& state, const Scenario& scenario, const std::string& preset,
-                     std::size_t samples) {
-  std::unique_ptr<Planner> planner = grownPlanner(scenario, preset, samples);
+void steadyTickBench(benchmark::State& state, const Scenario& scenario,
+                     const ParamOverrides& params, std::size_t samples) {
+  std::unique_ptr<Planner> planner = grownPlanner(scenario, params, samples);
   std::vector<DynamicObstacle> obstacles;
   for (std::size_t i = 0; i < scenario.dynamicObstacles.size(); ++i) {
     const DynamicObstacleSpec& spec = scenario.dynamicObstacles[i];
@@ -189,12 +189,27 @@ void registerBenchmarks(const Registries& registries) {
                         envName, samples, kIterationsPerTick)
                 .c_str(),
             [scenario, preset, samples](benchmark::State& state) {
-              steadyTickBench(state, scenario, preset, samples);
+              steadyTickBench(state, scenario, {{"preset", preset}}, samples);
             })
             ->Iterations(400)
             ->Unit(benchmark::kMicrosecond);
       }
     }
+    // The declared faster variant (docs/rt-rrt-star.md, "search_ball_floor"): eq. (2)'s ball
+    // without the robot-radius floor, so |X_near| stays about k_max as the density grows.
+    const std::string envName = "maze";
+    const Scenario scenario = environments::resolveScenario(registries.environments, envName);
+    benchmark::RegisterBenchmark(
+        fmt::format("rt_rrt_star_steady_tick/preset=rtfmt_baseline/search_ball_floor=0.01/"
+                    "env={}/samples={}/n_e={}",
+                    envName, samples, kIterationsPerTick)
+            .c_str(),
+        [scenario, samples](benchmark::State& state) {
+          steadyTickBench(state, scenario,
+                          {{"preset", "rtfmt_baseline"}, {"search_ball_floor", "0.01"}}, samples);
+        })
+        ->Iterations(400)
+        ->Unit(benchmark::kMicrosecond);
   }
 }
 
