@@ -138,6 +138,8 @@ class RtRrtStar final : public Planner {
   std::vector<BlockingObstacle> obstacles_;
   std::vector<std::uint8_t> blocked_;  // bytes, not vector<bool>: read in every rewiring step
   std::vector<Id> blockedList_;
+  std::vector<Id> blockScratch_;  // blockNodes' next blocked set (swapped with blockedList_)
+  std::vector<Id> blockHits_;     // blockNodes' per-obstacle hits, then the newly blocked
 
   // Rewiring queues. Q_s pushes a node once per restart (visitEpoch_ == rootEpoch_).
   std::deque<Id> qr_;

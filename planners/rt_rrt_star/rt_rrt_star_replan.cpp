@@ -56,8 +56,9 @@ void RtRrtStar::blockNodes(const std::vector<ObstacleObservation>& obstacles) {
   // through cost()); with the grid only among the obstacle's 3x3 window ([A], [F]). The set is
   // recomputed each tick, so a node recovers as soon as no obstacle covers it.
   obstacles_.clear();
-  std::vector<Id> next;
-  std::vector<Id> hit;
+  std::vector<Id>& next = blockScratch_;  // reused buffers: no allocation per tick
+  std::vector<Id>& hit = blockHits_;
+  next.clear();
   for (const ObstacleObservation& o : obstacles) {
     obstacles_.push_back({o.center, index_->blockRegion(o.center)});
     index_->nodesInRegion(obstacles_.back().region, o.center, blockingRadius_, hit);
@@ -72,7 +73,8 @@ void RtRrtStar::blockNodes(const std::vector<ObstacleObservation>& obstacles) {
     return;
   }
   // Q_s restarts when a newly blocked node is cheaper than the current circle ([N] 4.3).
-  std::vector<Id> newlyBlocked;
+  std::vector<Id>& newlyBlocked = blockHits_;
+  newlyBlocked.clear();
   std::set_difference(next.begin(), next.end(), blockedList_.begin(), blockedList_.end(),
                       std::back_inserter(newlyBlocked));
   double cheapest = kInf;
@@ -85,7 +87,7 @@ void RtRrtStar::blockNodes(const std::vector<ObstacleObservation>& obstacles) {
   for (Id x : next) {
     blocked_[x] = 1;
   }
-  blockedList_ = std::move(next);
+  blockedList_.swap(next);
   invalidateCosts();
   if (cheapest < circleCost_) {
     restartRootRewiring();
