@@ -14,6 +14,7 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include "bench_main.hpp"
 #include "rtplan/builtin.hpp"
 #include "rtplan/environments/scenario_io.hpp"
 #include "rtplan/framework/rng.hpp"
@@ -113,11 +114,5 @@ void registerBenchmarks(const Registries& registries) {
 int main(int argc, char** argv) {
   const rtplan::Registries registries = rtplan::makeBuiltinRegistries();
   rtplan::registerBenchmarks(registries);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
-    return 1;
-  }
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return rtplan::bench::runRegisteredBenchmarks(argc, argv);
 }

@@ -15,6 +15,7 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include "bench_main.hpp"
 #include "rtplan/framework/neighbor_index.hpp"
 #include "rtplan/framework/rng.hpp"
 
@@ -168,11 +169,5 @@ void registerBenchmarks() {
 
 int main(int argc, char** argv) {
   rtplan::registerBenchmarks();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
-    return 1;
-  }
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return rtplan::bench::runRegisteredBenchmarks(argc, argv);
 }

@@ -20,6 +20,7 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include "bench_main.hpp"
 #include "rt_rrt_star/rt_rrt_star.hpp"
 #include "rtplan/builtin.hpp"
 #include "rtplan/environments/scenario_io.hpp"
@@ -219,11 +220,5 @@ void registerBenchmarks(const Registries& registries) {
 int main(int argc, char** argv) {
   const rtplan::Registries registries = rtplan::makeBuiltinRegistries();
   rtplan::registerBenchmarks(registries);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
-    return 1;
-  }
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return rtplan::bench::runRegisteredBenchmarks(argc, argv);
 }
