@@ -13,7 +13,13 @@ foreach(name IN LISTS RTPLAN_MICRO_BENCHMARKS)
   # so that a benchmark that crashes or throws fails ctest (SkipWithError alone does not fail
   # the run in 1.7.1).
   if(RTPLAN_BUILD_TESTS)
-    add_test(NAME bench_smoke_${name} COMMAND ${target} --benchmark_min_time=0.01)
+    # The real-time planners' 45 000-sample cases run the same code as their 4500-sample
+    # ones and take most of the smoke time (a grown 45 000-node tree each): 4500 only.
+    set(filter "")
+    if(name STREQUAL "rt_fmt" OR name STREQUAL "rt_rrt_star")
+      set(filter "--benchmark_filter=samples=4500(/|$)")
+    endif()
+    add_test(NAME bench_smoke_${name} COMMAND ${target} --benchmark_min_time=0.01 ${filter})
     set_tests_properties(bench_smoke_${name} PROPERTIES LABELS bench TIMEOUT 120)
   endif()
 endforeach()

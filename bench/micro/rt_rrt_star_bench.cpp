@@ -197,7 +197,11 @@ void registerBenchmarks(const Registries& registries) {
       }
     }
     // The declared faster variant (docs/rt-rrt-star.md, "search_ball_floor"): eq. (2)'s ball
-    // without the robot-radius floor, so |X_near| stays about k_max as the density grows.
+    // without the robot-radius floor, so |X_near| stays about k_max as the density grows. At
+    // 4500 samples the floor does not bind (the same ticks as rtfmt_baseline): 45 000 only.
+    if (samples != 45000) {
+      continue;
+    }
     const std::string envName = "maze";
     const Scenario scenario = environments::resolveScenario(registries.environments, envName);
     benchmark::RegisterBenchmark(
