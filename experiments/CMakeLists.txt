@@ -11,6 +11,7 @@ add_library(rtplan_experiments SHARED
   src/claims.cpp
   src/rt_fmt_paper_claims.cpp
   src/slurm_script.cpp
+  src/replays.cpp
 )
 add_library(rtplan::experiments ALIAS rtplan_experiments)
 rtplan_target_defaults(rtplan_experiments)

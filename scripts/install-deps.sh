@@ -2,7 +2,8 @@
 # Installs rtplan's build dependencies from Debian 12's packages (needs root or sudo),
 # Debian's matplotlib for the report figures (used through /usr/bin/python3), clang 14 with
 # its libFuzzer runtime for the fuzz preset (docs/fuzzing.md), and GNU parallel, Slurm and
-# munge for the scale-out tests (docs/cluster.md).
+# munge for the scale-out tests (docs/cluster.md), and Chromium for the headless browser tests
+# of the replay page and the report (docs/replay.md).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build clang-format clang-tidy
@@ -12,6 +13,7 @@ packages=(
   python3-matplotlib python3-numpy
   clang-14 libclang-rt-14-dev
   parallel slurm-wlm munge
+  chromium  # tests/browser: the replay page and report.html in a real browser, headless
 )
 missing=()
 for p in "${packages[@]}"; do

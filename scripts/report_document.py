@@ -6,6 +6,7 @@ formatting and one builder per section, in report order (build_document).
 from __future__ import annotations
 
 import dataclasses
+import json
 import re
 from pathlib import Path
 from typing import Any, Optional
@@ -35,6 +36,7 @@ TABLE_METRICS = (
     Metric("first_motion_s", "First motion", "s"),
     Metric("tick_cpu_p99_us", "Tick CPU p99", "µs"),
 )
+REPLAY_FILE = re.compile(r"replays/[A-Za-z0-9._-]+\.html")
 METRIC_BY_KEY = {m.key: m for m in TABLE_METRICS + (Metric("planned_cost", "Planned cost", "m"),)}
 
 
@@ -365,6 +367,43 @@ def collision_blocks(data: Dataset) -> list:
                   rows, numeric={1, 3, 4, 5, 6})]
 
 
+def replay_blocks(out_dir: Path, warnings: list[str]) -> list:
+    """Links to the replay pages `rtplan experiment` wrote (replays/index.json): every failed
+    trial up to the index's cap, and one successful trial per group. Nothing without them."""
+    index_path = out_dir / "replays" / "index.json"
+    if not index_path.is_file():
+        return []
+    try:
+        index = json.loads(index_path.read_text(encoding="utf-8"))
+        entries = index["replays"]
+        cap, failed = int(index["max_failed"]), int(index["failed_trials"])
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        warnings.append(f"{index_path}: unreadable ({exc}); no replay links")
+        return []
+    items = {"failed": [], "success example": []}
+    for entry in entries:
+        if not isinstance(entry, dict) or not REPLAY_FILE.fullmatch(str(entry.get("file"))):
+            warnings.append(f"{index_path}: an entry without a replays/*.html file was skipped")
+            continue
+        if not (out_dir / entry["file"]).is_file():
+            warnings.append(f"{index_path}: {entry['file']} is missing; not linked")
+            continue
+        note = (f" (its re-run ended {entry['rerun_status']}: a wall-clock trial)"
+                if entry.get("rerun_status") else "")
+        items.setdefault(str(entry.get("reason")), []).append(
+            f"[{entry.get('key')}]({entry['file']}) {entry.get('status')}{note}")
+    blocks = [Heading(2, "Replays", "replays"),
+              Para("Each link opens a self-contained page that animates the trial tick by tick "
+                   "(docs/replay.md); the trials were re-run from their seeds. "
+                   f"Failed trials: {failed}, of which the first {min(failed, cap)} in key order "
+                   f"are replayed (cap {cap}).")]
+    if items["failed"]:
+        blocks += [Para("Failed trials:"), Bullets(items["failed"])]
+    if items["success example"]:
+        blocks += [Para("One successful trial per group:"), Bullets(items["success example"])]
+    return blocks
+
+
 def leg_blocks(data: Dataset) -> list:
     """Goal sequences: planning time per leg (summary.json's `legs`); the second leg against
     the first shows tree reuse. Nothing when no group has more than one leg."""
@@ -436,7 +475,8 @@ def build_document(data: Dataset, out_dir: Path, figures: dict[str, list[Figure]
     if claims:
         links.append("[Claims](#claims)")
     blocks.append(Para("Contents: " + " · ".join(links)))
-    extra = walk_rate_blocks(data) + collision_blocks(data) + leg_blocks(data)
+    extra = (walk_rate_blocks(data) + collision_blocks(data) + leg_blocks(data)
+             + replay_blocks(out_dir, data.warnings))
     for heading in (b for b in extra if isinstance(b, Heading)):
         links.insert(len(links) - (2 if claims else 1), f"[{heading.text}](#{heading.anchor})")
     blocks[-1] = Para("Contents: " + " · ".join(links))

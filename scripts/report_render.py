@@ -20,8 +20,9 @@ def md_escape(text: str) -> str:
 
 
 def md_inline(text: str) -> str:
-    """Escapes text outside `code` spans and [links](#x), which pass through."""
-    parts = re.split(r"(`[^`]*`|\[[^\]]*\]\(#[^)]*\))", text)
+    """Escapes text outside `code` spans and [links](#x) or [links](replays/x.html), which
+    pass through."""
+    parts = re.split(r"(`[^`]*`|\[[^\]]*\]\((?:#|replays/)[^)]*\))", text)
     return "".join(p if p.startswith(("`", "[")) else md_escape(p) for p in parts)
 
 
@@ -84,10 +85,11 @@ figcaption { font-size: 13px; color: #555; margin-top: .3em; }
 
 
 def html_inline(text: str) -> str:
-    """Escapes text; `code` spans become <code>, [text](#anchor) links become <a>."""
+    """Escapes text; `code` spans become <code>, [text](#anchor) links and links to the
+    replay pages ([text](replays/x.html)) become <a>."""
     out = html.escape(text, quote=False)
     out = re.sub(r"`([^`]*)`", r"<code>\1</code>", out)
-    return re.sub(r"\[([^\]]*)\]\((#[^)]*)\)", r'<a href="\2">\1</a>', out)
+    return re.sub(r"\[([^\]]*)\]\(((?:#|replays/)[^)]*)\)", r'<a href="\2">\1</a>', out)
 
 
 def html_table(table: Table) -> str:

@@ -13,6 +13,7 @@ add_subdirectory(regression)
 add_subdirectory(plugins)
 add_subdirectory(scale)
 add_subdirectory(robustness)
+add_subdirectory(browser)
 
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rtplan>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

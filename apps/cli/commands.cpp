@@ -18,6 +18,7 @@
 #include "rtplan/framework/record_json.hpp"
 #include "rtplan/framework/trial.hpp"
 #include "rtplan/metrics/summary.hpp"
+#include "rtplan/metrics/trial_replay.hpp"
 #include "rtplan/metrics/trial_svg.hpp"
 
 namespace rtplan::cli {
@@ -162,7 +163,19 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
   }
   config.plannerParams = parseSets(options.plannerSets);
 
-  const TrialResult result = runTrial(scenario, planner, config);
+  // The replay observes the trial after every tick; without --replay nothing watches it.
+  TrialResult result;
+  if (options.replayPath.empty()) {
+    result = runTrial(scenario, planner, config);
+  } else {
+    metrics::ReplayedTrial replayed = metrics::runTrialWithReplay(scenario, planner, config);
+    try {
+      writeFileAtomically(options.replayPath, replayed.page);
+    } catch (const ConfigError& e) {
+      throw ConfigError(fmt::format("--replay: {}", e.what()));
+    }
+    result = std::move(replayed.result);
+  }
   if (!options.svgPath.empty()) {
     try {
       writeFileAtomically(options.svgPath, metrics::renderTrialSvg(scenario, result));
@@ -243,10 +256,11 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
 
 void experiment(const Registries& registries, const std::string& suitePath,
                 const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet,
-                const std::string& reportScript) {
+                const std::string& reportScript, bool replays) {
   const experiments::Suite suite = experiments::loadSuiteFile(suitePath, registries);
   experiments::RunOptions options;
   options.reportScript = reportScript;
+  options.writeReplays = replays;
   options.jobs = jobs;
   options.shard = experiments::parseShard(shard);
   options.progress = quiet ? nullptr : &std::cerr;

@@ -25,6 +25,7 @@ struct RunOptions {
   double wallClockCapS = 0.0;  ///< > 0: end the trial as timeout after this wall-clock time
   bool json = false;
   std::string svgPath;
+  std::string replayPath;  ///< --replay: the trial's replay page (docs/replay.md)
 };
 
 struct CompareOptions {
@@ -42,7 +43,7 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
 void compare(const Registries& registries, const CompareOptions& options, std::ostream& out);
 void experiment(const Registries& registries, const std::string& suitePath,
                 const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet,
-                const std::string& reportScript);
+                const std::string& reportScript, bool replays);
 /// `experiment --emit slurm`: the Slurm job array, merge job and submit script of a sharded
 /// sweep (experiments/slurm_script.hpp), written into outDir; `shards` 0 = min(8, trials).
 void emitSlurm(const Registries& registries, const std::string& suitePath,

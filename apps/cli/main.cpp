@@ -153,6 +153,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1e7));
   runCmd->add_flag("--json", run.json, "print the trial record as one JSON object");
   runCmd->add_option("--svg", run.svgPath, "draw the trial to this SVG file");
+  runCmd->add_option("--replay", run.replayPath,
+                     "write the trial's replay, one self-contained HTML page (docs/replay.md)");
 
   CompareOptions compare;
   auto* compareCmd =
@@ -183,6 +185,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   experimentCmd->add_option("--shard", shard, "run only shard I of N (0-based), e.g. 3/16");
   experimentCmd->add_flag("--quiet", quiet, "no progress bar");
+  bool noReplays = false;
+  experimentCmd->add_flag("--no-replays", noReplays,
+                          "write no replay pages (replays/: failed trials and one success per "
+                          "group, docs/reports.md)");
   std::string emit;
   std::size_t emitShards = 0;
   experimentCmd
@@ -239,7 +245,8 @@ int main(int argc, char** argv) {
       if (shardsOption->count() != 0) {
         throw rtplan::ConfigError("--shards goes with --emit; to run one shard use --shard I/N");
       }
-      rtplan::cli::experiment(registries, suitePath, outDir, jobs, shard, quiet, reportScript);
+      rtplan::cli::experiment(registries, suitePath, outDir, jobs, shard, quiet, reportScript,
+                              !noReplays);
     } else if (mergeCmd->parsed()) {
       rtplan::cli::merge(mergeInputs, mergeOut, reportScript);
     }

@@ -17,6 +17,7 @@
 
 #include "fingerprint.hpp"
 #include "process.hpp"
+#include "replays.hpp"
 #include "rtplan/environments/scenario_io.hpp"
 #include "rtplan/experiments/claims.hpp"
 #include "rtplan/experiments/outputs.hpp"
@@ -62,25 +63,30 @@ metrics::SuiteTrial runOne(const Suite& suite, const Registries& registries,
   }
 }
 
+TrialConfig trialConfigOf(const Suite& suite, const TrialSpec& spec) {
+  TrialConfig config;
+  config.experiment = parseExperiment(spec.experiment);
+  config.samples = spec.samples;
+  config.seed = spec.seed;
+  config.dt = suite.dt;
+  config.iterationsPerTick = suite.iterationsPerTick;
+  config.timeLimitS = suite.timeLimitS;
+  config.wallClockCapS = suite.wallClockCapS;
+  if (suite.tickBudgetUs > 0.0) {
+    config.budgetMode = BudgetMode::kWallClock;
+    config.tickBudgetUs = suite.tickBudgetUs;
+  }
+  config.plannerParams = spec.config->params;
+  return config;
+}
+
 metrics::SuiteTrial runOne(const Suite& suite, const Registries& registries, const TrialSpec& spec,
                            const Scenario& scenario) {
   metrics::SuiteTrial trial;
   trial.identity = metrics::TrialIdentity{suite.name,         spec.key,        spec.config->config,
                                           spec.config->label, spec.repetition, suite.claimSets};
   try {
-    TrialConfig config;
-    config.experiment = parseExperiment(spec.experiment);
-    config.samples = spec.samples;
-    config.seed = spec.seed;
-    config.dt = suite.dt;
-    config.iterationsPerTick = suite.iterationsPerTick;
-    config.timeLimitS = suite.timeLimitS;
-    config.wallClockCapS = suite.wallClockCapS;
-    if (suite.tickBudgetUs > 0.0) {
-      config.budgetMode = BudgetMode::kWallClock;
-      config.tickBudgetUs = suite.tickBudgetUs;
-    }
-    config.plannerParams = spec.config->params;
+    const TrialConfig config = trialConfigOf(suite, spec);
     trial.record = runTrial(scenario, registries.planners.get(spec.config->planner), config).record;
   } catch (const std::exception& e) {
     TrialRecord& r = trial.record;  // still default: runTrial threw before returning it
@@ -331,7 +337,11 @@ RunStats runSuite(const Suite& suite, const Registries& registries, const std::s
   stats.ran = finished;
 
   if (options.writeReports) {
-    writeReports(outDir, readTrials(trialsPath), suite.claimSets, options);
+    const std::vector<StoredTrial> all = readTrials(trialsPath);
+    if (options.writeReplays) {
+      writeReplays(suite, registries, matrix, scenarios, all, outDir, options.jobs);
+    }
+    writeReports(outDir, all, suite.claimSets, options);
   }
   return stats;
 }

@@ -247,6 +247,15 @@ std::vector<std::string> FmtStar::checkInvariants() const {
   return errors;
 }
 
+void FmtStar::observeTree(std::vector<ObservedNode>& out) const {
+  // Every node FMT* has reached (open or closed), by its id; a batch planner blocks nothing.
+  for (std::size_t i = 0; i < positions_.size(); ++i) {
+    if (state_[i] != State::kUnvisited) {
+      out.push_back({static_cast<std::uint32_t>(i), positions_[i], parent_[i], false});
+    }
+  }
+}
+
 TreeSnapshot FmtStar::tree() const {
   // In draw order, as before the nodes were renumbered in cell order.
   TreeSnapshot snapshot;

@@ -18,6 +18,7 @@
 #include "rtplan/framework/planner.hpp"
 #include "rtplan/framework/registry.hpp"
 #include "rtplan/framework/rng.hpp"
+#include "rtplan/framework/tree_observation.hpp"
 #include "rtplan/planner_kit/batch_planner.hpp"
 
 namespace rtplan::planners {
@@ -33,7 +34,7 @@ struct FmtStarParams {
   static FmtStarParams fromParamSet(const ParamSet& set);
 };
 
-class FmtStar final : public planner_kit::BatchPlanner {
+class FmtStar final : public planner_kit::BatchPlanner, public TreeObservable {
  public:
   static constexpr const char* kName = "fmt_star";
   static PlannerEntry entry();
@@ -43,6 +44,7 @@ class FmtStar final : public planner_kit::BatchPlanner {
   IterationResult iterate() override;
   std::vector<std::string> checkInvariants() const override;
   TreeSnapshot tree() const override;
+  void observeTree(std::vector<ObservedNode>& out) const override;
   std::size_t treeSize() const override { return treeSize_; }
   PlannerCounters counters() const override { return counters_; }
 

@@ -214,6 +214,12 @@ std::vector<std::string> RrtStar::checkInvariants() const {
   return errors;
 }
 
+void RrtStar::observeTree(std::vector<ObservedNode>& out) const {
+  for (std::size_t i = 0; i < positions_.size(); ++i) {
+    out.push_back({static_cast<std::uint32_t>(i), positions_[i], parent_[i], false});
+  }
+}
+
 TreeSnapshot RrtStar::tree() const {
   TreeSnapshot snapshot;
   snapshot.positions = positions_;

@@ -14,6 +14,7 @@
 #include "rtplan/framework/planner.hpp"
 #include "rtplan/framework/registry.hpp"
 #include "rtplan/framework/rng.hpp"
+#include "rtplan/framework/tree_observation.hpp"
 #include "rtplan/planner_kit/batch_planner.hpp"
 
 namespace rtplan::planners {
@@ -29,7 +30,7 @@ struct RrtStarParams {
   static RrtStarParams fromParamSet(const ParamSet& set);
 };
 
-class RrtStar final : public planner_kit::BatchPlanner {
+class RrtStar final : public planner_kit::BatchPlanner, public TreeObservable {
  public:
   static constexpr const char* kName = "rrt_star";
   static PlannerEntry entry();
@@ -39,6 +40,7 @@ class RrtStar final : public planner_kit::BatchPlanner {
   IterationResult iterate() override;
   std::vector<std::string> checkInvariants() const override;
   TreeSnapshot tree() const override;
+  void observeTree(std::vector<ObservedNode>& out) const override;
   std::size_t treeSize() const override { return positions_.size(); }
   PlannerCounters counters() const override { return counters_; }
 

@@ -209,6 +209,15 @@ bool RtFmt::obstructedNear(const Vec2& p) const {
   return nearest && obstructed_[nearest->id] != 0;
 }
 
+void RtFmt::observeTree(std::vector<ObservedNode>& out) const {
+  // The flags only: cost(i) may fill the lazy cost cache, which observing must not touch.
+  for (Id i = 0; i < nodeCount(); ++i) {
+    if (inTree_[i] != 0) {
+      out.push_back({static_cast<std::uint32_t>(i), position_[i], parent_[i], blocked_[i] != 0});
+    }
+  }
+}
+
 TreeSnapshot RtFmt::tree() const {
   TreeSnapshot snapshot;
   std::vector<std::int32_t> remap(nodeCount(), TreeSnapshot::kNoParent);

@@ -24,10 +24,11 @@
 #include "rtplan/framework/planner.hpp"
 #include "rtplan/framework/registry.hpp"
 #include "rtplan/framework/rng.hpp"
+#include "rtplan/framework/tree_observation.hpp"
 
 namespace rtplan::planners {
 
-class RtFmt final : public Planner {
+class RtFmt final : public Planner, public TreeObservable {
  public:
   static constexpr const char* kName = "rt_fmt";
   static PlannerEntry entry();
@@ -44,6 +45,7 @@ class RtFmt final : public Planner {
   std::vector<std::string> checkInvariants() const override;
   std::vector<std::pair<std::string, std::string>> resolvedSettings() const override;
   TreeSnapshot tree() const override;
+  void observeTree(std::vector<ObservedNode>& out) const override;
   std::size_t treeSize() const override { return treeSize_; }
   /// nodeUpdates counts every cost computed (lazily or by propagation) and every blocked flag
   /// set or cleared by propagation: the work of the cost-to-come bookkeeping.

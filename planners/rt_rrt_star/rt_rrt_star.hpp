@@ -25,10 +25,11 @@
 #include "rtplan/framework/planner.hpp"
 #include "rtplan/framework/registry.hpp"
 #include "rtplan/framework/rng.hpp"
+#include "rtplan/framework/tree_observation.hpp"
 
 namespace rtplan::planners {
 
-class RtRrtStar final : public Planner {
+class RtRrtStar final : public Planner, public TreeObservable {
  public:
   static constexpr const char* kName = "rt_rrt_star";
   static PlannerEntry entry();
@@ -43,6 +44,7 @@ class RtRrtStar final : public Planner {
   std::vector<std::string> checkInvariants() const override;
   std::vector<std::pair<std::string, std::string>> resolvedSettings() const override;
   TreeSnapshot tree() const override;
+  void observeTree(std::vector<ObservedNode>& out) const override;
   std::size_t treeSize() const override { return position_.size(); }
   PlannerCounters counters() const override;
 

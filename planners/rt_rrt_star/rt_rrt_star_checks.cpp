@@ -19,6 +19,14 @@ using namespace rt_rrt_star_detail;  // NOLINT(google-build-using-namespace): th
 // ---------------------------------------------------------------------------------------------
 // Views and invariant checks.
 
+void RtRrtStar::observeTree(std::vector<ObservedNode>& out) const {
+  for (std::size_t i = 0; i < position_.size(); ++i) {
+    const Id p = parent_[i];
+    out.push_back({static_cast<std::uint32_t>(i), position_[i],
+                   p == kNone ? std::int64_t{-1} : static_cast<std::int64_t>(p), blocked_[i] != 0});
+  }
+}
+
 TreeSnapshot RtRrtStar::tree() const {
   TreeSnapshot s;
   s.positions = position_;

@@ -25,6 +25,10 @@ struct RunOptions {
   std::ostream* progress = nullptr;  ///< progress bar; nullptr = silent
   bool writeReports = true;          ///< trials.csv, summary.json, OMPL logs, report
   std::string reportScript;          ///< the path of report.py; empty = no report.html
+  /// With writeReports: replay pages of the failed trials (up to a cap) and of one successful
+  /// trial per group in DIR/replays/, re-run from their seeds (docs/reports.md, "Replays");
+  /// `rtplan experiment` turns it on.
+  bool writeReplays = false;
 };
 
 struct RunStats {
