@@ -60,7 +60,7 @@ def check(condition: bool, message: str) -> None:
 
 
 class Browser:
-    def __init__(self, chromium: str, profile: Path):
+    def __init__(self, chromium: str, profile: Path, log: Path):
         to_browser_r, self._to_browser = os.pipe()
         self._from_browser, from_browser_w = os.pipe()
         # The child's ends above 4 first, so that moving them onto 3 and 4 cannot clobber one.
@@ -73,11 +73,13 @@ class Browser:
 
         argv = [chromium, "--headless=new", "--no-sandbox", "--disable-gpu",
                 f"--user-data-dir={profile}", "--remote-debugging-pipe", "--no-first-run",
+                "--disable-dev-shm-usage",  # a container's small /dev/shm
                 "--disable-extensions", "--mute-audio", f"--window-size={WIDTH},{HEIGHT}",
                 "about:blank"]
-        self.process = subprocess.Popen(argv, preexec_fn=plumb, stdout=subprocess.DEVNULL,
-                                        stderr=subprocess.DEVNULL, close_fds=True,
-                                        pass_fds=(3, 4))
+        self.log = log
+        with open(log, "wb") as stderr:
+            self.process = subprocess.Popen(argv, preexec_fn=plumb, stdout=subprocess.DEVNULL,
+                                            stderr=stderr, close_fds=True, pass_fds=(3, 4))
         for fd in (to_browser_r, from_browser_w):
             os.close(fd)
         self._buffer = b""
@@ -358,10 +360,14 @@ def main(argv: list[str]) -> int:
                  else start_report(argv[1], work))
     browser = None
     try:
-        browser = Browser(chromium, work / "profile")
+        browser = Browser(chromium, work / "profile", work / "chromium.log")
         (test_replay if mode == "replay" else test_report)(browser, processes, work)
     except Failure as exc:
         print(f"FAILED: {exc}")
+        log = work / "chromium.log"
+        if log.is_file():  # what the browser said, for a failure seen only under load
+            print("chromium's stderr (last lines):\n" + "\n".join(
+                log.read_text(errors="replace").splitlines()[-15:]))
         return 1
     finally:
         for process in processes:
