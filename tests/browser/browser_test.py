@@ -285,9 +285,10 @@ def test_replay(browser: Browser, processes: list[subprocess.Popen], work: Path)
               f"tick {k}: robot drawn at ({item['drawn'][0]:.4f}, {item['drawn'][1]:.4f}), "
               f"simulated at ({x:.4f}, {y:.4f})")
     last = result["checks"][-1]
-    check(last["tree_edges"] == record["tree_nodes"] - 1,
-          f"the last tick draws {last['tree_edges']} tree edges: the record's {record['tree_nodes']}"
-          " nodes but the root")
+    nodes = record["tree_nodes"]
+    check(last["tree_edges"] == nodes - 1,
+          f"the last tick draws {last['tree_edges']} tree edges: the record's {nodes} nodes but "
+          "the root")
 
     browser.evaluate(f"replay.setTick({ticks // 2})")  # the page's own scrubbing entry point
     png = browser.screenshot()

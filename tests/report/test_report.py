@@ -579,12 +579,40 @@ def check_traffic_sections(ctx: dict) -> None:
     assert "(#walk-rate)" in md and "(#collisions)" in md and "(#legs)" in md
 
 
+def check_replay_links(ctx: dict) -> None:
+    """replays/index.json gives a Replays section with relative links (Markdown and HTML); an
+    entry whose page is missing is left out with a warning; without the index no section."""
+    assert "## Replays" not in ctx["md"]
+    trials = [t for t in ctx["trials"] if t["scenario"] == "maze" and t["experiment"] == 3]
+    out = write_dir(ctx["tmp"] / "replays", trials, make_summary(trials))
+    (out / "replays").mkdir()
+    (out / "replays" / "maze_rt_fmt_exp3_n500_rep0.html").write_text("<!DOCTYPE html>")
+    entries = [{"key": "maze/rt_fmt/exp3/n500/rep0",
+                "file": "replays/maze_rt_fmt_exp3_n500_rep0.html",
+                "status": "collision", "reason": "failed"},
+               {"key": "maze/rt_fmt/exp3/n500/rep1", "file": "replays/gone.html",
+                "status": "reached_goal", "reason": "success example"}]
+    (out / "replays" / "index.json").write_text(json.dumps(
+        {"format": "rtplan-replays/1", "max_failed": 20, "failed_trials": 7, "replays": entries}))
+    result = run_report(out)
+    assert result.returncode == 0, result.stderr
+    assert "replays/gone.html is missing" in result.stderr, result.stderr
+    md = (out / "report.md").read_text()
+    replays = section(md, "## Replays")
+    assert "Failed trials: 7, of which the first 7" in replays, replays
+    assert "[maze/rt_fmt/exp3/n500/rep0](replays/maze_rt_fmt_exp3_n500_rep0.html)" in replays
+    assert "gone.html" not in md and "(#replays)" in md
+    html_text = (out / "report.html").read_text()
+    assert ('<a href="replays/maze_rt_fmt_exp3_n500_rep0.html">maze/rt_fmt/exp3/n500/rep0</a>'
+            in html_text)
+
+
 CHECKS = [check_full_report, check_header, check_config_table, check_group_rows,
           check_statistics_come_from_summary, check_excluded_visible, check_omitted_group,
           check_error_visible, check_comparisons, check_claims_last, check_figures,
           check_ellipses_from_summary, check_html_tables, check_partial_dir, check_empty_dir,
           check_truncated_last_line, check_bad_inputs, check_deterministic,
-          check_traffic_sections]
+          check_traffic_sections, check_replay_links]
 
 
 def main() -> int:
