@@ -13,4 +13,6 @@ add_test(NAME browser.report
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py report
     $<TARGET_FILE:rtplan> ${CMAKE_CURRENT_BINARY_DIR}/report_work)
 set_tests_properties(browser.replay browser.report PROPERTIES
-  LABELS browser TIMEOUT 120 SKIP_RETURN_CODE 77)
+  LABELS browser TIMEOUT 120 SKIP_RETURN_CODE 77
+  # One browser at a time: two start-ups at once on a loaded 2-core machine are slow.
+  RESOURCE_LOCK chromium)

@@ -107,7 +107,7 @@ class Browser:
         return json.loads(text)
 
     def call(self, method: str, params: dict | None = None, session: bool = False,
-             timeout: float = 30.0) -> dict:
+             timeout: float = 60.0) -> dict:
         self._next_id += 1
         message = {"id": self._next_id, "method": method, "params": params or {}}
         if session:
@@ -122,7 +122,7 @@ class Browser:
                 return answer.get("result", {})
             self.events.append(answer)
 
-    def wait_for(self, method: str, timeout: float = 30.0) -> dict:
+    def wait_for(self, method: str, timeout: float = 60.0) -> dict:
         deadline = time.monotonic() + timeout
         for i, event in enumerate(self.events):
             if event.get("method") == method:
