@@ -56,6 +56,18 @@ else
   echo "FAIL: repeated runs differ or did not reach the goal"
   failures=$((failures + 1))
 fi
+expect_error "--replay: /nonexistent/dir/x.html: cannot write" run --scenario wall --planner fmt_star \
+  --samples 200 --replay /nonexistent/dir/x.html
+# --replay leaves the record as it is (CPU times aside) and writes one page with no network use.
+"$rtplan" run --scenario wall --planner fmt_star --samples 500 --seed 7 --experiment 2 --json \
+  --replay "$tmp/wall.html" | strip_cpu >"$tmp/run_replay.json"
+if cmp -s "$tmp/run1.json" "$tmp/run_replay.json" && grep -q 'id="replay-data"' "$tmp/wall.html" &&
+  ! grep -qE 'https?://|<script src|<link ' "$tmp/wall.html"; then
+  passed=$((passed + 1))
+else
+  echo "FAIL: --replay changed the record or wrote no self-contained page"
+  failures=$((failures + 1))
+fi
 if "$rtplan" list | grep -q "fmt_star" && "$rtplan" describe fmt_star | grep -q "gamma_s"; then
   passed=$((passed + 1))
 else
@@ -81,8 +93,13 @@ if [[ -x /usr/bin/python3 ]]; then  # the runner needs it to run any report scri
     "samples": [200], "repetitions": 1, "planners": [{"planner": "fmt_star"}]}' >"$tmp/tiny.json"
   RTPLAN_DATA_DIR="$tmp/data" "$rtplan" experiment "$tmp/tiny.json" --out "$tmp/tiny" --quiet \
     --jobs 1 >/dev/null
+  RTPLAN_DATA_DIR="$tmp/data" "$rtplan" experiment "$tmp/tiny.json" --out "$tmp/tiny_bare" \
+    --quiet --jobs 1 --no-replays >/dev/null
+  # The one trial reached the goal: its group's success example is replayed, unless --no-replays.
   if RTPLAN_DATA_DIR="$tmp/data" "$rtplan" --version | grep -qF "data $tmp/data)" &&
-    grep -qx "from RTPLAN_DATA_DIR" "$tmp/tiny/report.html"; then
+    grep -qx "from RTPLAN_DATA_DIR" "$tmp/tiny/report.html" &&
+    grep -q '"reason": "success example"' "$tmp/tiny/replays/index.json" &&
+    [[ -f "$tmp/tiny/replays/wall_fmt_star_exp1_n200_rep0.html" && ! -e "$tmp/tiny_bare/replays" ]]; then
     passed=$((passed + 1))
   else
     echo "FAIL: RTPLAN_DATA_DIR: the experiment did not run its scripts/report.py"
