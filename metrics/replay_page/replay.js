@@ -15,6 +15,8 @@
   const scene = data.scene;
   const record = data.record;
   const dt = data.dt;
+  // The obstacles simulated: Experiments 1 and 2 simulate none, whatever the scene declares.
+  const simulated = N > 0 ? F.obstacles[0].length / 2 : 0;
 
   // ---- The tree: node positions are fixed when added; parents, flags and presence change.
   let total = 0;
@@ -236,14 +238,14 @@
         disc(x, y, rb, "rgba(230, 80, 80, 0.18)", "rgba(200, 60, 60, 0.5)");
       }
     }
-    if (shown.sensing && scene.obstacles.length > 0) {
+    if (shown.sensing && simulated > 0) {
       ctx.setLineDash([6, 4]);
       ctx.lineWidth = 1;
       disc(robotBefore[0], robotBefore[1], scene.sensing_range / S, null, "#888");
       ctx.setLineDash([]);
     }
     if (!shown.obstacles) { return; }
-    scene.obstacles.forEach((o, i) => {
+    scene.obstacles.slice(0, simulated).forEach((o, i) => {
       const [x, y] = obstacleAt(k, i);
       const isSensed = sensed.indexOf(i) >= 0;
       const fill = isSensed ? "#e07a10" : "#f0b860";

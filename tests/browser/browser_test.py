@@ -290,6 +290,28 @@ def test_replay(browser: Browser, processes: list[subprocess.Popen], work: Path)
           f"the last tick draws {last['tree_edges']} tree edges: the record's {nodes} nodes but "
           "the root")
 
+    controls = browser.evaluate("""(() => {
+      const key = (k, extra) => document.dispatchEvent(
+          new KeyboardEvent("keydown", Object.assign({key: k, bubbles: true}, extra || {})));
+      const scrubber = document.getElementById("scrubber");
+      scrubber.value = "50";
+      scrubber.dispatchEvent(new Event("input"));
+      const out = {scrubbed: replay.tick()};
+      key("ArrowRight"); out.right = replay.tick();
+      key("ArrowLeft", {shiftKey: true}); out.shiftLeft = replay.tick();
+      key("End"); out.end = replay.tick();
+      key("2"); out.treeOff = replay.drawn.treeEdges;
+      key("2"); out.treeOn = replay.drawn.treeEdges;
+      key(" "); out.playing = document.getElementById("play").textContent;
+      key(" "); out.paused = document.getElementById("play").textContent;
+      return out;
+    })()""")
+    check(controls["scrubbed"] == 50 and controls["right"] == 51 and controls["shiftLeft"] == 41
+          and controls["end"] == ticks, f"scrubber and keys move the tick: {controls}")
+    check(controls["treeOff"] == 0 and controls["treeOn"] == nodes - 1,
+          "key 2 hides the tree layer and shows it again")
+    check("pause" in controls["playing"] and "play" in controls["paused"],
+          "space starts and stops playing")
     browser.evaluate(f"replay.setTick({ticks // 2})")  # the page's own scrubbing entry point
     png = browser.screenshot()
     (work / "replay.png").write_bytes(png)
