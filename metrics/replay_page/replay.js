@@ -58,11 +58,14 @@
     if (ev.p) {
       for (let i = 0; i < ev.p.length; i += 2) { state.parent[ev.p[i]] = ev.p[i + 1]; }
     }
+    // b and r are gap-coded: the first id, then differences to the id before.
     if (ev.b) {
-      for (const id of ev.b) { state.blocked[id] ^= 1; }
+      let id = 0;
+      for (const gap of ev.b) { id += gap; state.blocked[id] ^= 1; }
     }
     if (ev.r) {
-      for (const id of ev.r) { state.present[id] = 0; }
+      let id = 0;
+      for (const gap of ev.r) { id += gap; state.present[id] = 0; }
     }
     const p = F.path[t];
     if (typeof p === "number") {

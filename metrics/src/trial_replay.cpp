@@ -17,6 +17,20 @@ std::int64_t fixed(double metres, double scale = kReplayScale) {
 
 Json point(const Vec2& p) { return Json::array({fixed(p.x()), fixed(p.y())}); }
 
+/// Ids whose order does not matter (flag flips, removals), sorted and written as gaps: the
+/// first id, then each id minus the one before. Small numbers are short: in the 4500-sample
+/// maze Experiment 3 trial of rt_fmt this halves the blocked-flag changes, most of the file.
+Json gapCoded(std::vector<std::int64_t> ids) {
+  std::sort(ids.begin(), ids.end());
+  Json out = Json::array();
+  std::int64_t previous = 0;
+  for (const std::int64_t id : ids) {
+    out.push_back(id - previous);
+    previous = id;
+  }
+  return out;
+}
+
 std::string_view obstacleShapeName(const ObstacleShape& shape) {
   return std::holds_alternative<BoxShape>(shape) ? "box" : "disc";
 }
@@ -156,7 +170,7 @@ void ReplayRecorder::observeTree(const Planner& planner, Json& events) {
   };
   Json added = Json::array();
   Json reparented = Json::array();
-  Json flipped = Json::array();
+  std::vector<std::int64_t> flipped;
   for (const ObservedNode& node : observed_) {
     const std::int64_t id = replayId_[node.id];
     Node& state = nodes_[static_cast<std::size_t>(id)];
@@ -178,21 +192,25 @@ void ReplayRecorder::observeTree(const Planner& planner, Json& events) {
     state.parent = parent;
     state.blocked = node.blocked;
   }
-  Json removed = Json::array();
+  std::vector<std::int64_t> removed;
   for (std::size_t id = 0; id < nodes_.size(); ++id) {
     if (nodes_[id].present && seenStamp_[id] != stamp_) {
       nodes_[id].present = false;
-      removed.push_back(id);
+      removed.push_back(static_cast<std::int64_t>(id));
     }
   }
   // Short keys: a 4500-node tree over thousands of ticks (docs/replay.md, sizes).
-  for (auto& [key, list] : {std::pair<const char*, Json*>{"a", &added},
-                            {"p", &reparented},
-                            {"b", &flipped},
-                            {"r", &removed}}) {
-    if (!list->empty()) {
-      events[key] = std::move(*list);
-    }
+  if (!added.empty()) {
+    events["a"] = std::move(added);
+  }
+  if (!reparented.empty()) {
+    events["p"] = std::move(reparented);
+  }
+  if (!flipped.empty()) {
+    events["b"] = gapCoded(std::move(flipped));
+  }
+  if (!removed.empty()) {
+    events["r"] = gapCoded(std::move(removed));
   }
 }
 

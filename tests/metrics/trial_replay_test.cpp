@@ -53,11 +53,15 @@ std::vector<Edge> rebuildTree(const Json& frames, std::size_t& present, std::siz
         parent[p[i].get<std::size_t>()] = p[i + 1].get<std::int64_t>();
       }
     }
-    for (const Json& id : events.value("b", Json::array())) {
-      isBlocked[id.get<std::size_t>()] ^= 1;
+    std::size_t id = 0;  // b and r are gap-coded
+    for (const Json& gap : events.value("b", Json::array())) {
+      id += gap.get<std::size_t>();
+      isBlocked[id] ^= 1;
     }
-    for (const Json& id : events.value("r", Json::array())) {
-      isPresent[id.get<std::size_t>()] = 0;
+    id = 0;
+    for (const Json& gap : events.value("r", Json::array())) {
+      id += gap.get<std::size_t>();
+      isPresent[id] = 0;
     }
   }
   std::vector<Edge> edges;
