@@ -12,7 +12,7 @@ set(RTPLAN_SANITIZERS "" CACHE STRING "Comma-separated -fsanitize= list, e.g. ad
 set(RTPLAN_PLUGIN_ABI_VERSION 2)
 # The built-in scenes (scenarios/<name>.json): compiled into rtplan_environments and
 # installed under share/rtplan/scenarios/.
-set(RTPLAN_BUILTIN_SCENARIOS maze mine wall dynamic)
+set(RTPLAN_BUILTIN_SCENARIOS maze mine wall dynamic narrow_passage crossing crowd)
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(RtplanDependencies)

@@ -365,6 +365,38 @@ def collision_blocks(data: Dataset) -> list:
                   rows, numeric={1, 3, 4, 5, 6})]
 
 
+def realtime_overview_blocks(data: Dataset) -> list:
+    """Exp 3 at a glance: one row per scene and configuration (at the scene's largest Exp 3
+    sample count) with success, executed cost and collisions by class; nothing without Exp 3.
+    Every configuration run in Exp 3 is a real-time planner (batch planners wait for their
+    path, Exp 1)."""
+    rows = []
+    for scenario in data.scenarios:
+        groups = groups_of(data, scenario, 3)
+        if not groups:
+            continue
+        largest = max(g["samples"] or 0 for g in groups)
+        for g in (g for g in groups if (g["samples"] or 0) == largest):
+            trials = g.get("trials")
+            counts = g.get("collisions") or {}
+            avoidable, unavoidable = counts.get("avoidable", 0), counts.get("unavoidable", 0)
+            rows.append([scenario, data.labels.get(g["config"], g["config"]),
+                         fmt_num(g.get("samples")), fmt_num(trials), fmt_success(g.get("success")),
+                         fmt_metric(metric_stats(g, "executed_cost"), trials),
+                         Cell(fmt_num(avoidable), "bad" if avoidable else ""),
+                         fmt_num(unavoidable)])
+    if not rows:
+        return []
+    return [Heading(2, "Real-time planners on every scene (Exp 3)", "exp3-overview"),
+            Para("Per scene and configuration, at the scene's largest Exp 3 sample count: the "
+                 "success rate over all trials, the executed cost over the trials that reached "
+                 "the goal, and the collisions by class (avoidable: sensed for at least 0.5 s "
+                 "and hit while driving toward it; docs/trial-record.md)."),
+            Table(["Scene", "Config", "Samples", "Trials", "Success [Wilson 95 %]",
+                   "Executed cost (m)", "Avoidable collisions", "Unavoidable"], rows,
+                  numeric={2, 3, 4, 5, 6, 7})]
+
+
 def leg_blocks(data: Dataset) -> list:
     """Goal sequences: planning time per leg (summary.json's `legs`); the second leg against
     the first shows tree reuse. Nothing when no group has more than one leg."""
@@ -436,7 +468,8 @@ def build_document(data: Dataset, out_dir: Path, figures: dict[str, list[Figure]
     if claims:
         links.append("[Claims](#claims)")
     blocks.append(Para("Contents: " + " · ".join(links)))
-    extra = walk_rate_blocks(data) + collision_blocks(data) + leg_blocks(data)
+    extra = (realtime_overview_blocks(data) + walk_rate_blocks(data) + collision_blocks(data)
+             + leg_blocks(data))
     for heading in (b for b in extra if isinstance(b, Heading)):
         links.insert(len(links) - (2 if claims else 1), f"[{heading.text}](#{heading.anchor})")
     blocks[-1] = Para("Contents: " + " · ".join(links))

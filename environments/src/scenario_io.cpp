@@ -2,10 +2,13 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include <fmt/format.h>
@@ -505,7 +508,36 @@ Json shapeJson(const ObstacleShape& shape) {
 Scenario parseScenario(std::string_view jsonText, std::string_view source) {
   const FieldReader in(source);
   const Json doc = rtplan::detail::parseDocument(jsonText, source);
-  return parseScenarioDocument(in, doc, source);
+  Scenario scenario = parseScenarioDocument(in, doc, source);
+  for (const std::string& warning : scenarioWarnings(scenario, source)) {
+    // A warning is advice: a failed write to stderr must not fail the load.
+    std::fprintf(stderr, "%s\n", warning.c_str());
+  }
+  return scenario;
+}
+
+std::vector<std::string> scenarioWarnings(const Scenario& scenario, std::string_view source) {
+  std::vector<std::string> warnings;
+  const double rb = scenario.blockingRadius;
+  for (std::size_t i = 0; i < scenario.dynamicObstacles.size(); ++i) {
+    const ObstacleShape& shape = scenario.dynamicObstacles[i].shape;
+    const std::string field = childPath(childPath("/dynamic_obstacles", i), "shape");
+    if (const auto* box = std::get_if<BoxShape>(&shape)) {
+      const double halfDiagonal = 0.5 * box->size.norm();
+      if (halfDiagonal > rb) {
+        warnings.push_back(fmt::format(
+            "{}: {}: warning: the box's half-diagonal {:g} m exceeds blocking_radius {:g} m; "
+            "blocking by its centre leaves tree nodes under its corners unblocked",
+            source, field, halfDiagonal, rb));
+      }
+    } else if (const auto* disc = std::get_if<DiscShape>(&shape); disc && disc->radius > rb) {
+      warnings.push_back(fmt::format(
+          "{}: {}: warning: the disc's radius {:g} m exceeds blocking_radius {:g} m; blocking "
+          "by its centre leaves tree nodes under its rim unblocked",
+          source, field, disc->radius, rb));
+    }
+  }
+  return warnings;
 }
 
 Scenario loadScenarioFile(const std::string& path) {

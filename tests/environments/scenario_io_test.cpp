@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -463,6 +464,29 @@ TEST(ScenarioTraffic, TheNewMotionModelsAreReadAndWrittenBack) {
   Json noEnd = doc;
   noEnd["dynamic_obstacles"][0]["motion"].erase("b");
   EXPECT_THAT(errorOf(noEnd), HasSubstr("test.json: /dynamic_obstacles/0/motion/b: missing"));
+}
+
+TEST(ScenarioWarnings, AFootprintBeyondTheBlockingRadiusIsAWarningOnStderrNotAnError) {
+  // validDocument: r_b = 2 m, a 1 x 2 m box (half-diagonal 1.118 m), discs of 0.5 and 0.3 m.
+  Json doc = validDocument();
+  EXPECT_TRUE(scenarioWarnings(parseScenario(doc.dump(), kSource), kSource).empty());
+
+  doc["blocking_radius"] = 1.0;  // below the box's half-diagonal, above every disc radius
+  ::testing::internal::CaptureStderr();
+  const Scenario s = parseScenario(doc.dump(), kSource);
+  const std::string printed = ::testing::internal::GetCapturedStderr();
+  const std::vector<std::string> warnings = scenarioWarnings(s, kSource);
+  ASSERT_EQ(warnings.size(), 1U);
+  EXPECT_THAT(warnings[0], AllOf(HasSubstr("test.json: /dynamic_obstacles/1/shape: warning: "),
+                                 HasSubstr("half-diagonal 1.11803 m exceeds blocking_radius 1 m"),
+                                 HasSubstr("corners")));
+  EXPECT_EQ(printed, warnings[0] + "\n");
+
+  doc["blocking_radius"] = 0.4;  // now the 0.5 m disc too
+  const std::vector<std::string> both = scenarioWarnings(parseScenario(doc.dump(), kSource), kSource);
+  ASSERT_EQ(both.size(), 2U);
+  EXPECT_THAT(both[0], HasSubstr("/dynamic_obstacles/0/shape: warning: the disc's radius 0.5 m"));
+  EXPECT_THAT(both[1], HasSubstr("/dynamic_obstacles/1/shape: warning: the box's"));
 }
 
 }  // namespace

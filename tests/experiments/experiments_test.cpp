@@ -109,7 +109,8 @@ TEST(Suite, BadSuitesNameTheFieldAndTheProblem) {
 }
 
 TEST(Suite, ShippedSuitesLoad) {
-  for (const char* name : {"bench/suites/paper.json", "bench/suites/quick.json"}) {
+  for (const char* name : {"bench/suites/paper.json", "bench/suites/quick.json",
+                           "bench/suites/hard_cases.json", "bench/suites/walk_rate.json"}) {
     if (!testing::builtins().planners.contains("rt_rrt_star")) {
       GTEST_SKIP() << "rt_rrt_star is not registered in this build";
     }
@@ -117,8 +118,12 @@ TEST(Suite, ShippedSuitesLoad) {
     EXPECT_FALSE(expandMatrix(suite).empty()) << name;
   }
   const Suite paper = loadSuiteFile("bench/suites/paper.json", testing::builtins());
-  // 2 scenes x 3 experiments x 2 real-time planners + 2 x 1 x 2 static ones, x 5 x 50.
-  EXPECT_EQ(expandMatrix(paper).size(), (2U * 3U * 2U + 2U * 1U * 2U) * 5U * 50U);
+  // 2 scenes x (3 experiments x 2 real-time planners + 2 x RT-FMT safe + 1 x 2 static
+  // ones), x 5 sample counts x 50.
+  EXPECT_EQ(expandMatrix(paper).size(), (2U * 3U * 2U + 2U * 2U + 2U * 1U * 2U) * 5U * 50U);
+  // 6 scenes x 4 real-time configurations, Exp 3 at 4500 samples, x 20.
+  EXPECT_EQ(expandMatrix(loadSuiteFile("bench/suites/hard_cases.json", testing::builtins())).size(),
+            6U * 4U * 20U);
   EXPECT_EQ(paper.claimSets, std::vector<std::string>{"rt_fmt_paper"});
   EXPECT_EQ(loadSuiteFile("bench/suites/quick.json", testing::builtins()).claimSets,
             std::vector<std::string>{"rt_fmt_paper"});

@@ -27,7 +27,8 @@ TEST(Registry, BuiltinPlannersAreExactlyThese) {
 TEST(Registry, BuiltinEnvironmentsAreExactlyThese) {
   EXPECT_THAT(
       testing::builtins().environments.names(),
-      ElementsAre("dynamic", "maze", "maze_tour", "mine", "mine_tour", "random_boxes", "wall"));
+      ElementsAre("crossing", "crowd", "dynamic", "maze", "maze_tour", "mine", "mine_tour",
+                  "narrow_passage", "random_boxes", "wall"));
 }
 
 TEST(Registry, UnknownNameListsTheKnownOnes) {

@@ -40,6 +40,7 @@ REPO = Path(__file__).resolve().parents[2]
 REPORT_MODULE = None  # scripts/report.py, loaded once by main()
 DATA_MODULE = None  # scripts/report_data.py, which report.py imports
 FIGURES_MODULE = None  # scripts/report_figures.py
+REPORT_DOCUMENT = None  # scripts/report_document.py
 REPORT = REPO / "scripts" / "report.py"
 PYTHON = sys.executable
 SCENES = ("maze", "mine")
@@ -579,16 +580,37 @@ def check_traffic_sections(ctx: dict) -> None:
     assert "(#walk-rate)" in md and "(#collisions)" in md and "(#legs)" in md
 
 
+def check_realtime_overview(ctx: dict) -> None:
+    """One row per scene and configuration of Exp 3 at the scene's largest sample count, with
+    success, executed cost and collisions from summary.json."""
+    overview = section(ctx["md"], "## Real-time planners on every scene (Exp 3)")
+    rows = [line for line in overview.splitlines() if line.startswith("| ") and "---" not in line]
+    assert len(rows) == 1 + len(SCENES) * len(CONFIGS), rows  # the header and the rows
+    by_key = {tuple(g[k] for k in ("scenario", "experiment", "config", "samples")): g
+              for g in ctx["summary"]["groups"]}
+    for scene in SCENES:
+        for config, label, _ in CONFIGS:
+            group = by_key[(scene, 3, config, max(SAMPLES))]
+            cost = group["metrics"]["executed_cost"]
+            row = table_row(overview, scene, label.replace("*", "\\*"), str(max(SAMPLES)),
+                            str(group["trials"]))
+            if cost["n"]:
+                assert f"{REPORT_DOCUMENT.fmt_num(cost['mean'])} ±" in row, row
+            assert row.endswith("| 0 | 0 |"), row  # no collisions in the synthetic summary
+    assert "| 500 |" not in overview
+    assert "(#exp3-overview)" in ctx["md"]
+
+
 CHECKS = [check_full_report, check_header, check_config_table, check_group_rows,
           check_statistics_come_from_summary, check_excluded_visible, check_omitted_group,
           check_error_visible, check_comparisons, check_claims_last, check_figures,
           check_ellipses_from_summary, check_html_tables, check_partial_dir, check_empty_dir,
           check_truncated_last_line, check_bad_inputs, check_deterministic,
-          check_traffic_sections]
+          check_traffic_sections, check_realtime_overview]
 
 
 def main() -> int:
-    global REPORT_MODULE, DATA_MODULE, FIGURES_MODULE
+    global REPORT_MODULE, DATA_MODULE, FIGURES_MODULE, REPORT_DOCUMENT
     parser = argparse.ArgumentParser()
     parser.add_argument("--keep", type=Path, help="build the sweep here and keep it")
     args = parser.parse_args()
@@ -601,6 +623,7 @@ def main() -> int:
     REPORT_MODULE = load_report_module()
     DATA_MODULE = importlib.import_module("report_data")  # already imported by report.py
     FIGURES_MODULE = importlib.import_module("report_figures")
+    REPORT_DOCUMENT = importlib.import_module("report_document")
     tmp = Path(tempfile.mkdtemp(prefix="rtplan_report_test_"))
     out = args.keep or tmp / "sweep"
     if args.keep and out.exists():

@@ -4,6 +4,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -14,8 +15,15 @@ namespace rtplan::environments {
 
 /// Parses and validates a scenario document (docs/scenario-format.md). `source` names the
 /// document in error messages (a file path, or "builtin:maze"). Every problem is a
-/// ConfigError of the form "<source>: <field>: <problem>".
+/// ConfigError of the form "<source>: <field>: <problem>". The scenarioWarnings of a valid
+/// document go to stderr, one line each.
 Scenario parseScenario(std::string_view jsonText, std::string_view source);
+
+/// What is valid but likely not meant, as "<source>: <field>: warning: <problem>" lines: a
+/// dynamic obstacle whose footprint reaches further from its centre than the blocking radius
+/// r_b (a box's half-diagonal, a disc's radius), so that planners blocking the nodes within
+/// r_b of the centre leave nodes under the obstacle unblocked.
+std::vector<std::string> scenarioWarnings(const Scenario& scenario, std::string_view source);
 
 /// Reads and parses a scenario file.
 Scenario loadScenarioFile(const std::string& path);
