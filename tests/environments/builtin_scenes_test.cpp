@@ -58,8 +58,9 @@ double freeFraction(const Scenario& s, double radius, int samples) {
 TEST(BuiltinScenes, AllAreRegistered) {
   EnvironmentRegistry registry{"scenario"};
   registerAll(registry);
-  EXPECT_THAT(registry.names(), ElementsAre("dynamic", "maze", "maze_tour", "mine", "mine_tour",
-                                            "random_boxes", "wall"));
+  EXPECT_THAT(registry.names(),
+              ElementsAre("crossing", "crowd", "dynamic", "maze", "maze_tour", "mine", "mine_tour",
+                          "narrow_passage", "random_boxes", "wall"));
   EXPECT_FALSE(registry.get("maze").summary.empty());
 }
 
