@@ -483,7 +483,8 @@ TEST(ScenarioWarnings, AFootprintBeyondTheBlockingRadiusIsAWarningOnStderrNotAnE
   EXPECT_EQ(printed, warnings[0] + "\n");
 
   doc["blocking_radius"] = 0.4;  // now the 0.5 m disc too
-  const std::vector<std::string> both = scenarioWarnings(parseScenario(doc.dump(), kSource), kSource);
+  const std::vector<std::string> both =
+      scenarioWarnings(parseScenario(doc.dump(), kSource), kSource);
   ASSERT_EQ(both.size(), 2U);
   EXPECT_THAT(both[0], HasSubstr("/dynamic_obstacles/0/shape: warning: the disc's radius 0.5 m"));
   EXPECT_THAT(both[1], HasSubstr("/dynamic_obstacles/1/shape: warning: the box's"));

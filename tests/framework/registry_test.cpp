@@ -25,10 +25,9 @@ TEST(Registry, BuiltinPlannersAreExactlyThese) {
 }
 
 TEST(Registry, BuiltinEnvironmentsAreExactlyThese) {
-  EXPECT_THAT(
-      testing::builtins().environments.names(),
-      ElementsAre("crossing", "crowd", "dynamic", "maze", "maze_tour", "mine", "mine_tour",
-                  "narrow_passage", "random_boxes", "wall"));
+  EXPECT_THAT(testing::builtins().environments.names(),
+              ElementsAre("crossing", "crowd", "dynamic", "maze", "maze_tour", "mine", "mine_tour",
+                          "narrow_passage", "random_boxes", "wall"));
 }
 
 TEST(Registry, UnknownNameListsTheKnownOnes) {
