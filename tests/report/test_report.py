@@ -632,8 +632,7 @@ CHECKS = [check_full_report, check_header, check_config_table, check_group_rows,
           check_error_visible, check_comparisons, check_claims_last, check_figures,
           check_ellipses_from_summary, check_html_tables, check_partial_dir, check_empty_dir,
           check_truncated_last_line, check_bad_inputs, check_deterministic,
-          check_traffic_sections, check_replay_links]
-          check_traffic_sections, check_realtime_overview]
+          check_traffic_sections, check_replay_links, check_realtime_overview]
 
 
 def main() -> int:
