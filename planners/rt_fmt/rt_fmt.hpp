@@ -219,6 +219,7 @@ class RtFmt final : public Planner, public TreeObservable {
   bool expansionSuspended_ = false;
   std::uint64_t reopenPasses_ = 0;
   std::int64_t fruitlessReopens_ = 0;
+  bool sensedMoving_ = false;  // the last context sensed an obstacle with non-zero velocity
   std::uint64_t version_ = 0;  ///< bumped by every connection, rewiring, block, root or goal change
   std::uint64_t versionAtLastReopen_ = ~std::uint64_t{0};
 

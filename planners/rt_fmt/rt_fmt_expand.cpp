@@ -150,7 +150,10 @@ void RtFmt::reopen() {
   // changed repeats the previous pass exactly, so K of them in a row is an endless cycle.
   fruitlessReopens_ = version_ == versionAtLastReopen_ ? fruitlessReopens_ + 1 : 0;
   versionAtLastReopen_ = version_;
-  if (params_.reopenGuardPasses > 0 && fruitlessReopens_ >= params_.reopenGuardPasses) {
+  const bool waitForMotion =
+      params_.reopenGuardMoving == ReopenGuardMoving::kWait && sensedMoving_ && inTree_[goal_] == 0;
+  if (params_.reopenGuardPasses > 0 && fruitlessReopens_ >= params_.reopenGuardPasses &&
+      !waitForMotion) {
     if (inTree_[goal_] == 0) {
       finished_ = true;
       failureReason_ =

@@ -53,6 +53,10 @@ ParamSchema RtFmtParams::schema() {
                "predicted footprint; 0 = whenever the root is within r_b of one")
       .addInt("reopen_guard_passes", 3, 0, 1000000,
               "fail after this many fruitless reopen passes; 0 = never (the code's endless loop)")
+      .addEnumOrAuto("reopen_guard_moving", kReopenGuardMovingNames,
+                     "when the reopen guard's passes run out while a sensed obstacle moves: "
+                     "fail (as without this switch) or keep reopening until it opens the way "
+                     "(wait; safe)")
       .addInt("max_trials_per_sample", 1000, 1, 1000000,
               "rejection-sampling cap: give up after n * this many candidates");
   return s;
@@ -102,6 +106,9 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
   p.evasionDistance = set.real("evasion_distance");
   p.evasion = pickSafe("evasion", kEvasionNames, Evasion::kOff, Evasion::kOff, Evasion::kOn);
   p.reopenGuardPasses = set.integer("reopen_guard_passes");
+  p.reopenGuardMoving =
+      pickSafe("reopen_guard_moving", kReopenGuardMovingNames, ReopenGuardMoving::kFail,
+               ReopenGuardMoving::kFail, ReopenGuardMoving::kWait);
   p.maxTrialsPerSample = set.integer("max_trials_per_sample");
   return p;
 }

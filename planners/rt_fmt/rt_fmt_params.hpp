@@ -90,6 +90,13 @@ enum class Evasion { kOff, kOn };
 inline constexpr EnumTable<Evasion, 2> kEvasionNames{
     {{Evasion::kOff, "off"}, {Evasion::kOn, "on"}}};
 
+/// What the reopen guard does when its passes ran out with the goal not in the tree while a
+/// sensed obstacle is moving: end the trial (fail, the guard as written) or keep reopening,
+/// since the moving obstacle may yet open the way (wait; safe).
+enum class ReopenGuardMoving { kFail, kWait };
+inline constexpr EnumTable<ReopenGuardMoving, 2> kReopenGuardMovingNames{
+    {{ReopenGuardMoving::kFail, "fail"}, {ReopenGuardMoving::kWait, "wait"}}};
+
 /// Which text the `auto` switches follow; `safe` is ours (docs/rt-fmt.md, "Safe preset").
 enum class RtFmtPreset { kReferenceCode, kPaper, kSafe };
 inline constexpr EnumTable<RtFmtPreset, 3> kRtFmtPresetNames{
@@ -121,6 +128,7 @@ struct RtFmtParams {
   /// Declare failure after this many consecutive reopen passes that connect no node while
   /// nothing else changes (0: never, which can loop forever as the authors' code does).
   std::int64_t reopenGuardPasses = 3;
+  ReopenGuardMoving reopenGuardMoving = ReopenGuardMoving::kFail;
   std::int64_t maxTrialsPerSample = 1000;
 
   /// The declared parameters. `preset` chooses the defaults of the switches whose value is

@@ -33,6 +33,9 @@ void RtFmt::updateContext(const PlannerContext& context) {
   // gives the same flags and costs in every order).
   ++sensedEpoch_;
   sensedObstacles_ = context.obstacles;
+  sensedMoving_ =
+      std::any_of(context.obstacles.begin(), context.obstacles.end(),
+                  [](const ObstacleObservation& o) { return o.velocity != Vec2::Zero(); });
   obstructedNow_.clear();
   newlyObstructed_.clear();
   freed_.clear();
