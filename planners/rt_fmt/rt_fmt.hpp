@@ -14,6 +14,7 @@
 // (GeneratePath, UpdateRoot) and rt_fmt_invariants.cpp.
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -66,6 +67,7 @@ class RtFmt final : public Planner, public TreeObservable {
   std::uint64_t edgeGuardStops() const { return edgeGuardStops_; }
   /// Ticks at which evasion published a step away from the obstacles.
   std::uint64_t evasionSteps() const { return evasionSteps_; }
+  std::uint64_t detourWaits() const { return detourWaits_; }
   /// Whether the node nearest to p is obstructed by the last context's obstacles (tests).
   bool obstructedNear(const Vec2& p) const;
   /// Tree nodes found within r_b of a sensed obstacle, summed over the contexts so far, and
@@ -142,6 +144,7 @@ class RtFmt final : public Planner, public TreeObservable {
   std::vector<Id> pathToRoot(Id node) const;
   /// edge_guard: path_[0] -> path_[1] within the robot's radius of a sensed footprint.
   bool firstEdgeIsUnsafe() const;
+  bool waitForDetour();
   /// edge_guard: the segment [a, b] passes within the robot's radius of a sensed footprint.
   bool segmentIsUnsafe(const Vec2& a, const Vec2& b) const;
   /// Distance from p to the nearest current or predicted footprint of a sensed obstacle.
@@ -251,7 +254,11 @@ class RtFmt final : public Planner, public TreeObservable {
   std::int32_t contextRoot_ = kNone;  ///< the root at the last UpdateContext
   std::uint64_t rootChanges_ = 0;
   std::uint64_t rootHandBacks_ = 0;
-  std::uint64_t evasionSteps_ = 0;    ///< ticks at which evasion stepped away from the obstacles
+  std::uint64_t evasionSteps_ = 0;  ///< ticks at which evasion stepped away from the obstacles
+  std::uint64_t detourWaits_ = 0;   ///< ticks at which the robot waited instead of a detour
+  double travelled_ = 0.0;          ///< length of the root's moves so far (this goal)
+  double bestProjection_ = std::numeric_limits<double>::infinity();  ///< travelled + c(goal)
+  std::int64_t detourWaited_ = 0;     ///< ticks waited for the current detour
   std::uint64_t edgeGuardStops_ = 0;  ///< ticks at which edge_guard kept the robot at the root
   std::uint64_t sensedNodes_ = 0;
   std::uint64_t obstructionChanges_ = 0;

@@ -57,6 +57,12 @@ ParamSchema RtFmtParams::schema() {
                      "when the reopen guard's passes run out while a sensed obstacle moves: "
                      "fail (as without this switch) or keep reopening until it opens the way "
                      "(wait; safe)")
+      .addInt("detour_patience_ticks", 0, 0, 1000000,
+              "wait at most this many ticks for the obstacle to pass when the path to the goal "
+              "becomes a detour (projected executed cost above the best by more than "
+              "detour_tolerance); 0 = never wait (the code and the paper)")
+      .addReal("detour_tolerance", 0.05, 0.0, 100.0,
+               "relative increase of the projected executed cost that counts as a detour")
       .addInt("max_trials_per_sample", 1000, 1, 1000000,
               "rejection-sampling cap: give up after n * this many candidates");
   return s;
@@ -109,6 +115,8 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
   p.reopenGuardMoving =
       pickSafe("reopen_guard_moving", kReopenGuardMovingNames, ReopenGuardMoving::kFail,
                ReopenGuardMoving::kFail, ReopenGuardMoving::kWait);
+  p.detourPatienceTicks = set.integer("detour_patience_ticks");
+  p.detourTolerance = set.real("detour_tolerance");
   p.maxTrialsPerSample = set.integer("max_trials_per_sample");
   return p;
 }

@@ -129,6 +129,11 @@ struct RtFmtParams {
   /// nothing else changes (0: never, which can loop forever as the authors' code does).
   std::int64_t reopenGuardPasses = 3;
   ReopenGuardMoving reopenGuardMoving = ReopenGuardMoving::kFail;
+  /// Detour waiting (ours; 0 = off): while the projected executed cost (distance travelled
+  /// plus c(goal)) exceeds the best projection so far by more than detour_tolerance, the robot
+  /// waits at the root for at most this many ticks, then takes the detour.
+  std::int64_t detourPatienceTicks = 0;
+  double detourTolerance = 0.05;
   std::int64_t maxTrialsPerSample = 1000;
 
   /// The declared parameters. `preset` chooses the defaults of the switches whose value is

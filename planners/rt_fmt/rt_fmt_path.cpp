@@ -105,6 +105,11 @@ void RtFmt::generatePath() {
       path_ = candidate;
     }
   }
+  if (global && params_.detourPatienceTicks > 0 && path_.size() >= 2 && waitForDetour()) {
+    path_.resize(1);  // stay at the root: the obstacle may pass before the detour pays
+    reachesGoal = false;
+    ++detourWaits_;
+  }
   if (params_.edgeGuard == EdgeGuard::kOn && path_.size() >= 2 && firstEdgeIsUnsafe()) {
     // edge_guard=on: the first edge passes within the robot's radius of a sensed obstacle's
     // footprint; the robot stays at the root (the edge is not committed) until it is clear.
@@ -131,6 +136,31 @@ void RtFmt::generatePath() {
       plan_.cost += edge(path_[i - 1], path_[i]);
     }
   }
+}
+
+bool RtFmt::waitForDetour() {
+  // The projected executed cost: what the robot has driven plus the tree's cost to the goal.
+  // Following a path keeps it constant; a rewiring around a blocked region raises it by the
+  // detour's extra length, and it falls back when the obstacle has passed and Q_r restores
+  // the short path. Wait while it is above the best by more than the tolerance, for at most
+  // detour_patience_ticks, then accept the detour as the new best.
+  const double goalCost = cost(goal_);
+  if (!std::isfinite(goalCost)) {
+    return false;  // the path is blocked: blocked_path decides
+  }
+  const double projection = travelled_ + goalCost;
+  if (projection <= bestProjection_ * (1.0 + params_.detourTolerance)) {
+    bestProjection_ = std::min(bestProjection_, projection);
+    detourWaited_ = 0;
+    return false;
+  }
+  if (detourWaited_ < params_.detourPatienceTicks) {
+    ++detourWaited_;
+    return true;
+  }
+  bestProjection_ = projection;
+  detourWaited_ = 0;
+  return false;
 }
 
 bool RtFmt::firstEdgeIsUnsafe() const {
@@ -210,6 +240,7 @@ void RtFmt::setRoot(Id node) {
   parent_[node] = kNone;
   children_[node].push_back(old);
   root_ = node;
+  travelled_ += edge(old, node);
   ++rootChanges_;
   if (static_cast<std::int32_t>(node) == formerRoot_) {
     ++rootHandBacks_;

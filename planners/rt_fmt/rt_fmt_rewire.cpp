@@ -21,6 +21,9 @@ void RtFmt::updateContext(const PlannerContext& context) {
   if ((context.goal - goalPosition_).norm() > 1e-9) {  // a new query: reuse the tree
     goalPosition_ = context.goal;
     goal_ = addGoalNode(context.goal);
+    travelled_ = 0.0;  // detour waiting compares projections toward this goal only
+    bestProjection_ = std::numeric_limits<double>::infinity();
+    detourWaited_ = 0;
     std::fill(checkedPath_.begin(), checkedPath_.end(), std::uint8_t{0});
     path_.clear();
     finished_ = false;

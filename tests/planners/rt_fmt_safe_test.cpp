@@ -3,6 +3,7 @@
 // trial with the planner invariants checked after every tick.
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -116,6 +117,45 @@ TEST(RtFmtSafePreset, KeepsThePlannerInvariantsOverAMazeExperiment3Trial) {
   EXPECT_EQ(r.status, TrialStatus::kReachedGoal);
   EXPECT_EQ(checked, r.ticks);
   EXPECT_GT(evasionSteps, 0U);  // the obstacle came at the waiting robot, and it stepped away
+}
+
+TEST(RtFmtDetourWaiting, WaitsAtMostThePatienceInARowAndReachesTheGoal) {
+  // The mine's trucks cut the short path off; with detour_patience_ticks the robot waits for
+  // them (the projected executed cost above the best by more than the tolerance) rather than
+  // taking the tree's detour at once, never longer than the patience in a row.
+  constexpr std::int64_t kPatience = 100;
+  TrialConfig config;
+  config.experiment = Experiment::kDynamic;
+  config.samples = 4500;
+  config.seed = 1;
+  config.plannerParams = {{"preset", "safe"}, {"detour_patience_ticks", std::to_string(kPatience)}};
+  std::uint64_t waits = 0;
+  std::int64_t inARow = 0;
+  std::int64_t longest = 0;
+  const TrialRecord r =
+      testing::runTicked(testing::scenario("mine"), testing::builtins().planners.get("rt_fmt"),
+                         config,
+                         [&](const Planner& planner, std::int64_t /*tick*/) {
+                           const auto& rtFmt = dynamic_cast<const planners::RtFmt&>(planner);
+                           inARow = rtFmt.detourWaits() > waits ? inARow + 1 : 0;
+                           longest = std::max(longest, inARow);
+                           waits = rtFmt.detourWaits();
+                           if (inARow > 0) {
+                             EXPECT_EQ(planner.currentPlan().waypoints.size(), 1U);
+                           }
+                         })
+          .record;
+  EXPECT_EQ(r.status, TrialStatus::kReachedGoal);
+  EXPECT_GT(waits, 0U);
+  EXPECT_LE(longest, kPatience);
+
+  config.plannerParams = {{"preset", "safe"}};  // off by default: never waits
+  std::uint64_t defaultWaits = 0;
+  testing::runTicked(testing::scenario("mine"), testing::builtins().planners.get("rt_fmt"), config,
+                     [&](const Planner& planner, std::int64_t /*tick*/) {
+                       defaultWaits = dynamic_cast<const planners::RtFmt&>(planner).detourWaits();
+                     });
+  EXPECT_EQ(defaultWaits, 0U);
 }
 
 }  // namespace
