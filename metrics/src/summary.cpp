@@ -18,7 +18,6 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::string_view kReachedGoal = "reached_goal";
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kMinEllipsePoints = 3;
 constexpr double kEllipseLevel = 0.90;
