@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "fake_planner.hpp"
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/record_json.hpp"
 #include "rtplan/framework/trial.hpp"
@@ -15,7 +16,7 @@ namespace {
 
 /// Plans the straight line to the goal of its context (or of its problem), after
 /// `workPerGoal` iterations for each new goal; counts how often it is built.
-class StraightLinePlanner final : public Planner {
+class StraightLinePlanner final : public testing::FakePlanner {
  public:
   StraightLinePlanner(const PlanningProblem& problem, std::int64_t workPerGoal)
       : goal_(problem.goal), workPerGoal_(workPerGoal), workLeft_(workPerGoal) {}
@@ -27,33 +28,18 @@ class StraightLinePlanner final : public Planner {
       plan_ = Plan{};
     }
   }
-  IterationResult iterate() override {
-    ++counters_.iterations;
-    if (workLeft_ == 0) {
-      return IterationResult::kIdle;
-    }
-    --workLeft_;
-    return IterationResult::kWorked;
-  }
+  IterationResult iterate() override { return work(workLeft_); }
   void generatePath() override {
     if (workLeft_ == 0) {
       plan_.status = PlanStatus::kSolved;
       plan_.waypoints = {goal_};
     }
   }
-  const Plan& currentPlan() const override { return plan_; }
-  void handOverRoot(const Vec2& /*robot*/) override {}
-  std::vector<std::string> checkInvariants() const override { return {}; }
-  TreeSnapshot tree() const override { return {}; }
-  std::size_t treeSize() const override { return 1; }
-  PlannerCounters counters() const override { return counters_; }
 
  private:
   Vec2 goal_;
   std::int64_t workPerGoal_;
   std::int64_t workLeft_;
-  PlannerCounters counters_;
-  Plan plan_;
 };
 
 PlannerEntry straightLine(bool supportsGoalChange, std::shared_ptr<int> builds) {

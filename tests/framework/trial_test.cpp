@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "fake_planner.hpp"
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/record_json.hpp"
 #include "rtplan/framework/trial_simulation.hpp"
@@ -18,7 +19,7 @@ namespace {
 using ::testing::HasSubstr;
 
 /// Does `workIterations` iterations of nothing, then offers the straight path to the goal.
-class ScriptedPlanner final : public Planner {
+class ScriptedPlanner final : public testing::FakePlanner {
  public:
   struct Log {
     std::vector<int> iterationsPerTick;
@@ -36,12 +37,7 @@ class ScriptedPlanner final : public Planner {
   }
   IterationResult iterate() override {
     ++log_->iterationsPerTick.back();
-    ++counters_.iterations;
-    if (workLeft_ == 0) {
-      return IterationResult::kIdle;
-    }
-    --workLeft_;
-    return IterationResult::kWorked;
+    return work(workLeft_);
   }
   void generatePath() override {
     ++log_->planCalls;
@@ -52,20 +48,12 @@ class ScriptedPlanner final : public Planner {
       plan_.cost = 1.0;
     }
   }
-  const Plan& currentPlan() const override { return plan_; }
-  void handOverRoot(const Vec2& /*robot*/) override {}
-  std::vector<std::string> checkInvariants() const override { return {}; }
-  TreeSnapshot tree() const override { return {}; }
-  std::size_t treeSize() const override { return 1; }
-  PlannerCounters counters() const override { return counters_; }
 
  private:
   PlanningProblem problem_;
   std::int64_t workLeft_;
   bool fail_;
   std::shared_ptr<Log> log_;
-  PlannerCounters counters_;
-  Plan plan_;
 };
 
 PlannerEntry scriptedEntry(std::int64_t work, bool fail,
