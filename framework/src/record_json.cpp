@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "record_json_parts.hpp"
+#include "record_reader.hpp"
 #include "rtplan/framework/errors.hpp"
 
 namespace rtplan {
@@ -20,121 +21,7 @@ nlohmann::json orNull(const std::optional<T>& value) {
 
 bool isCpuField(std::string_view key) { return key.find("_cpu_") != std::string_view::npos; }
 
-/// Typed access to the fields of one record object, with errors that name the source and the
-/// field ("<source>: /<field>: <problem>").
-class RecordReader {
- public:
-  RecordReader(const json& object, std::string_view source) : object_(object), source_(source) {}
-
-  [[noreturn]] void fail(std::string_view field, std::string_view problem) const {
-    throw ConfigError(fmt::format("{}: /{}: {}", source_, field, problem));
-  }
-
-  const json* find(std::string_view field) const {
-    const auto it = object_.find(field);
-    return it == object_.end() ? nullptr : &*it;
-  }
-
-  const json& required(std::string_view field) const {
-    const json* v = find(field);
-    if (v == nullptr) {
-      fail(field, "missing");
-    }
-    return *v;
-  }
-
-  std::string string(std::string_view field) const { return stringValue(field, required(field)); }
-
-  std::string optionalString(std::string_view field, std::string fallback) const {
-    const json* v = find(field);
-    return v == nullptr ? fallback : stringValue(field, *v);
-  }
-
-  double number(std::string_view field) const { return numberValue(field, required(field)); }
-
-  std::optional<double> numberOrNull(std::string_view field) const {
-    const json& v = required(field);
-    if (v.is_null()) {
-      return std::nullopt;
-    }
-    if (!v.is_number()) {
-      fail(field, fmt::format("expected a number or null, found {}", v.type_name()));
-    }
-    return v.get<double>();
-  }
-
-  std::int64_t integer(std::string_view field, std::int64_t min, std::int64_t max) const {
-    const json& v = required(field);
-    if (!v.is_number_integer() ||
-        (v.is_number_unsigned() &&
-         v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))) {
-      fail(field, fmt::format("expected an integer, found {}",
-                              v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
-    }
-    const auto x = v.get<std::int64_t>();
-    if (x < min || x > max) {
-      fail(field, fmt::format("must be in [{}, {}], got {}", min, max, x));
-    }
-    return x;
-  }
-
-  std::uint64_t unsignedInteger(std::string_view field) const {
-    return unsignedValue(field, required(field));
-  }
-
-  std::optional<std::uint64_t> unsignedOrNull(std::string_view field) const {
-    const json& v = required(field);
-    return v.is_null() ? std::nullopt : std::optional<std::uint64_t>(unsignedValue(field, v));
-  }
-
-  std::vector<std::uint64_t> unsignedArray(std::string_view field) const {
-    const json& v = required(field);
-    if (!v.is_array()) {
-      fail(field,
-           fmt::format("expected an array of non-negative integers, found {}", v.type_name()));
-    }
-    std::vector<std::uint64_t> out;
-    for (const json& item : v) {
-      out.push_back(unsignedValue(field, item));
-    }
-    return out;
-  }
-
-  const json& object(std::string_view field) const {
-    const json& v = required(field);
-    if (!v.is_object()) {
-      fail(field, fmt::format("expected an object, found {}", v.type_name()));
-    }
-    return v;
-  }
-
- private:
-  std::string stringValue(std::string_view field, const json& v) const {
-    if (!v.is_string()) {
-      fail(field, fmt::format("expected a string, found {}", v.type_name()));
-    }
-    return v.get<std::string>();
-  }
-
-  double numberValue(std::string_view field, const json& v) const {
-    if (!v.is_number()) {
-      fail(field, fmt::format("expected a number, found {}", v.type_name()));
-    }
-    return v.get<double>();
-  }
-
-  std::uint64_t unsignedValue(std::string_view field, const json& v) const {
-    // A parsed non-negative integer is unsigned; one built in memory from an int is not.
-    if (!v.is_number_integer() || (!v.is_number_unsigned() && v.get<std::int64_t>() < 0)) {
-      fail(field, fmt::format("expected a non-negative integer, found {}",
-                              v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
-    }
-    return v.get<std::uint64_t>();
-  }
-
-  const json& object_;
-  std::string_view source_;
-};
+using detail::RecordReader;
 
 TrialStatus parseStatus(const RecordReader& in) {
   const std::string text = in.string("status");

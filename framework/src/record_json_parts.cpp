@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "record_reader.hpp"
 #include "rtplan/framework/errors.hpp"
 
 namespace rtplan::detail {
@@ -15,70 +16,6 @@ template <typename T>
 json orNull(const std::optional<T>& value) {
   return value ? json(*value) : json(nullptr);
 }
-
-/// Typed reads of one nested object, with errors "<source>: /<path>/<field>: <problem>".
-class PartReader {
- public:
-  PartReader(const json& object, std::string_view source, std::string path)
-      : object_(object), source_(source), path_(std::move(path)) {}
-
-  [[noreturn]] void fail(std::string_view field, std::string_view problem) const {
-    throw ConfigError(fmt::format("{}: {}/{}: {}", source_, path_, field, problem));
-  }
-  const json& required(std::string_view field) const {
-    const auto it = object_.find(field);
-    if (it == object_.end()) {
-      fail(field, "missing");
-    }
-    return *it;
-  }
-  double number(std::string_view field) const {
-    const json& v = required(field);
-    if (!v.is_number()) {
-      fail(field, fmt::format("expected a number, found {}", v.type_name()));
-    }
-    return v.get<double>();
-  }
-  std::optional<double> numberOrNull(std::string_view field) const {
-    return required(field).is_null() ? std::nullopt : std::optional<double>(number(field));
-  }
-  std::uint64_t count(std::string_view field) const {
-    const json& v = required(field);
-    if (!v.is_number_unsigned()) {
-      fail(field, fmt::format("expected a non-negative integer, found {}", v.dump()));
-    }
-    return v.get<std::uint64_t>();
-  }
-  std::optional<std::uint64_t> countOrNull(std::string_view field) const {
-    return required(field).is_null() ? std::nullopt : std::optional<std::uint64_t>(count(field));
-  }
-  bool boolean(std::string_view field) const {
-    const json& v = required(field);
-    if (!v.is_boolean()) {
-      fail(field, fmt::format("expected true or false, found {}", v.type_name()));
-    }
-    return v.get<bool>();
-  }
-  std::string string(std::string_view field) const {
-    const json& v = required(field);
-    if (!v.is_string()) {
-      fail(field, fmt::format("expected a string, found {}", v.type_name()));
-    }
-    return v.get<std::string>();
-  }
-  Vec2 point(std::string_view field) const {
-    const json& v = required(field);
-    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
-      fail(field, "expected [x, y]");
-    }
-    return {v[0].get<double>(), v[1].get<double>()};
-  }
-
- private:
-  const json& object_;
-  std::string_view source_;
-  std::string path_;
-};
 
 }  // namespace
 
@@ -132,14 +69,14 @@ std::vector<LegRecord> legsFromJson(const json& record, std::string_view source)
       throw ConfigError(
           fmt::format("{}: {}: expected an object, found {}", source, path, item.type_name()));
     }
-    const PartReader in(item, source, path);
+    const RecordReader in(item, source, path);
     LegRecord leg;
     leg.goal = in.point("goal");
     leg.startS = in.number("start_s");
     leg.treeKept = in.boolean("tree_kept");
     leg.planningTimeS = in.numberOrNull("planning_time_s");
     leg.planningCpuS = in.numberOrNull("planning_cpu_s");
-    leg.planningIterations = in.countOrNull("planning_iterations");
+    leg.planningIterations = in.unsignedOrNull("planning_iterations");
     leg.arrivalTimeS = in.numberOrNull("arrival_time_s");
     leg.executedCost = in.number("executed_cost");
     legs.push_back(leg);
@@ -156,10 +93,10 @@ std::optional<CollisionRecord> collisionFromJson(const json& record, std::string
     throw ConfigError(fmt::format("{}: /collision: expected an object or null, found {}", source,
                                   it->type_name()));
   }
-  const PartReader in(*it, source, "/collision");
+  const RecordReader in(*it, source, "/collision");
   CollisionRecord c;
   c.obstacle = in.string("obstacle");
-  c.obstacleIndex = static_cast<std::size_t>(in.count("obstacle_index"));
+  c.obstacleIndex = static_cast<std::size_t>(in.unsignedInteger("obstacle_index"));
   c.shape = in.string("shape");
   c.motion = in.string("motion");
   c.sensedForS = in.numberOrNull("sensed_for_s");
