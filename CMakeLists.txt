@@ -33,6 +33,8 @@ add_subdirectory(experiments)
 add_subdirectory(conformance)
 add_subdirectory(builtin)
 add_subdirectory(apps)
+# Optional: OMPL's planners as the default plugin `ompl`, when libompl-dev is installed.
+add_subdirectory(ompl_bridge)
 rtplan_install_package()
 
 if(RTPLAN_BUILD_TESTS)

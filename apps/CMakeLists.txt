@@ -3,7 +3,8 @@ rtplan_target_defaults(rtplan)
 rtplan_executable(rtplan)
 target_link_libraries(rtplan PRIVATE rtplan::builtin rtplan::metrics rtplan::experiments CLI11::CLI11)
 # A relative path ("../share/rtplan"): the executable finds its data next to itself.
-target_compile_definitions(rtplan PRIVATE RTPLAN_BIN_TO_DATA="${RTPLAN_BIN_TO_DATA}")
+target_compile_definitions(rtplan PRIVATE RTPLAN_BIN_TO_DATA="${RTPLAN_BIN_TO_DATA}"
+                                          RTPLAN_BIN_TO_PLUGINS="${RTPLAN_BIN_TO_PLUGINS}")
 
 # The data the executable finds in share/rtplan, copied into <build>/share/rtplan as well.
 set(scenarioFiles "")

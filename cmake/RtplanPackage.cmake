@@ -15,6 +15,12 @@ file(RELATIVE_PATH RTPLAN_BIN_TO_DATA "${CMAKE_INSTALL_FULL_BINDIR}"
 set(RTPLAN_BUILD_BINDIR "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(RTPLAN_BUILD_LIBDIR "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(RTPLAN_BUILD_DATADIR "${PROJECT_BINARY_DIR}/${RTPLAN_INSTALL_DATADIR}")
+# The default plugin folder: `rtplan` loads every *.so there at start-up, without --plugin
+# (docs/packaging.md, "Default plugins"). Found from the executable like share/rtplan.
+set(RTPLAN_INSTALL_PLUGINDIR "${CMAKE_INSTALL_LIBDIR}/rtplan/plugins")
+file(RELATIVE_PATH RTPLAN_BIN_TO_PLUGINS "${CMAKE_INSTALL_FULL_BINDIR}"
+     "${CMAKE_INSTALL_PREFIX}/${RTPLAN_INSTALL_PLUGINDIR}")
+set(RTPLAN_BUILD_PLUGINDIR "${PROJECT_BINARY_DIR}/${RTPLAN_INSTALL_PLUGINDIR}")
 
 # rtplan_component(<target> [INCLUDE_DIRS <dir>...] [EXPORT <set>])
 # makes <target> (a SHARED or INTERFACE library named rtplan_<component>) a component of the
@@ -78,6 +84,20 @@ function(rtplan_executable target)
     INSTALL_RPATH "$ORIGIN/${RTPLAN_BIN_TO_LIB}")
   install(TARGETS ${target} EXPORT rtplanTargets
     RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT rtplan_runtime)
+endfunction()
+
+# rtplan_default_plugin(<target>): a MODULE plugin that ships with rtplan, in the default
+# plugin folder of the build tree and of the prefix; it finds rtplan's libraries two folders
+# up (lib/rtplan/plugins -> lib).
+function(rtplan_default_plugin target)
+  file(RELATIVE_PATH pluginToLib "${CMAKE_INSTALL_PREFIX}/${RTPLAN_INSTALL_PLUGINDIR}"
+       "${CMAKE_INSTALL_FULL_LIBDIR}")
+  set_target_properties(${target} PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY "${RTPLAN_BUILD_PLUGINDIR}"
+    BUILD_WITH_INSTALL_RPATH ON
+    INSTALL_RPATH "$ORIGIN/${pluginToLib}")
+  install(TARGETS ${target} LIBRARY DESTINATION "${RTPLAN_INSTALL_PLUGINDIR}"
+          COMPONENT rtplan_runtime)
 endfunction()
 
 # rtplan_data_files(<target> DESTINATION <subdir> FILES <file>...)

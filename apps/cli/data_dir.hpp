@@ -10,4 +10,10 @@ namespace rtplan::cli {
 /// source or install path is compiled in.
 std::filesystem::path dataDir();
 
+/// The default plugin folder (docs/packaging.md, "Default plugins"): $RTPLAN_DEFAULT_PLUGIN_DIR
+/// when it is set (empty: none), otherwise lib/rtplan/plugins found relative to the running
+/// executable, as dataDir(). Every "*.so" in it is loaded at start-up, before
+/// RTPLAN_PLUGIN_PATH and --plugin; a folder that does not exist is no error.
+std::filesystem::path defaultPluginDir();
+
 }  // namespace rtplan::cli

@@ -67,15 +67,28 @@ const CLI::Validator kFinite(
 std::string versionText() {
   const std::filesystem::path data = rtplan::cli::dataDir();
   std::error_code ec;
-  return fmt::format("rtplan {} (plugin ABI version {}; data {}{})", RTPLAN_VERSION_STRING,
-                     rtplan::kPluginAbiVersion, data.string(),
+  const std::filesystem::path plugins = rtplan::cli::defaultPluginDir();
+  const bool pluginsFound = !plugins.empty() && std::filesystem::is_directory(plugins, ec);
+  return fmt::format("rtplan {} (plugin ABI version {}; default plugins {}{}; data {}{})",
+                     RTPLAN_VERSION_STRING, rtplan::kPluginAbiVersion,
+                     plugins.empty() ? "off" : plugins.string(),
+                     plugins.empty() || pluginsFound ? "" : ", not found", data.string(),
                      std::filesystem::is_directory(data, ec) ? "" : ", not found");
 }
 
-/// RTPLAN_PLUGIN_PATH first, then every --plugin, then the plugins the suite names: a name
+/// The default plugin folder first, then RTPLAN_PLUGIN_PATH, then every --plugin, then the plugins the suite names: a name
 /// defined twice is an error whichever two of them define it.
 void loadPlugins(rtplan::PluginLoader& loader, const std::vector<std::string>& plugins,
                  const std::string& suitePath) {
+  const std::filesystem::path defaults = rtplan::cli::defaultPluginDir();
+  std::error_code ec;
+  if (!defaults.empty() && std::filesystem::is_directory(defaults, ec)) {
+    try {
+      loader.loadSearchPath(defaults.string());
+    } catch (const rtplan::ConfigError& e) {
+      throw rtplan::ConfigError(fmt::format("default plugins ({}): {}", defaults.string(), e.what()));
+    }
+  }
   const char* searchPath = std::getenv("RTPLAN_PLUGIN_PATH");
   if (searchPath != nullptr) {
     try {

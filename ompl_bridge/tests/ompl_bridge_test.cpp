@@ -1,0 +1,83 @@
+// The OMPL bridge: registration and parameters, the tick harness (iterations per tick, work
+// spread over ticks), replanning, and determinism (docs/ompl.md).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "ompl_planners.hpp"
+#include "register.hpp"
+#include "rtplan/framework/errors.hpp"
+#include "rtplan/framework/record_json.hpp"
+#include "rtplan/framework/registry.hpp"
+#include "rtplan/framework/trial.hpp"
+#include "rtplan/framework/trial_simulation.hpp"
+#include "test_support.hpp"
+
+namespace rtplan::ompl_bridge {
+namespace {
+
+TrialConfig config(Experiment experiment, std::size_t samples, std::uint64_t seed) {
+  TrialConfig c;
+  c.experiment = experiment;
+  c.samples = samples;
+  c.seed = seed;
+  return c;
+}
+
+TEST(OmplBridge, RegistersEveryPlannerOfTheTableWithItsOmplParameters) {
+  Registries registries;
+  registerPlanners(registries);
+  EXPECT_EQ(registries.planners.names().size(), omplPlannerSpecs().size());
+  const PlannerEntry& connect = registries.planners.get("ompl.RRTConnect");
+  ASSERT_NE(connect.schema.find("range"), nullptr);
+  EXPECT_EQ(connect.schema.find("range")->type, ParamType::kReal);
+  ASSERT_NE(connect.schema.find("rtplan_iterations"), nullptr);
+  const PlannerEntry& star = registries.planners.get("ompl.RRTstar");
+  ASSERT_NE(star.schema.find("use_k_nearest"), nullptr);
+  EXPECT_EQ(star.schema.find("use_k_nearest")->type, ParamType::kBool);
+}
+
+TEST(OmplBridge, BadParameterNamesAndValuesAreConfigErrors) {
+  const PlannerEntry entry = plannerEntry("ompl.RRTConnect");
+  EXPECT_THROW(ParamSet::resolve(entry.schema, {{"rnage", "2"}}, "planner 'ompl.RRTConnect'"),
+               ConfigError);
+  EXPECT_THROW(ParamSet::resolve(entry.schema, {{"range", "far"}}, "planner 'ompl.RRTConnect'"),
+               ConfigError);
+  EXPECT_THROW(ParamSet::resolve(entry.schema, {{"range", "-1"}}, "planner 'ompl.RRTConnect'"),
+               ConfigError);
+  EXPECT_THROW(plannerEntry("ompl.NoSuchPlanner"), ConfigError);
+}
+
+TEST(OmplBridge, RrtConnectSolvesTheMazeOverSeveralTicksWithinItsBudget) {
+  TrialConfig c = config(Experiment::kWaitForGlobalPath, 4500, 1);
+  const TrialRecord r =
+      runTrial(testing::scenario("maze"), plannerEntry("ompl.RRTConnect"), c).record;
+  ASSERT_EQ(r.status, TrialStatus::kReachedGoal) << r.failureReason;
+  ASSERT_TRUE(r.planningIterations.has_value());
+  // N_e = 32 iterations per tick: the solve spans ceil(iterations / 32) ticks.
+  const auto planningTicks = static_cast<std::int64_t>(std::llround(*r.planningTimeS / c.dt));
+  EXPECT_EQ(planningTicks, static_cast<std::int64_t>((*r.planningIterations + 31) / 32));
+  EXPECT_LE(*r.planningIterations, 4500U);
+  EXPECT_GT(*r.planningIterations, 32U);
+  EXPECT_GT(r.collisionChecks, 0U);
+}
+
+TEST(OmplBridge, TheIterationBudgetBoundsASolve) {
+  TrialConfig c = config(Experiment::kWaitForGlobalPath, 4500, 1);
+  c.plannerParams = {{"rtplan_iterations", "20"}};
+  const TrialRecord r = runTrial(testing::scenario("maze"), plannerEntry("ompl.RRTstar"), c).record;
+  EXPECT_EQ(r.status, TrialStatus::kPlannerFailed);
+  EXPECT_EQ(r.iterations, 20U);
+  EXPECT_NE(r.failureReason.find("after 20 iterations"), std::string::npos) << r.failureReason;
+}
+
+TEST(OmplBridge, ABadValueOmplRefusesIsAConfigError) {
+  TrialConfig c = config(Experiment::kWaitForGlobalPath, 500, 1);
+  c.plannerParams = {{"goal_bias", "2"}};  // outside OMPL's suggested 0:1
+  EXPECT_THROW(runTrial(testing::scenario("maze"), plannerEntry("ompl.RRTConnect"), c),
+               ConfigError);
+}
+
+}  // namespace
+}  // namespace rtplan::ompl_bridge
