@@ -1,6 +1,7 @@
 #include "bridge_params.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <optional>
@@ -75,6 +76,10 @@ void declare(ParamSchema& schema, const ob::GenericParam& p) {
   const std::optional<double> number = parseNumber(value);
   if (is<double>(p) || is<float>(p)) {
     const double def = number.value_or(0.0);
+    if (!std::isfinite(def)) {  // e.g. BiTRRT's cost_threshold: rtplan's reals are finite
+      schema.addChoice(p.getName(), value, {value}, doc + "; infinite by default, kept");
+      return;
+    }
     // OMPL's suggestions are hints: the range takes in the default and never forbids a wider
     // positive value than the hint's end by more than the hint's own scale.
     schema.addReal(p.getName(), def, std::min(lo, def), std::max(hi, def), doc);
@@ -106,8 +111,13 @@ ParamSchema omplSchema(const OmplPlannerSpec& spec) {
     declare(schema, *param);
   }
   schema.addInt(kIterationsKey, 0, 0, std::numeric_limits<std::int32_t>::max(),
-                "termination-condition evaluations per solve; 0 = the sample budget (FMT, "
-                "BFMT: 50 x samples + 1000, they stop on their own)");
+                "iterations per solve (an iteration ends at the planner's next termination "
+                "check); 0 = the sample budget (FMT, BFMT: 50 x samples + 1000)");
+  if (spec.sampleBatch) {
+    schema.addReal(kFreeSpaceVolumeKey, 0.0, 0.0, 1e12,
+                   "mu(X_free) for the radius [m^2]; 0 = estimated as rtplan's fmt_star does "
+                   "(rejection sampling, 95% Wald upper bound)");
+  }
   schema.addBool(kReplanKey, true,
                  "new solve from the robot's position when a sensed obstacle blocks the path");
   return schema;
@@ -117,6 +127,9 @@ BridgeSettings bridgeSettings(const ParamSet& params) {
   BridgeSettings s;
   s.iterations = params.integer(kIterationsKey);
   s.replan = params.flag(kReplanKey);
+  if (params.values().count(kFreeSpaceVolumeKey) != 0) {
+    s.freeSpaceVolume = params.real(kFreeSpaceVolumeKey);
+  }
   return s;
 }
 

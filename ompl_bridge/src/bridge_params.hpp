@@ -16,6 +16,7 @@ namespace rtplan::ompl_bridge {
 
 inline constexpr const char* kIterationsKey = "rtplan_iterations";
 inline constexpr const char* kReplanKey = "rtplan_replan";
+inline constexpr const char* kFreeSpaceVolumeKey = "rtplan_free_space_volume";
 
 /// The schema of one planner: its OMPL parameters (type, default and the range of OMPL's range
 /// suggestion), then the bridge's settings.

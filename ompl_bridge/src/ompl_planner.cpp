@@ -10,6 +10,8 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
 
 #include "bridge_params.hpp"
 #include "rtplan/framework/errors.hpp"
@@ -51,7 +53,8 @@ OmplPlanner::OmplPlanner(const PlanningProblem& problem, const OmplPlannerSpec& 
     if (omplParams_.count("num_samples") == 0) {
       omplParams_["num_samples"] = std::to_string(problem.samples);
     }
-    if (omplParams_.count("free_space_volume") == 0) {
+    freeMeasure_ = settings_.freeSpaceVolume;
+    if (!(freeMeasure_ > 0.0)) {
       // mu(X_free) as rtplan's FMT* estimates it: rejection sampling of n free discs.
       const auto trials = static_cast<std::uint64_t>(problem.samples) * 1000U;
       const planner_kit::FreeSamples drawn =
@@ -59,9 +62,12 @@ OmplPlanner::OmplPlanner(const PlanningProblem& problem, const OmplPlannerSpec& 
       freeMeasure_ = estimateFreeMeasure(drawn.trials, drawn.points.size(),
                                          problem.world->bounds().area(),
                                          FreeMeasureEstimate::kWaldUpper);
-      omplParams_["free_space_volume"] = fmt::format("{}", freeMeasure_);
     }
   }
+  tree_.positions.push_back(problem.start);  // before the first solve: the start alone
+  tree_.parents.push_back(TreeSnapshot::kNoParent);
+  tree_.costs.push_back(0.0);
+  tree_.root = 0;
   checks_ = std::make_shared<SceneChecks>(problem);
   si_ = makeSpaceInformation(problem.world->bounds(), deriveSeed(seed_, 0), checks_);
 }
@@ -83,7 +89,6 @@ void OmplPlanner::updateContext(const PlannerContext& context) {
   if (phase_ == Phase::kFollowing && settings_.replan && pathBlocked(sensed_)) {
     phase_ = Phase::kWaiting;  // the robot stops; the next iterate() starts a new solve
     follower_.setPath({});
-    path_.clear();
     ++replans_;
   }
 }
@@ -122,12 +127,20 @@ void OmplPlanner::startSolve() {
     ompl::RNG::setSeed(deriveSeed(seed_, 1000 + solves_));
     planner_ = spec_.allocate(si_, deriveSeed(seed_, 2000 + solves_));
     applyOmplParams(*planner_, omplParams_, "ompl." + spec_.name);
+    // FMT* and BFMT* take mu(X_free) through their C++ API only (no OMPL parameter).
+    if (auto* fmtStar = dynamic_cast<og::FMT*>(planner_.get())) {
+      fmtStar->setFreeSpaceVolume(freeMeasure_);
+    } else if (auto* bfmt = dynamic_cast<og::BFMT*>(planner_.get())) {
+      bfmt->setFreeSpaceVolume(freeMeasure_);
+    }
     planner_->setProblemDefinition(pdef_);
     planner_->setup();
   }
   ++solves_;
   solveEvaluations_ = 0;
+  solveIterations_ = 0;
   stop_ = false;
+  terminated_ = false;
   coroutine_ = std::make_unique<Coroutine>(
       [this] {
         const ob::PlannerTerminationCondition ptc([this] { return evaluateTermination(); });
@@ -139,14 +152,18 @@ void OmplPlanner::startSolve() {
 
 bool OmplPlanner::evaluateTermination() {
   if (!coroutine_->inside()) {  // a planner's own thread (PRM's solution checker)
-    return stop_;
-  }
-  if (stop_ || solveEvaluations_ >= budget_) {
-    return true;
+    return terminated_ || stop_;
   }
   ++solveEvaluations_;
-  ++evaluations_;
+  // The budget-th iteration ends at this evaluation: the solve returns in the same iterate().
+  if (stop_ || solveIterations_ >= budget_) {
+    terminated_ = true;
+    return true;
+  }
   coroutine_->suspend();  // one iteration done: back to the tick loop
+  if (stop_) {
+    terminated_ = true;
+  }
   return stop_;
 }
 
@@ -157,6 +174,8 @@ IterationResult OmplPlanner::iterate() {
   if (phase_ == Phase::kWaiting) {
     startSolve();
   }
+  ++iterations_;
+  ++solveIterations_;
   coroutine_->resume();
   if (coroutine_->done()) {
     finishSolve();
@@ -166,10 +185,64 @@ IterationResult OmplPlanner::iterate() {
   return IterationResult::kWorked;
 }
 
+namespace {
+/// The planner's graph as a tree: breadth-first from the start vertex over the edges in
+/// either direction (RRT-family graphs are trees already; the roadmaps and bidirectional
+/// planners' graphs get a spanning tree), with costs-to-come along it. Vertices the start
+/// does not reach (a goal tree not yet connected, unconnected samples) are left out.
+TreeSnapshot graphAsTree(const ob::PlannerData& data, const Vec2& start) {
+  TreeSnapshot tree;
+  const unsigned int n = data.numVertices();
+  if (n == 0) {
+    tree.positions.push_back(start);
+    tree.parents.push_back(TreeSnapshot::kNoParent);
+    tree.costs.push_back(0.0);
+    tree.root = 0;
+    return tree;
+  }
+  std::vector<std::vector<unsigned int>> adjacent(n);
+  for (unsigned int v = 0; v < n; ++v) {
+    std::vector<unsigned int> out;
+    data.getEdges(v, out);
+    for (unsigned int w : out) {
+      adjacent[v].push_back(w);
+      adjacent[w].push_back(v);
+    }
+  }
+  unsigned int root = 0;
+  if (data.numStartVertices() > 0) {
+    root = data.getStartIndex(0);
+  }
+  std::vector<std::int32_t> index(n, -1);
+  std::vector<unsigned int> queue{root};
+  index[root] = 0;
+  tree.positions.push_back(toVec(data.getVertex(root).getState()));
+  tree.parents.push_back(TreeSnapshot::kNoParent);
+  tree.costs.push_back(0.0);
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const unsigned int v = queue[head];
+    const auto vi = static_cast<std::size_t>(index[v]);
+    for (unsigned int w : adjacent[v]) {
+      if (index[w] >= 0) {
+        continue;
+      }
+      index[w] = static_cast<std::int32_t>(tree.positions.size());
+      const Vec2 p = toVec(data.getVertex(w).getState());
+      tree.costs.push_back(tree.costs[vi] + (p - tree.positions[vi]).norm());
+      tree.positions.push_back(p);
+      tree.parents.push_back(static_cast<std::int32_t>(vi));
+      queue.push_back(w);
+    }
+  }
+  tree.root = 0;
+  return tree;
+}
+}  // namespace
+
 void OmplPlanner::finishSolve() {
   ob::PlannerData data(si_);
   planner_->getPlannerData(data);
-  graphVertices_ = std::max<std::size_t>(1, data.numVertices());
+  tree_ = graphAsTree(data, robot_);
   const bool exact = status_ == ob::PlannerStatus::EXACT_SOLUTION && pdef_->hasExactSolution();
   if (exact) {
     const auto* geometric = pdef_->getSolutionPath()->as<og::PathGeometric>();
@@ -182,7 +255,6 @@ void OmplPlanner::finishSolve() {
         checks_->motionFree(path.back(), problem_.goal)) {
       path.push_back(problem_.goal);
     }
-    path_ = path;
     follower_.setPath(std::move(path));
     phase_ = Phase::kFollowing;
     return;
@@ -190,7 +262,7 @@ void OmplPlanner::finishSolve() {
   ++failedSolves_;
   if (solves_ == 1) {  // the first solve: the trial's planning failed
     failure_ = fmt::format("ompl.{}: {} after {} iterations", spec_.name, status_.asString(),
-                           solveEvaluations_);
+                           solveIterations_);
     phase_ = Phase::kFailed;
   } else {
     phase_ = Phase::kWaiting;  // a replan failed: try again with the next tick's obstacles
@@ -225,8 +297,8 @@ std::vector<std::string> OmplPlanner::checkInvariants() const {
   if (phase_ == Phase::kSolving && (!coroutine_ || coroutine_->done())) {
     errors.emplace_back("solving without a solve in progress");
   }
-  if (solveEvaluations_ > budget_) {
-    errors.push_back(fmt::format("{} iterations in a solve, budget {}", solveEvaluations_, budget_));
+  if (solveIterations_ > budget_) {
+    errors.push_back(fmt::format("{} iterations in a solve, budget {}", solveIterations_, budget_));
   }
   return errors;
 }
@@ -235,7 +307,8 @@ std::vector<std::pair<std::string, std::string>> OmplPlanner::resolvedSettings()
   std::vector<std::pair<std::string, std::string>> out;
   out.emplace_back("ompl_version", RTPLAN_OMPL_VERSION);
   out.emplace_back("iteration_budget", std::to_string(budget_));
-  out.emplace_back("iteration", "one evaluation of the planner's termination condition");
+  out.emplace_back("iteration",
+                   "the planner's work up to its next evaluation of the termination condition");
   out.emplace_back("threads", spec_.threaded ? "planner thread of its own (work not in CPU time)"
                                              : "tick loop's thread only");
   out.emplace_back("deterministic", spec_.deterministic ? "yes" : "no");
@@ -249,31 +322,11 @@ std::vector<std::pair<std::string, std::string>> OmplPlanner::resolvedSettings()
   return out;
 }
 
-TreeSnapshot OmplPlanner::tree() const {
-  // The path being followed, as a chain from the robot's start of it (OMPL's graphs are not
-  // all trees; treeSize() counts the planner's vertices).
-  TreeSnapshot snapshot;
-  double cost = 0.0;
-  for (std::size_t i = 0; i < path_.size(); ++i) {
-    if (i > 0) {
-      cost += (path_[i] - path_[i - 1]).norm();
-    }
-    snapshot.positions.push_back(path_[i]);
-    snapshot.parents.push_back(static_cast<std::int32_t>(i) - 1);
-    snapshot.costs.push_back(cost);
-  }
-  if (snapshot.positions.empty()) {
-    snapshot.positions.push_back(robot_);
-    snapshot.parents.push_back(TreeSnapshot::kNoParent);
-    snapshot.costs.push_back(0.0);
-  }
-  snapshot.root = 0;
-  return snapshot;
-}
+TreeSnapshot OmplPlanner::tree() const { return tree_; }
 
 PlannerCounters OmplPlanner::counters() const {
   PlannerCounters c;
-  c.iterations = evaluations_;
+  c.iterations = iterations_;
   c.collisionChecks = checks_->motionChecks();
   return c;
 }

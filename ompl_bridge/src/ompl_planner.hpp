@@ -8,6 +8,7 @@
 // dropped: the robot stops and a new solve starts from where it stands, for the obstacles
 // sensed at that tick.
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -30,11 +31,14 @@ namespace rtplan::ompl_bridge {
 
 /// The bridge's own parameters (beside the OMPL planner's ParamSet).
 struct BridgeSettings {
-  /// Termination-condition evaluations per solve; 0 = the trial's sample budget (FMT*, BFMT*:
+  /// Iterations (iterate() calls) per solve; 0 = the trial's sample budget (FMT*, BFMT*:
   /// 50 x samples + 1000, they stop on their own).
   std::int64_t iterations = 0;
   /// Replan when a sensed obstacle blocks the followed path.
   bool replan = true;
+  /// FMT*, BFMT*: mu(X_free) for the radius; 0 = estimated by rejection sampling as rtplan's
+  /// FMT* does (95 % Wald upper bound, n = the sample budget).
+  double freeSpaceVolume = 0.0;
 };
 
 class OmplPlanner final : public Planner {
@@ -53,7 +57,7 @@ class OmplPlanner final : public Planner {
   std::vector<std::string> checkInvariants() const override;
   std::vector<std::pair<std::string, std::string>> resolvedSettings() const override;
   TreeSnapshot tree() const override;
-  std::size_t treeSize() const override { return graphVertices_; }
+  std::size_t treeSize() const override { return tree_.positions.size(); }
   PlannerCounters counters() const override;
 
   std::uint64_t solves() const { return solves_; }
@@ -78,21 +82,23 @@ class OmplPlanner final : public Planner {
   ompl::base::ProblemDefinitionPtr pdef_;
   std::unique_ptr<Coroutine> coroutine_;
   ompl::base::PlannerStatus status_;
-  bool stop_ = false;
-  std::int64_t solveEvaluations_ = 0;
+  // Read by a planner's own thread too (PRM's solution checker evaluates the condition).
+  std::atomic<bool> stop_{false};        ///< the planner is being destroyed: end the solve
+  std::atomic<bool> terminated_{false};  ///< the condition has said "stop" in this solve
+  std::int64_t solveEvaluations_ = 0;    ///< termination-condition evaluations in this solve
+  std::int64_t solveIterations_ = 0;     ///< iterate() calls in this solve
 
   Phase phase_ = Phase::kWaiting;
   Vec2 robot_;
   std::vector<ObstacleObservation> sensed_;
   planner_kit::PathFollower follower_;
-  std::vector<Vec2> path_;  ///< the path being followed (for tree())
+  TreeSnapshot tree_;  ///< the last solve's graph as a tree (graphAsTree)
   Plan plan_;
   std::string failure_;
   std::uint64_t solves_ = 0;
   std::uint64_t replans_ = 0;
   std::uint64_t failedSolves_ = 0;
-  std::uint64_t evaluations_ = 0;
-  std::size_t graphVertices_ = 1;
+  std::uint64_t iterations_ = 0;
   double freeMeasure_ = 0.0;
 };
 

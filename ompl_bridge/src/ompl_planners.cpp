@@ -104,6 +104,9 @@ const std::vector<OmplPlannerSpec>& omplPlannerSpecs() {
     v.push_back(spec("LBKPIECE1", "lazy bidirectional KPIECE", &allocate<og::LBKPIECE1>));
     v.push_back(spec("LBTRRT", "lower-bound tree RRT (Salzman & Halperin 2014)",
                      &allocate<og::LBTRRT>));
+    // Measured: the same seed gives different records even run alone (its lower-bound graph
+    // is ordered by something else than the seed, e.g. addresses).
+    v.back().deterministic = false;
     v.push_back(spec("PDST", "Path-Directed Subdivision Tree", &allocate<og::PDST>));
     v.push_back(spec("PRM", "Probabilistic RoadMap (Kavraki et al. 1996)", &allocate<og::PRM>));
     v.back().threaded = true;

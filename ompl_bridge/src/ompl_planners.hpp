@@ -27,7 +27,7 @@ struct OmplPlannerSpec {
   /// thread is not in the thread-CPU time, and its timing decides the result.
   bool threaded = false;
   /// The same seed gives the same record, also with other trials running in the process
-  /// (tests/ompl_bridge: determinism tests).
+  /// (ompl_bridge/tests/ompl_determinism_test.cpp checks every planner that declares it).
   bool deterministic = true;
 };
 

@@ -4,6 +4,8 @@
 #include <utility>
 #include <variant>
 
+#include <ompl/base/ProjectionEvaluator.h>
+
 
 namespace rtplan::ompl_bridge {
 namespace ob = ompl::base;
@@ -92,6 +94,35 @@ class SeededSampler final : public ob::RealVectorStateSampler {
   }
 };
 }  // namespace
+
+namespace {
+/// (x, y) itself, in cells of 1/20 of the bounds' extent per axis (OMPL's rule for real
+/// vector projections).
+class PlaneProjection final : public ob::ProjectionEvaluator {
+ public:
+  explicit PlaneProjection(const ob::RealVectorStateSpace* space)
+      : ob::ProjectionEvaluator(space), plane_(space->getBounds()) {
+    setBounds(plane_);  // known: OMPL would otherwise estimate them by sampling
+  }
+  unsigned int getDimension() const override { return 2; }
+  void defaultCellSizes() override {
+    cellSizes_ = {(plane_.high[0] - plane_.low[0]) / 20.0,
+                  (plane_.high[1] - plane_.low[1]) / 20.0};
+  }
+  void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override {
+    const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+    projection(0) = s->values[0];
+    projection(1) = s->values[1];
+  }
+
+ private:
+  ob::RealVectorBounds plane_;
+};
+}  // namespace
+
+void SeededPlane::registerProjections() {
+  registerDefaultProjection(std::make_shared<PlaneProjection>(this));
+}
 
 std::uint32_t deriveSeed(std::uint64_t seed, std::uint64_t index) {
   std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (index + 1);

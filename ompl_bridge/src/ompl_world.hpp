@@ -81,6 +81,10 @@ class SeededPlane final : public ompl::base::RealVectorStateSpace {
  public:
   SeededPlane(const Box& bounds, std::uint32_t seed);
   ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
+  /// The default projection is the plane itself (PlaneProjection below): OMPL 1.5's identity
+  /// projection trips an Eigen assertion in Debian's build (its KPIECE, SBL, ProjEST, PDST
+  /// abort there), and ours has fixed cell sizes instead of sampled ones.
+  void registerProjections() override;
   std::uint32_t samplersAllocated() const { return next_.load(); }
 
  private:
