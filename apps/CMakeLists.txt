@@ -13,6 +13,7 @@ foreach(name IN LISTS RTPLAN_BUILTIN_SCENARIOS)
 endforeach()
 rtplan_data_files(rtplan DESTINATION scenarios FILES ${scenarioFiles})
 rtplan_data_files(rtplan DESTINATION suites FILES
+  "${PROJECT_SOURCE_DIR}/bench/suites/ompl.json"
   "${PROJECT_SOURCE_DIR}/bench/suites/paper.json"
   "${PROJECT_SOURCE_DIR}/bench/suites/quick.json")
 # report.py imports the modules beside it, so they are installed together.

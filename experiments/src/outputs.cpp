@@ -154,7 +154,9 @@ const std::vector<RunProperty>& runProperties() {
       {"tick cpu p99 REAL", [](const Json& t) { return field(t, "tick_cpu_p99_us"); }},
       {"tick cpu max REAL", [](const Json& t) { return field(t, "tick_cpu_max_us"); }},
       {"repetition INTEGER", [](const Json& t) { return field(t, "repetition"); }},
-      {"planner seed STRING", [](const Json& t) { return field(t, "planner_seed"); }},
+      // VARCHAR, not STRING: SQLite gives "STRING" numeric affinity, which would round the
+      // 64-bit seed to a double in the Planner Arena database (scripts/ompl_log_db.py).
+      {"planner seed VARCHAR(32)", [](const Json& t) { return field(t, "planner_seed"); }},
   };
   return properties;
 }

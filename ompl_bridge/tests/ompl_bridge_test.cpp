@@ -7,6 +7,8 @@
 
 #include "ompl_planners.hpp"
 #include "register.hpp"
+#include "rtplan/builtin.hpp"
+#include "rtplan/experiments/suite.hpp"
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/record_json.hpp"
 #include "rtplan/framework/registry.hpp"
@@ -77,6 +79,17 @@ TEST(OmplBridge, ABadValueOmplRefusesIsAConfigError) {
   c.plannerParams = {{"goal_bias", "2"}};  // outside OMPL's suggested 0:1
   EXPECT_THROW(runTrial(testing::scenario("maze"), plannerEntry("ompl.RRTConnect"), c),
                ConfigError);
+}
+
+TEST(OmplBridge, TheOmplSuiteIsValidWithTheBridgesPlanners) {
+  Registries registries = makeBuiltinRegistries();
+  registerPlanners(registries);
+  const experiments::Suite suite = experiments::loadSuiteFile("bench/suites/ompl.json", registries);
+  std::size_t omplPlanners = 0;
+  for (const auto& planner : suite.planners) {
+    omplPlanners += planner.planner.rfind("ompl.", 0) == 0 ? 1U : 0U;
+  }
+  EXPECT_GE(omplPlanners, 6U);
 }
 
 }  // namespace
