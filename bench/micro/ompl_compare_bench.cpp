@@ -18,11 +18,17 @@
 // stream; OMPL's seeded once per process), so the costs agree only statistically. OMPL's default
 // delayCC stays on.
 //
-// The counter `path_cost` is the mean cost of the plans (so "same cost" is visible).
+// The counter `path_cost` is the mean cost of the plans (so "same cost" is visible). After the
+// table, one line per planner and sample count gives rtplan's thread CPU over OMPL's:
+//   ratio rtplan/OMPL thread CPU fmt_star/env=maze/samples=4500: 0.123
+// The checkers are the bench's own minimal ones (the world's exact tests, nothing else): the
+// bridge's (ompl_bridge/) also test the sensed obstacles and count atomically, work that
+// rtplan's planners do not do in a static world.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <ctime>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -337,6 +343,51 @@ void registerBenchmarks(const Registries& registries) {
 }  // namespace
 }  // namespace rtplan
 
+namespace rtplan {
+namespace {
+
+/// The console output, then one line per planner and sample count that ran on both sides:
+/// rtplan's thread CPU per plan over OMPL's (the manual time is thread CPU), the project's
+/// speed comparison with OMPL (docs/benchmarks.md).
+class RatioReporter final : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      if (run.run_type == Run::RT_Iteration && !run.error_occurred) {
+        // "fmt_star/rtplan/env=maze/samples=4500/..." -> side "rtplan", key "fmt_star ..."
+        const std::string name = run.benchmark_name();
+        const std::size_t first = name.find('/');
+        const std::size_t second = name.find('/', first + 1);
+        const std::size_t tail = name.find("/iterations");
+        if (first == std::string::npos || second == std::string::npos) {
+          continue;
+        }
+        const std::string key = name.substr(0, first) + name.substr(second, tail - second);
+        const std::string side = name.substr(first + 1, second - first - 1);
+        (side == "rtplan" ? rtplan_ : ompl_)[key] = run.GetAdjustedRealTime();
+      }
+    }
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    for (const auto& [key, ours] : rtplan_) {
+      const auto theirs = ompl_.find(key);
+      if (theirs != ompl_.end() && theirs->second > 0.0) {
+        GetOutputStream() << fmt::format("ratio rtplan/OMPL thread CPU {}: {:.3f}\n", key,
+                                         ours / theirs->second);
+      }
+    }
+  }
+
+ private:
+  std::map<std::string, double> rtplan_;
+  std::map<std::string, double> ompl_;
+};
+
+}  // namespace
+}  // namespace rtplan
+
 int main(int argc, char** argv) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   ompl::RNG::setSeed(1);  // once, before any OMPL random stream exists: reproducible runs
@@ -346,7 +397,8 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
     return 1;
   }
-  benchmark::RunSpecifiedBenchmarks();
+  rtplan::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;
 }
