@@ -56,7 +56,9 @@ else
   echo "FAIL: repeated runs differ or did not reach the goal"
   failures=$((failures + 1))
 fi
-if "$rtplan" list | grep -q "fmt_star" && "$rtplan" describe fmt_star | grep -q "gamma_s"; then
+# Whole outputs, not pipes into grep -q: grep stops reading at the first match, and with
+# pipefail rtplan's failed write to the closed pipe (a long list) would fail the check.
+if grep -q "fmt_star" <<<"$("$rtplan" list)" && grep -q "gamma_s" <<<"$("$rtplan" describe fmt_star)"; then
   passed=$((passed + 1))
 else
   echo "FAIL: list/describe"

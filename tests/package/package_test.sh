@@ -63,8 +63,19 @@ if grep -rlIF -e "$source" -e "$build" "$prefix"; then fail "text files name the
 echo "== the installed rtplan"
 "$prefix/bin/rtplan" --version | grep -qF "data $prefix/share/rtplan)" ||
   fail "rtplan --version: $("$prefix/bin/rtplan" --version)"
-"$prefix/bin/rtplan" list | grep -qE '^  fmt_star +batch +builtin' || fail "rtplan list"
+# The whole list, not a pipe into grep -q (which stops reading at its first match: with
+# pipefail the rest of a long list would fail to write).
+grep -qE '^  fmt_star +batch +builtin' <<<"$("$prefix/bin/rtplan" list)" || fail "rtplan list"
 libraries_from "$prefix" "$prefix/bin/rtplan"
+# The default plugin folder of the moved prefix: the OMPL bridge (when OMPL was found) loads
+# without --plugin and finds rtplan's libraries in the prefix (docs/packaging.md).
+ompl_plugin=$(find "$prefix" -path '*/rtplan/plugins/librtplan_ompl.so' | head -n 1)
+if [[ -n "$ompl_plugin" ]]; then
+  libraries_from "$prefix" "$ompl_plugin"
+  grep -q '"planner_origin":"ompl"' <<<"$("$prefix/bin/rtplan" run --scenario wall \
+    --planner ompl.RRTConnect --samples 300 --json)" ||
+    fail "ompl.RRTConnect from the default plugin folder"
+fi
 
 echo "== the consumer against the installed prefix"
 run_logged "$tmp/configure.log" "$cmake" -S "$consumer" -B "$tmp/installed" -G "$generator" \
@@ -75,7 +86,7 @@ run_logged "$tmp/build.log" "$cmake" --build "$tmp/installed"
 "$tmp/installed/consumer" | grep -q "^consumer: rtplan .*, range 3.5$" || fail "the consumer"
 libraries_from "$prefix" "$tmp/installed/consumer"
 plugin="$tmp/installed/libconsumer_plugin.so"
-"$prefix/bin/rtplan" --plugin "$plugin" list | grep -qE '^  consumer_field +consumer_plugin ' ||
+grep -qE '^  consumer_field +consumer_plugin ' <<<"$("$prefix/bin/rtplan" --plugin "$plugin" list)" ||
   fail "the consumer's plugin is not listed"
 "$prefix/bin/rtplan" --plugin "$plugin" run --scenario consumer_field --planner fmt_star \
   --samples 200 --experiment 2 --json | grep -q '"status":"reached_goal"' ||

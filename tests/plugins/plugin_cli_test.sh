@@ -58,7 +58,16 @@ check "list shows the loaded plugin" \
   grep -qE "^  test_plugin +1\.2\.3 +/.*\(built against rtplan $version\)" "$tmp/list1"
 check "--plugin after the subcommand" cmp -s "$tmp/list1" "$tmp/list2"
 check "list without plugins has no plugin section" \
-  bash -c "! '$rtplan' list | grep -qE 'straight_line|^plugins:'"
+  bash -c "! RTPLAN_DEFAULT_PLUGIN_DIR= '$rtplan' list | grep -qE 'straight_line|^plugins:'"
+# The default plugin folder (docs/packaging.md): every *.so there loads without --plugin.
+mkdir -p "$tmp/defaults"
+cp "$plugin" "$tmp/defaults/"
+check "a plugin in the default folder loads without --plugin" \
+  bash -c "RTPLAN_DEFAULT_PLUGIN_DIR='$tmp/defaults' '$rtplan' list | grep -qE '^  straight_line +batch +test_plugin '"
+check "--version names the default plugin folder" \
+  bash -c "RTPLAN_DEFAULT_PLUGIN_DIR='$tmp/defaults' '$rtplan' --version | grep -qF 'default plugins $tmp/defaults;'"
+check "an empty RTPLAN_DEFAULT_PLUGIN_DIR turns the default folder off" \
+  bash -c "RTPLAN_DEFAULT_PLUGIN_DIR= '$rtplan' --version | grep -qF 'default plugins off;'"
 check "describe names the plugin" \
   bash -c "'$rtplan' describe straight_line --plugin '$plugin' | grep -q '^planner straight_line (batch, plugin test_plugin 1.2.3, /'"
 
