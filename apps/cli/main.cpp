@@ -76,8 +76,8 @@ std::string versionText() {
                      std::filesystem::is_directory(data, ec) ? "" : ", not found");
 }
 
-/// The default plugin folder first, then RTPLAN_PLUGIN_PATH, then every --plugin, then the plugins the suite names: a name
-/// defined twice is an error whichever two of them define it.
+/// The default plugin folder first, then RTPLAN_PLUGIN_PATH, then every --plugin, then the plugins
+/// the suite names: a name defined twice is an error whichever two of them define it.
 void loadPlugins(rtplan::PluginLoader& loader, const std::vector<std::string>& plugins,
                  const std::string& suitePath) {
   const std::filesystem::path defaults = rtplan::cli::defaultPluginDir();
@@ -86,7 +86,8 @@ void loadPlugins(rtplan::PluginLoader& loader, const std::vector<std::string>& p
     try {
       loader.loadSearchPath(defaults.string());
     } catch (const rtplan::ConfigError& e) {
-      throw rtplan::ConfigError(fmt::format("default plugins ({}): {}", defaults.string(), e.what()));
+      throw rtplan::ConfigError(
+          fmt::format("default plugins ({}): {}", defaults.string(), e.what()));
     }
   }
   const char* searchPath = std::getenv("RTPLAN_PLUGIN_PATH");

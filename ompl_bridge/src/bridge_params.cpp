@@ -63,10 +63,10 @@ bool is(const ob::GenericParam& p) {
 }
 
 void declare(ParamSchema& schema, const ob::GenericParam& p) {
-  const std::string doc = fmt::format("OMPL parameter{}", p.getRangeSuggestion().empty()
-                                                              ? std::string()
-                                                              : " (OMPL suggests " +
-                                                                    p.getRangeSuggestion() + ")");
+  const std::string doc =
+      fmt::format("OMPL parameter{}", p.getRangeSuggestion().empty()
+                                          ? std::string()
+                                          : " (OMPL suggests " + p.getRangeSuggestion() + ")");
   const std::string value = p.getValue();
   auto [lo, hi] = suggestedRange(p.getRangeSuggestion());
   if (is<bool>(p)) {
@@ -88,9 +88,8 @@ void declare(ParamSchema& schema, const ob::GenericParam& p) {
   if (is<int>(p) || is<unsigned int>(p) || is<long>(p) || is<unsigned long>(p) ||
       is<long long>(p) || is<unsigned long long>(p)) {
     const double def = number.value_or(0.0);
-    const double floor = (is<unsigned int>(p) || is<unsigned long>(p) || is<unsigned long long>(p))
-                             ? 0.0
-                             : -kWide;
+    const double floor =
+        (is<unsigned int>(p) || is<unsigned long>(p) || is<unsigned long long>(p)) ? 0.0 : -kWide;
     schema.addInt(p.getName(), static_cast<std::int64_t>(def),
                   static_cast<std::int64_t>(std::max(floor, std::min(lo, def))),
                   static_cast<std::int64_t>(std::max(hi, def)), doc);
@@ -151,8 +150,8 @@ ParamOverrides omplOverrides(const ParamSet& params) {
 void applyOmplParams(ob::Planner& planner, const ParamOverrides& values, const std::string& owner) {
   for (const auto& [key, value] : values) {
     if (!planner.params().hasParam(key) || !planner.params().setParam(key, value)) {
-      throw ConfigError(fmt::format("{}: parameter '{}': OMPL refused the value '{}'", owner, key,
-                                    value));
+      throw ConfigError(
+          fmt::format("{}: parameter '{}': OMPL refused the value '{}'", owner, key, value));
     }
   }
 }

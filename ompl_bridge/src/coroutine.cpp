@@ -1,11 +1,11 @@
 #include "coroutine.hpp"
 
-#include <ucontext.h>
-
 #include <cstdint>
 #include <thread>
 #include <utility>
 #include <vector>
+
+#include <ucontext.h>
 
 #include "rtplan/framework/errors.hpp"
 

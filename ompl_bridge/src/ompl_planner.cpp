@@ -46,9 +46,8 @@ OmplPlanner::OmplPlanner(const PlanningProblem& problem, const OmplPlannerSpec& 
   settings_ = bridgeSettings(params);
   omplParams_ = omplOverrides(params);
   seed_ = rng.nextBits();
-  budget_ = settings_.iterations > 0
-                ? settings_.iterations
-                : static_cast<std::int64_t>(autoBudget(spec, problem.samples));
+  budget_ = settings_.iterations > 0 ? settings_.iterations
+                                     : static_cast<std::int64_t>(autoBudget(spec, problem.samples));
   if (spec.sampleBatch) {
     if (omplParams_.count("num_samples") == 0) {
       omplParams_["num_samples"] = std::to_string(problem.samples);
@@ -57,11 +56,11 @@ OmplPlanner::OmplPlanner(const PlanningProblem& problem, const OmplPlannerSpec& 
     if (!(freeMeasure_ > 0.0)) {
       // mu(X_free) as rtplan's FMT* estimates it: rejection sampling of n free discs.
       const auto trials = static_cast<std::uint64_t>(problem.samples) * 1000U;
-      const planner_kit::FreeSamples drawn =
-          planner_kit::sampleFree(*problem.world, problem.robotRadius, problem.samples, trials, rng);
-      freeMeasure_ = estimateFreeMeasure(drawn.trials, drawn.points.size(),
-                                         problem.world->bounds().area(),
-                                         FreeMeasureEstimate::kWaldUpper);
+      const planner_kit::FreeSamples drawn = planner_kit::sampleFree(
+          *problem.world, problem.robotRadius, problem.samples, trials, rng);
+      freeMeasure_ =
+          estimateFreeMeasure(drawn.trials, drawn.points.size(), problem.world->bounds().area(),
+                              FreeMeasureEstimate::kWaldUpper);
     }
   }
   tree_.positions.push_back(problem.start);  // before the first solve: the start alone

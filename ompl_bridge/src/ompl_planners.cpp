@@ -87,7 +87,8 @@ const std::vector<OmplPlannerSpec>& omplPlannerSpecs() {
     v.back().sampleBatch = true;
     v.push_back(spec("BiEST", "bidirectional EST", &allocate<og::BiEST>));
     v.push_back(spec("BiRLRT", "bidirectional Range-Limited Random Tree", &allocate<og::BiRLRT>));
-    v.push_back(spec("BITstar", "Batch Informed Trees (Gammell et al. 2015)", &allocate<og::BITstar>));
+    v.push_back(
+        spec("BITstar", "Batch Informed Trees (Gammell et al. 2015)", &allocate<og::BITstar>));
     v.push_back(spec("BiTRRT", "bidirectional transition-based RRT", &allocate<og::BiTRRT>));
     v.push_back(spec("BKPIECE1", "bidirectional KPIECE", &allocate<og::BKPIECE1>));
     v.push_back(spec("EST", "Expansive Space Trees (Hsu et al. 1997)", &allocate<og::EST>));
@@ -102,8 +103,8 @@ const std::vector<OmplPlannerSpec>& omplPlannerSpecs() {
     v.push_back(spec("LazyPRMstar", "lazy PRM*", &allocate<og::LazyPRMstar>));
     v.push_back(spec("LazyRRT", "lazy RRT", &allocate<og::LazyRRT>));
     v.push_back(spec("LBKPIECE1", "lazy bidirectional KPIECE", &allocate<og::LBKPIECE1>));
-    v.push_back(spec("LBTRRT", "lower-bound tree RRT (Salzman & Halperin 2014)",
-                     &allocate<og::LBTRRT>));
+    v.push_back(
+        spec("LBTRRT", "lower-bound tree RRT (Salzman & Halperin 2014)", &allocate<og::LBTRRT>));
     // Measured: the same seed gives different records even run alone (its lower-bound graph
     // is ordered by something else than the seed, e.g. addresses).
     v.back().deterministic = false;
@@ -117,7 +118,8 @@ const std::vector<OmplPlannerSpec>& omplPlannerSpecs() {
     v.push_back(spec("ProjEST", "EST on a projection", &allocate<og::ProjEST>));
     v.push_back(spec("RLRT", "Range-Limited Random Tree", &allocate<og::RLRT>));
     v.push_back(spec("RRT", "Rapidly-exploring Random Tree (LaValle 1998)", &allocate<og::RRT>));
-    v.push_back(spec("RRTConnect", "RRT-Connect (Kuffner & LaValle 2000)", &allocate<og::RRTConnect>));
+    v.push_back(
+        spec("RRTConnect", "RRT-Connect (Kuffner & LaValle 2000)", &allocate<og::RRTConnect>));
     v.push_back(spec("RRTsharp", "RRT# (Arslan & Tsiotras 2013)", &allocate<og::RRTsharp>));
     v.push_back(spec("RRTstar", "RRT* (Karaman & Frazzoli 2011)", &allocate<og::RRTstar>));
     v.push_back(spec("RRTXstatic", "RRTX, static version (Otte & Frazzoli 2015)",

@@ -6,7 +6,6 @@
 
 #include <ompl/base/ProjectionEvaluator.h>
 
-
 namespace rtplan::ompl_bridge {
 namespace ob = ompl::base;
 
@@ -25,7 +24,8 @@ bool overlaps(const Vec2& p, double radius, const ObstacleObservation& obstacle)
   return sweepOverlaps(p, p, radius, obstacle);
 }
 
-bool sweepOverlaps(const Vec2& a, const Vec2& b, double radius, const ObstacleObservation& obstacle) {
+bool sweepOverlaps(const Vec2& a, const Vec2& b, double radius,
+                   const ObstacleObservation& obstacle) {
   if (const auto* box = std::get_if<BoxShape>(&obstacle.shape)) {
     return distanceSegmentToBox(a, b, Box::fromCenter(obstacle.center, box->size)) <= radius;
   }
@@ -106,8 +106,7 @@ class PlaneProjection final : public ob::ProjectionEvaluator {
   }
   unsigned int getDimension() const override { return 2; }
   void defaultCellSizes() override {
-    cellSizes_ = {(plane_.high[0] - plane_.low[0]) / 20.0,
-                  (plane_.high[1] - plane_.low[1]) / 20.0};
+    cellSizes_ = {(plane_.high[0] - plane_.low[0]) / 20.0, (plane_.high[1] - plane_.low[1]) / 20.0};
   }
   void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override {
     const auto* s = state->as<ob::RealVectorStateSpace::StateType>();

@@ -26,14 +26,17 @@ void fromVec(const Vec2& p, ompl::base::State* state);
 /// The disc of `radius` at p overlaps the obstacle (touching counts, as for static geometry).
 bool overlaps(const Vec2& p, double radius, const ObstacleObservation& obstacle);
 /// The disc swept from a to b overlaps the obstacle where it was sensed.
-bool sweepOverlaps(const Vec2& a, const Vec2& b, double radius, const ObstacleObservation& obstacle);
+bool sweepOverlaps(const Vec2& a, const Vec2& b, double radius,
+                   const ObstacleObservation& obstacle);
 
 /// What the checkers test against: the static world, the robot radius and the dynamic
 /// obstacles of one solve (set before each solve; a solve plans for a frozen snapshot).
 class SceneChecks {
  public:
   explicit SceneChecks(const PlanningProblem& problem) : problem_(problem) {}
-  void setObstacles(std::vector<ObstacleObservation> obstacles) { obstacles_ = std::move(obstacles); }
+  void setObstacles(std::vector<ObstacleObservation> obstacles) {
+    obstacles_ = std::move(obstacles);
+  }
   const std::vector<ObstacleObservation>& obstacles() const { return obstacles_; }
   bool stateFree(const Vec2& p) const;
   bool motionFree(const Vec2& a, const Vec2& b) const;

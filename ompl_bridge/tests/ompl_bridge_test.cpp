@@ -1,9 +1,9 @@
 // The OMPL bridge: registration and parameters, the tick harness (iterations per tick, work
 // spread over ticks), replanning, and determinism (docs/ompl.md).
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "ompl_planners.hpp"
 #include "register.hpp"

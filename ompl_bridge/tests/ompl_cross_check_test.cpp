@@ -2,11 +2,11 @@
 // seeds 1..10 (docs/ompl.md, "Cross-checks"): the same radius or neighbourhood rule on both
 // sides, each side its own samples; the mean planned costs (to the goal point: the bridge
 // appends the goal to OMPL's path, which ends anywhere in the goal disc) agree within 1 %.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdio>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "register.hpp"
 #include "rtplan/builtin.hpp"
@@ -54,10 +54,9 @@ TEST(OmplCrossCheck, FmtStarAndOmplFmtWithTheSameRadiusRule) {
   // multiplier sqrt(3) gamma_s gives the same r_n. r-disc mode, no extension, the same mu
   // estimate (rtplan_free_space_volume 0: rejection sampling, Wald upper bound).
   const Mean theirs = meanPlannedCost(
-      plannerEntry("ompl.FMT"),
-      {{"use_k_nearest", "false"},
-       {"extended_fmt", "false"},
-       {"radius_multiplier", std::to_string(1.1 * std::sqrt(3.0))}});
+      plannerEntry("ompl.FMT"), {{"use_k_nearest", "false"},
+                                 {"extended_fmt", "false"},
+                                 {"radius_multiplier", std::to_string(1.1 * std::sqrt(3.0))}});
   ASSERT_EQ(ours.solved, 10);
   ASSERT_EQ(theirs.solved, 10);
   report(ours, theirs);

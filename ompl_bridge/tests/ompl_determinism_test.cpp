@@ -2,9 +2,9 @@
 // when another OMPL trial runs in between, tick by tick, in the same process (as the
 // experiment runner's threads do): the planners' seeds come from the trial, not from the
 // order in which OMPL's process-wide seed generator is used.
-#include <gtest/gtest.h>
-
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "ompl_planner.hpp"
 #include "ompl_planners.hpp"
