@@ -28,7 +28,7 @@ struct Coroutine::Impl {
   ucontext_t caller{};
   ucontext_t self{};
   std::vector<char> stack;
-  std::thread::id thread;
+  std::thread::id owner;  ///< the thread of the first resume(); every resume is on it
   // ASan bookkeeping of the stack we came from.
   void* fakeStack = nullptr;
   const void* callerBottom = nullptr;
@@ -53,7 +53,11 @@ Coroutine::Coroutine(std::function<void()> body, std::size_t stackBytes)
 
 Coroutine::~Coroutine() = default;
 
-bool Coroutine::inside() const { return running_ && std::this_thread::get_id() == impl_->thread; }
+bool Coroutine::inside() const {
+  // The owner is set once, at the first resume(), before the body can start a thread of its
+  // own: such a thread reads it race-free and, not being the owner, never reads running_.
+  return std::this_thread::get_id() == impl_->owner && running_;
+}
 
 void Coroutine::trampoline(unsigned int high, unsigned int low) {
   auto* self = reinterpret_cast<Coroutine*>((std::uintptr_t{high} << 32U) | std::uintptr_t{low});
@@ -76,8 +80,12 @@ void Coroutine::trampoline(unsigned int high, unsigned int low) {
 
 void Coroutine::resume() {
   RTPLAN_ASSERT(!done_ && !running_, "Coroutine::resume on a finished or running coroutine");
+  if (impl_->owner == std::thread::id()) {
+    impl_->owner = std::this_thread::get_id();
+  }
+  RTPLAN_ASSERT(impl_->owner == std::this_thread::get_id(),
+                "Coroutine::resume from another thread than the first");
   running_ = true;
-  impl_->thread = std::this_thread::get_id();
 #ifdef RTPLAN_ASAN_FIBERS
   __sanitizer_start_switch_fiber(&impl_->fakeStack, impl_->stack.data(), impl_->stack.size());
 #endif
