@@ -26,7 +26,6 @@
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/LBTRRT.h>
-#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -98,7 +97,6 @@ const std::vector<OmplPlannerSpec>& omplPlannerSpecs() {
                      &allocate<og::InformedRRTstar>));
     v.push_back(spec("KPIECE1", "Kinodynamic Planning by Interior-Exterior Cell Exploration",
                      &allocate<og::KPIECE1>));
-    v.push_back(spec("LazyLBTRRT", "lazy lower-bound tree RRT", &allocate<og::LazyLBTRRT>));
     v.push_back(spec("LazyPRM", "lazy PRM (Bohlin & Kavraki 2000)", &allocate<og::LazyPRM>));
     v.push_back(spec("LazyPRMstar", "lazy PRM*", &allocate<og::LazyPRMstar>));
     v.push_back(spec("LazyRRT", "lazy RRT", &allocate<og::LazyRRT>));
@@ -151,6 +149,9 @@ const std::vector<UnusedOmplPlanner>& unusedOmplPlanners() {
       {"XXL", "needs a workspace decomposition"},
       {"TSRRT", "needs a task-space configuration"},
       {"VFRRT", "needs a vector field"},
+      {"LazyLBTRRT",
+       "aborts the process: OMPL 1.5's LPAstarOnGraph::removeEdge assertion `v != "
+       "source_->getId()` fails when it replans in Experiment 3 (maze, seeds 1-3)"},
       {"LightningRetrieveRepair", "needs an experience database"},
       {"ThunderRetrieveRepair", "needs an experience database"},
   };
