@@ -9,7 +9,8 @@ namespace {
 
 std::vector<conformance::PlannerCase> omplCases() {
   std::vector<conformance::PlannerCase> cases;
-  for (const char* name : {"RRTConnect", "RRTstar", "FMT", "BITstar", "PRMstar"}) {
+  // Non-optimizing, optimizing, batch of samples, and threaded (declared non-deterministic).
+  for (const char* name : {"RRTConnect", "RRTstar", "FMT", "PRMstar"}) {
     conformance::PlannerCase c;
     c.label = std::string("ompl_") + name;
     c.entry = plannerEntry(std::string("ompl.") + name);

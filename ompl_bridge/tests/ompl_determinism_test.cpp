@@ -26,23 +26,6 @@ TrialConfig small(std::uint64_t seed) {
 
 nlohmann::json comparable(const TrialRecord& record) { return withoutCpuFields(toJson(record)); }
 
-class DeclaredDeterministic : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(DeclaredDeterministic, SameSeedSameRecordAlsoInterleavedWithAnotherTrial) {
-  const Scenario wall = testing::scenario("wall");
-  const PlannerEntry entry = plannerEntry("ompl." + GetParam());
-  const nlohmann::json alone = comparable(runTrial(wall, entry, small(3)).record);
-  EXPECT_EQ(comparable(runTrial(wall, entry, small(3)).record), alone);
-  // Another trial of the same planner (another seed) advances tick by tick alongside.
-  TrialSimulation mine(wall, entry, small(3));
-  TrialSimulation other(wall, entry, small(4));
-  while (!mine.finished()) {
-    mine.step();
-    other.step();
-  }
-  EXPECT_EQ(comparable(mine.result().record), alone);
-}
-
 std::vector<std::string> deterministicNames() {
   std::vector<std::string> names;
   for (const OmplPlannerSpec& spec : omplPlannerSpecs()) {
@@ -53,8 +36,26 @@ std::vector<std::string> deterministicNames() {
   return names;
 }
 
-INSTANTIATE_TEST_SUITE_P(Ompl, DeclaredDeterministic, ::testing::ValuesIn(deterministicNames()),
-                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+// One test over all of them (a process per planner would cost more than the trials).
+TEST(OmplDeterminism, EveryDeclaredDeterministicPlannerGivesTheSameRecordAlsoInterleaved) {
+  const Scenario wall = testing::scenario("wall");
+  const std::vector<std::string> names = deterministicNames();
+  ASSERT_GE(names.size(), 25U);
+  for (const std::string& name : names) {
+    SCOPED_TRACE("ompl." + name);
+    const PlannerEntry entry = plannerEntry("ompl." + name);
+    const nlohmann::json alone = comparable(runTrial(wall, entry, small(3)).record);
+    EXPECT_EQ(comparable(runTrial(wall, entry, small(3)).record), alone);
+    // Another trial of the same planner (another seed) advances tick by tick alongside.
+    TrialSimulation mine(wall, entry, small(3));
+    TrialSimulation other(wall, entry, small(4));
+    while (!mine.finished()) {
+      mine.step();
+      other.step();
+    }
+    EXPECT_EQ(comparable(mine.result().record), alone);
+  }
+}
 
 TEST(OmplReplanning, ABlockedPathInExperimentThreeIsReplannedFromTheRobot) {
   TrialConfig c;
