@@ -74,7 +74,7 @@ TEST(OmplBridge, TheIterationBudgetBoundsASolve) {
   EXPECT_NE(r.failureReason.find("after 20 iterations"), std::string::npos) << r.failureReason;
 }
 
-TEST(OmplBridge, ABadValueOmplRefusesIsAConfigError) {
+TEST(OmplBridge, AValueOutsideOmplsSuggestedRangeIsAConfigErrorAtTrialSetUp) {
   TrialConfig c = config(Experiment::kWaitForGlobalPath, 500, 1);
   c.plannerParams = {{"goal_bias", "2"}};  // outside OMPL's suggested 0:1
   EXPECT_THROW(runTrial(testing::scenario("maze"), plannerEntry("ompl.RRTConnect"), c),
