@@ -77,8 +77,13 @@ TEST(OmplBridge, TheIterationBudgetBoundsASolve) {
 TEST(OmplBridge, AValueOutsideOmplsSuggestedRangeIsAConfigErrorAtTrialSetUp) {
   TrialConfig c = config(Experiment::kWaitForGlobalPath, 500, 1);
   c.plannerParams = {{"goal_bias", "2"}};  // outside OMPL's suggested 0:1
-  EXPECT_THROW(runTrial(testing::scenario("maze"), plannerEntry("ompl.RRTConnect"), c),
-               ConfigError);
+  try {
+    runTrial(testing::scenario("maze"), plannerEntry("ompl.RRT"), c);
+    ADD_FAILURE() << "no ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("'goal_bias': must be in [0, 1]"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(OmplBridge, TheOmplSuiteIsValidWithTheBridgesPlanners) {
