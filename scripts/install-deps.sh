@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build clang-format clang-tidy
   libeigen3-dev libnanoflann-dev libfmt-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libompl-dev  # only for bench/micro/ompl_compare_bench.cpp (rtplan against OMPL)
+  libompl-dev  # the OMPL bridge (ompl_bridge/, docs/ompl.md) and bench/micro/ompl_compare_bench.cpp
   python3-matplotlib python3-numpy
   clang-14 libclang-rt-14-dev
   parallel slurm-wlm munge
