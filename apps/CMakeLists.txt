@@ -3,7 +3,8 @@ rtplan_target_defaults(rtplan)
 rtplan_executable(rtplan)
 target_link_libraries(rtplan PRIVATE rtplan::builtin rtplan::metrics rtplan::experiments CLI11::CLI11)
 # A relative path ("../share/rtplan"): the executable finds its data next to itself.
-target_compile_definitions(rtplan PRIVATE RTPLAN_BIN_TO_DATA="${RTPLAN_BIN_TO_DATA}")
+target_compile_definitions(rtplan PRIVATE RTPLAN_BIN_TO_DATA="${RTPLAN_BIN_TO_DATA}"
+                                          RTPLAN_BIN_TO_PLUGINS="${RTPLAN_BIN_TO_PLUGINS}")
 
 # The data the executable finds in share/rtplan, copied into <build>/share/rtplan as well.
 set(scenarioFiles "")
@@ -12,6 +13,7 @@ foreach(name IN LISTS RTPLAN_BUILTIN_SCENARIOS)
 endforeach()
 rtplan_data_files(rtplan DESTINATION scenarios FILES ${scenarioFiles})
 rtplan_data_files(rtplan DESTINATION suites FILES
+  "${PROJECT_SOURCE_DIR}/bench/suites/ompl.json"
   "${PROJECT_SOURCE_DIR}/bench/suites/paper.json"
   "${PROJECT_SOURCE_DIR}/bench/suites/quick.json"
   "${PROJECT_SOURCE_DIR}/bench/suites/hard_cases.json"
