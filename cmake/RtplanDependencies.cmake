@@ -6,6 +6,12 @@ find_package(fmt 9 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Threads REQUIRED)
+# ROS map_server maps (docs/ros-maps.md): the YAML through yaml-cpp, PNG images through libpng.
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(PNG 1.6 REQUIRED)
+# PNG snapshots of the trial SVGs (docs/cli.md): librsvg renders the SVG onto a cairo surface.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0>=2.52 cairo>=1.16)
 if(RTPLAN_BUILD_TESTS)
   find_package(GTest 1.12 REQUIRED)
 endif()

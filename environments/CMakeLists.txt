@@ -26,10 +26,12 @@ add_library(rtplan_environments SHARED
   src/scenario_io.cpp
   src/register.cpp
   src/random_boxes.cpp
+  src/occupancy_map.cpp
+  src/map_image.cpp
   "${generated}"
 )
 add_library(rtplan::environments ALIAS rtplan_environments)
 rtplan_target_defaults(rtplan_environments)
 rtplan_component(rtplan_environments INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_include_directories(rtplan_environments PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(rtplan_environments PUBLIC rtplan::framework)
+target_link_libraries(rtplan_environments PUBLIC rtplan::framework PRIVATE yaml-cpp PNG::PNG)

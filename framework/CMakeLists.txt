@@ -7,6 +7,7 @@ add_library(rtplan_framework SHARED
   src/errors.cpp
   src/geometry.cpp
   src/world.cpp
+  src/box_grid_index.cpp
   src/rng.cpp
   src/params.cpp
   src/free_space.cpp

@@ -8,6 +8,8 @@ packages=(
   build-essential cmake ninja-build clang-format clang-tidy
   libeigen3-dev libnanoflann-dev libfmt-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libyaml-cpp-dev libpng-dev  # ROS map_server maps (docs/ros-maps.md)
+  librsvg2-dev libcairo2-dev pkg-config  # --png: trial SVGs rendered to PNG (docs/cli.md)
   libompl-dev  # only for bench/micro/ompl_compare_bench.cpp (rtplan against OMPL)
   python3-matplotlib python3-numpy
   clang-14 libclang-rt-14-dev

@@ -13,6 +13,7 @@
 #include "json_fields.hpp"
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/file_io.hpp"
+#include "rtplan/environments/occupancy_map.hpp"
 #include "rtplan/framework/json_document.hpp"
 
 namespace rtplan::environments {
@@ -177,6 +178,46 @@ StaticObstacles parseObstacles(const FieldReader& in, const Json& value, const s
     }
   }
   return out;
+}
+
+/// The boxes of a map_server map ("map": {"yaml": ..., "unknown_is_obstacle": ...}), added
+/// after the document's own obstacles; the map's extent and free area come back too.
+struct MapObstacles {
+  Box extent;
+  OccupancyGrid grid;
+  bool unknownIsObstacle = true;
+};
+
+MapObstacles parseMap(const FieldReader& in, const Json& value, const std::string& path,
+                      std::string_view source, StaticObstacles& out) {
+  in.object(value, path, {"yaml", "unknown_is_obstacle"});
+  const std::string yamlPath = childPath(path, "yaml");
+  std::filesystem::path yaml(in.string(in.required(value, path, "yaml"), yamlPath));
+  // Relative to the scenario file, as the YAML's image is relative to the YAML.
+  if (yaml.is_relative() && source.rfind("builtin:", 0) != 0) {
+    yaml = std::filesystem::path(std::string(source)).parent_path() / yaml;
+  }
+  MapObstacles map;
+  if (const Json* unknown = FieldReader::optional(value, "unknown_is_obstacle")) {
+    map.unknownIsObstacle = in.boolean(*unknown, childPath(path, "unknown_is_obstacle"));
+  }
+  try {
+    map.grid = loadOccupancyMap(yaml.string());
+  } catch (const ConfigError& e) {
+    in.fail(yamlPath, e.what());
+  }
+  map.extent = gridExtent(map.grid);
+  std::vector<std::array<int, 4>> ranges;
+  std::vector<Box> boxes = mergeObstacleCells(map.grid, map.unknownIsObstacle, &ranges);
+  requireRoom(in, yamlPath, out.boxes.size() + out.circles.size(), boxes.size(),
+              kMaxStaticObstacles, "static obstacles (the map's merged cell boxes count one each)");
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    out.boxes.push_back(boxes[i]);
+    out.boxLabels.push_back(fmt::format("map {} cells columns {}..{}, rows {}..{}",
+                                        map.grid.yamlPath, ranges[i][0], ranges[i][1],
+                                        ranges[i][2], ranges[i][3]));
+  }
+  return map;
 }
 
 ObstacleShape parseShape(const FieldReader& in, const Json& value, const std::string& path) {
@@ -386,14 +427,18 @@ Scenario parseScenarioDocument(const FieldReader& in, const Json& doc, std::stri
   in.object(doc, "",
             {"format", "name", "description", "bounds", "start", "goal", "goals", "robot",
              "goal_tolerance", "blocking_radius", "sensing_range", "optimal_cost", "obstacles",
-             "dynamic_obstacles"});
+             "dynamic_obstacles", "map", "free_area"});
   Scenario s;
   const Json* name = FieldReader::optional(doc, "name");
   s.name = name ? in.string(*name, "/name") : defaultName(source);
   if (const Json* description = FieldReader::optional(doc, "description")) {
     s.description = in.string(*description, "/description");
   }
-  const Box bounds = parseBounds(in, in.required(doc, "", "bounds"), "/bounds");
+  const Json* mapValue = FieldReader::optional(doc, "map");
+  const Json* boundsValue = FieldReader::optional(doc, "bounds");
+  if (boundsValue == nullptr && mapValue == nullptr) {
+    in.required(doc, "", "bounds");  // the missing-key message
+  }
   s.start = in.point(in.required(doc, "", "start"), "/start");
   s.goals = parseGoals(in, doc);
   s.goal =
@@ -414,6 +459,25 @@ Scenario parseScenarioDocument(const FieldReader& in, const Json& doc, std::stri
   if (const Json* value = FieldReader::optional(doc, "obstacles")) {
     obstacles = parseObstacles(in, *value, "/obstacles");
   }
+  const bool ownObstacles = !obstacles.boxes.empty() || !obstacles.circles.empty();
+  std::optional<double> freeArea;
+  if (const Json* area = FieldReader::optional(doc, "free_area")) {
+    if (mapValue != nullptr) {
+      in.fail("/free_area", "a scenario with a map takes its free area from the map's cells");
+    }
+    freeArea = in.positive(*area, "/free_area");
+  }
+  Box bounds;
+  std::optional<MapObstacles> map;
+  if (mapValue != nullptr) {
+    map = parseMap(in, *mapValue, "/map", source, obstacles);
+  }
+  bounds = boundsValue ? parseBounds(in, *boundsValue, "/bounds") : map->extent;
+  // The map's free cells are the free measure, unless the file adds obstacles of its own
+  // (their overlap with the free cells is not computed; the planners then sample it).
+  if (map && !ownObstacles) {
+    freeArea = freeAreaWithin(map->grid, map->unknownIsObstacle, bounds);
+  }
   if (const Json* list = FieldReader::optional(doc, "dynamic_obstacles")) {
     in.array(*list, "/dynamic_obstacles");
     requireRoom(in, "/dynamic_obstacles", 0, list->size(), kMaxDynamicObstacles,
@@ -423,7 +487,8 @@ Scenario parseScenarioDocument(const FieldReader& in, const Json& doc, std::stri
           parseDynamicObstacle(in, (*list)[i], childPath("/dynamic_obstacles", i), i));
     }
   }
-  auto world = std::make_shared<const StaticWorld>(bounds, obstacles.boxes, obstacles.circles);
+  auto world =
+      std::make_shared<const StaticWorld>(bounds, obstacles.boxes, obstacles.circles, freeArea);
   requireFree(in, "/start", "start", s.start, s.robot.radius, *world, obstacles);
   if (s.goals.empty()) {
     requireFree(in, "/goal", "goal", s.goal, s.robot.radius, *world, obstacles);
@@ -557,6 +622,9 @@ Json toJson(const Scenario& scenario) {
            {"dynamic_obstacles", std::move(dynamic)}};
   if (scenario.optimalCost) {
     doc["optimal_cost"] = *scenario.optimalCost;
+  }
+  if (world.freeArea()) {
+    doc["free_area"] = *world.freeArea();
   }
   if (!scenario.goals.empty()) {
     Json goals = Json::array();

@@ -23,6 +23,14 @@ double estimateFreeMeasure(std::uint64_t trials, std::uint64_t successes, double
   return (p + halfWidth) * area;
 }
 
+double freeMeasureOf(const StaticWorld& world, std::uint64_t trials, std::uint64_t successes,
+                     FreeMeasureEstimate method) {
+  if (world.freeArea()) {
+    return *world.freeArea();
+  }
+  return estimateFreeMeasure(trials, successes, world.bounds().area(), method);
+}
+
 double prmStarRadius(std::uint64_t n, double freeMeasure, double gammaS, RadiusLog log) {
   constexpr double kDimension = 2.0;
   constexpr double kPi = 3.14159265358979323846;

@@ -1,18 +1,42 @@
 #include "rtplan/framework/world.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <utility>
 
-namespace rtplan {
+#include "box_grid_index.hpp"
 
-StaticWorld::StaticWorld(Box bounds, std::vector<Box> boxes, std::vector<Circle> circles)
-    : bounds_(std::move(bounds)), boxes_(std::move(boxes)), circles_(std::move(circles)) {}
+namespace rtplan {
+namespace {
+
+/// Below this many boxes a linear scan is as fast as the grid (the built-in scenes have a
+/// few dozen), and a world without an index stays as cheap to copy as before.
+constexpr std::size_t kIndexFromBoxes = 32;
+
+}  // namespace
+
+StaticWorld::StaticWorld(Box bounds, std::vector<Box> boxes, std::vector<Circle> circles,
+                         std::optional<double> freeArea)
+    : bounds_(std::move(bounds)),
+      boxes_(std::move(boxes)),
+      circles_(std::move(circles)),
+      freeArea_(freeArea) {
+  if (boxes_.size() >= kIndexFromBoxes) {
+    index_ = std::make_shared<const detail::BoxGridIndex>(boxes_);
+  }
+}
 
 double StaticWorld::clearance(const Vec2& p) const {
   double best = std::numeric_limits<double>::infinity();
-  for (const Box& box : boxes_) {
-    best = std::min(best, distance(p, box));
+  if (index_) {
+    index_->nearestRings(p, best, [&](std::uint32_t i) {
+      best = std::min(best, distance(p, boxes_[i]));
+    });
+  } else {
+    for (const Box& box : boxes_) {
+      best = std::min(best, distance(p, box));
+    }
   }
   for (const Circle& circle : circles_) {
     best = std::min(best, std::max(0.0, (p - circle.center).norm() - circle.radius));
@@ -30,8 +54,23 @@ std::optional<Vec2> StaticWorld::closestObstaclePoint(const Vec2& p) const {
       best = q;
     }
   };
-  for (const Box& box : boxes_) {
-    consider(p.cwiseMax(box.min).cwiseMin(box.max));
+  if (index_) {
+    // The linear scan keeps the first box at the least distance; the grid visits boxes out
+    // of order, so ties go to the lowest index explicitly.
+    std::size_t bestBox = boxes_.size();
+    index_->nearestRings(p, bestDistance, [&](std::uint32_t i) {
+      const Vec2 q = p.cwiseMax(boxes_[i].min).cwiseMin(boxes_[i].max);
+      const double d = (q - p).norm();
+      if (d < bestDistance || (d == bestDistance && i < bestBox)) {
+        bestDistance = d;
+        bestBox = i;
+        best = q;
+      }
+    });
+  } else {
+    for (const Box& box : boxes_) {
+      consider(p.cwiseMax(box.min).cwiseMin(box.max));
+    }
   }
   for (const Circle& circle : circles_) {
     const Vec2 offset = p - circle.center;
@@ -46,10 +85,15 @@ bool StaticWorld::isDiscFree(const Vec2& p, double radius) const {
     return false;
   }
   // Stop at the first obstacle within `radius`; the samplers call this for every candidate.
-  for (const Box& box : boxes_) {
-    if (distance(p, box) <= radius) {
+  const auto hits = [&](const Box& box) { return distance(p, box) <= radius; };
+  if (index_) {
+    const Vec2 lo = p.array() - radius;
+    const Vec2 hi = p.array() + radius;
+    if (index_->anyInRange(lo, hi, [&](std::uint32_t i) { return hits(boxes_[i]); })) {
       return false;
     }
+  } else if (std::any_of(boxes_.begin(), boxes_.end(), hits)) {
+    return false;
   }
   for (const Circle& circle : circles_) {
     if ((p - circle.center).norm() <= radius + circle.radius) {
@@ -66,14 +110,19 @@ bool StaticWorld::isSegmentFree(const Vec2& a, const Vec2& b, double radius) con
   // Cheap reject first: the capsule's bounding box against each obstacle's.
   const Vec2 lo = a.cwiseMin(b).array() - radius;
   const Vec2 hi = a.cwiseMax(b).array() + radius;
-  for (const Box& box : boxes_) {
+  const auto hits = [&](const Box& box) {
     if (box.max.x() < lo.x() || box.min.x() > hi.x() || box.max.y() < lo.y() ||
         box.min.y() > hi.y()) {
-      continue;
-    }
-    if (distanceSegmentToBox(a, b, box) <= radius) {
       return false;
     }
+    return distanceSegmentToBox(a, b, box) <= radius;
+  };
+  if (index_) {
+    if (index_->anyInRange(lo, hi, [&](std::uint32_t i) { return hits(boxes_[i]); })) {
+      return false;
+    }
+  } else if (std::any_of(boxes_.begin(), boxes_.end(), hits)) {
+    return false;
   }
   for (const Circle& circle : circles_) {
     if (distanceToSegment(circle.center, a, b) <= radius + circle.radius) {
@@ -84,10 +133,14 @@ bool StaticWorld::isSegmentFree(const Vec2& a, const Vec2& b, double radius) con
 }
 
 bool StaticWorld::isBoxFree(const Box& box) const {
-  for (const Box& other : boxes_) {
-    if (distance(box, other) <= 0.0) {
+  const auto hits = [&](const Box& other) { return distance(box, other) <= 0.0; };
+  if (index_) {
+    if (index_->anyInRange(box.min, box.max,
+                           [&](std::uint32_t i) { return hits(boxes_[i]); })) {
       return false;
     }
+  } else if (std::any_of(boxes_.begin(), boxes_.end(), hits)) {
+    return false;
   }
   for (const Circle& circle : circles_) {
     if (distance(circle.center, box) <= circle.radius) {

@@ -55,8 +55,7 @@ void RtFmt::setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete
     setupFailure_ =
         fmt::format("drew only {} free samples of {} in {} trials", n, problem_.samples, trials);
   }
-  freeMeasure_ =
-      estimateFreeMeasure(trials, n, problem_.world->bounds().area(), params_.freeMeasure);
+  freeMeasure_ = freeMeasureOf(*problem_.world, trials, n, params_.freeMeasure);
   radius_ = params_.radiusOverride > 0.0
                 ? params_.radiusOverride
                 : prmStarRadius(n, freeMeasure_, params_.gammaS, params_.radiusLog);

@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "rtplan/framework/params.hpp"
+#include "rtplan/framework/world.hpp"
 
 namespace rtplan {
 
@@ -19,6 +20,12 @@ inline constexpr EnumTable<FreeMeasureEstimate, 2> kFreeMeasureEstimateNames{
 /// mu(X_free) from `successes` accepted out of `trials` samples drawn in a region of `area`.
 double estimateFreeMeasure(std::uint64_t trials, std::uint64_t successes, double area,
                            FreeMeasureEstimate method);
+
+/// mu(X_free) for a planner that drew `successes` free samples in `trials` over the world's
+/// bounds: the world's known free area when it has one (an occupancy map's free cells inside
+/// the bounds, docs/ros-maps.md), otherwise estimateFreeMeasure over the bounds' area.
+double freeMeasureOf(const StaticWorld& world, std::uint64_t trials, std::uint64_t successes,
+                     FreeMeasureEstimate method);
 
 enum class RadiusLog { kNatural, kLog10 };
 inline constexpr EnumTable<RadiusLog, 2> kRadiusLogNames{
