@@ -10,4 +10,5 @@ rtplan_add_test(rtplan_framework_test SOURCES
   stats_test.cpp
   trial_test.cpp
   goal_sequence_test.cpp
+  world_index_test.cpp
 )
