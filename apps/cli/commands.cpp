@@ -18,6 +18,7 @@
 #include "rtplan/framework/record_json.hpp"
 #include "rtplan/framework/trial.hpp"
 #include "rtplan/metrics/summary.hpp"
+#include "rtplan/metrics/svg_png.hpp"
 #include "rtplan/metrics/trial_svg.hpp"
 
 namespace rtplan::cli {
@@ -163,11 +164,21 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
   config.plannerParams = parseSets(options.plannerSets);
 
   const TrialResult result = runTrial(scenario, planner, config);
-  if (!options.svgPath.empty()) {
-    try {
-      writeFileAtomically(options.svgPath, metrics::renderTrialSvg(scenario, result));
-    } catch (const ConfigError& e) {
-      throw ConfigError(fmt::format("--svg: {}", e.what()));
+  if (!options.svgPath.empty() || !options.pngPath.empty()) {
+    const std::string svg = metrics::renderTrialSvg(scenario, result);
+    if (!options.svgPath.empty()) {
+      try {
+        writeFileAtomically(options.svgPath, svg);
+      } catch (const ConfigError& e) {
+        throw ConfigError(fmt::format("--svg: {}", e.what()));
+      }
+    }
+    if (!options.pngPath.empty()) {
+      try {
+        writeFileAtomically(options.pngPath, metrics::renderSvgToPng(svg));
+      } catch (const ConfigError& e) {
+        throw ConfigError(fmt::format("--png: {}", e.what()));
+      }
     }
   }
   const TrialRecord& r = result.record;

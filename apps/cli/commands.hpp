@@ -25,6 +25,7 @@ struct RunOptions {
   double wallClockCapS = 0.0;  ///< > 0: end the trial as timeout after this wall-clock time
   bool json = false;
   std::string svgPath;
+  std::string pngPath;  ///< --png: the same drawing as a bitmap
 };
 
 struct CompareOptions {

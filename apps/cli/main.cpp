@@ -153,6 +153,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1e7));
   runCmd->add_flag("--json", run.json, "print the trial record as one JSON object");
   runCmd->add_option("--svg", run.svgPath, "draw the trial to this SVG file");
+  runCmd->add_option("--png", run.pngPath,
+                     "draw the trial to this PNG file too (the SVG rendered by librsvg)");
 
   CompareOptions compare;
   auto* compareCmd =

@@ -2,5 +2,6 @@ rtplan_add_test(rtplan_metrics_test SOURCES
   statistics_test.cpp
   suite_trial_test.cpp
   summary_test.cpp
-  LIBS rtplan::metrics
+  svg_png_test.cpp
+  LIBS rtplan::metrics PNG::PNG
 )
