@@ -1,4 +1,4 @@
-add_executable(rtplan cli/main.cpp cli/commands.cpp cli/data_dir.cpp)
+add_executable(rtplan cli/main.cpp cli/commands.cpp cli/data_dir.cpp cli/describe_files.cpp)
 rtplan_target_defaults(rtplan)
 rtplan_executable(rtplan)
 target_link_libraries(rtplan PRIVATE rtplan::builtin rtplan::metrics rtplan::experiments CLI11::CLI11)

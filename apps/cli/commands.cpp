@@ -1,8 +1,11 @@
 #include "commands.hpp"
 
+#include "describe_files.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iostream>
 #include <ostream>
 
@@ -77,6 +80,11 @@ std::string formatOptional(const std::optional<double>& value, std::string_view 
   return value ? fmt::format("{:.3f}{}", *value, unit) : std::string("-");
 }
 
+bool hasExtension(const std::string& name, std::initializer_list<std::string_view> extensions) {
+  const std::string extension = std::filesystem::path(name).extension().string();
+  return std::find(extensions.begin(), extensions.end(), extension) != extensions.end();
+}
+
 }  // namespace
 
 /// The capabilities beyond the kind (real-time or batch), e.g. "anytime, bounded".
@@ -138,6 +146,10 @@ void describe(const Registries& registries, const std::string& name, std::ostrea
     fmt::print(out, "scenario {} ({})\n  {}\nparameters (--scenario-set key=value):\n", name,
                originText(entry.provenance), entry.summary);
     printSchema(entry.schema, out);
+  } else if (hasExtension(name, {".yaml", ".yml"})) {
+    describeMapFile(name, out);
+  } else if (hasExtension(name, {".json"})) {
+    describeScenarioFile(name, out);
   } else {
     throw ConfigError(fmt::format("unknown planner or scenario '{}'; planners: {}; scenarios: {}",
                                   name, fmt::join(registries.planners.names(), ", "),

@@ -117,8 +117,13 @@ int main(int argc, char** argv) {
   app.add_subcommand("list", "list the registered planners and scenarios");
 
   std::string describeName;
-  auto* describeCmd = app.add_subcommand("describe", "print a planner's or scenario's parameters");
-  describeCmd->add_option("name", describeName, "planner or scenario name")->required();
+  auto* describeCmd = app.add_subcommand(
+      "describe", "print a planner's or scenario's parameters, or describe a map or scenario file");
+  describeCmd
+      ->add_option("name", describeName,
+                   "planner or scenario name, a ROS map_server map (.yaml: prints a scenario "
+                   "template on it) or a scenario file (.json)")
+      ->required();
 
   RunOptions run;
   auto* runCmd = app.add_subcommand("run", "run one trial and print its record");

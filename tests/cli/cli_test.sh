@@ -90,5 +90,38 @@ if [[ -x /usr/bin/python3 ]]; then  # the runner needs it to run any report scri
   fi
 fi
 
+# ROS maps (docs/ros-maps.md): a bad map names the scenario, the map file and its field.
+mkdir -p "$tmp/map"
+cp scenarios/maps/office.pgm scenarios/maps/office.json "$tmp/map/"
+sed 's/free_thresh: 0.196/free_thresh: 0.9/' scenarios/maps/office.yaml >"$tmp/map/office.yaml"
+expect_error "office.json: /map/yaml: .*office.yaml: free_thresh: must be below occupied_thresh" \
+  run --scenario "$tmp/map/office.json" --planner rt_fmt
+expect_error "office.yaml: free_thresh" describe "$tmp/map/office.yaml"
+sed 's/image: office.pgm/image: gone.pgm/' scenarios/maps/office.yaml >"$tmp/map/office.yaml"
+expect_error "gone.pgm" run --scenario "$tmp/map/office.json" --planner rt_fmt
+cp scenarios/maps/office.yaml "$tmp/map/office.yaml"
+head -c 100 scenarios/maps/office.pgm >"$tmp/map/office.pgm"
+expect_error "office.pgm: truncated PGM" run --scenario "$tmp/map/office.json" --planner rt_fmt
+expect_error "cannot write" run --scenario wall --planner fmt_star --samples 200 --png /nonexistent/dir/x.png
+
+# A map scenario runs and draws to SVG and PNG; describe's template on a map runs too.
+if "$rtplan" run --scenario scenarios/maps/office.json --planner rt_fmt --samples 1000 \
+  --experiment 3 --svg "$tmp/office.svg" --png "$tmp/office.png" | grep -q "reached_goal" &&
+  grep -q '<svg' "$tmp/office.svg" && [[ "$(head -c 8 "$tmp/office.png" | od -An -tx1 | tr -d ' ')" == 89504e470d0a1a0a ]]; then
+  passed=$((passed + 1))
+else
+  echo "FAIL: the office map scenario did not run, or its SVG/PNG is missing"
+  failures=$((failures + 1))
+fi
+cp scenarios/maps/office.pgm scenarios/maps/office.yaml "$tmp/map/"
+"$rtplan" describe "$tmp/map/office.yaml" | sed -n '/^{/,$p' >"$tmp/map/template.json"
+if "$rtplan" run --scenario "$tmp/map/template.json" --planner rt_fmt --samples 1000 |
+  grep -q "reached_goal"; then
+  passed=$((passed + 1))
+else
+  echo "FAIL: the scenario template of 'rtplan describe map.yaml' does not run to the goal"
+  failures=$((failures + 1))
+fi
+
 echo "cli: $passed passed, $failures failed"
 [[ $failures -eq 0 ]]
