@@ -1,7 +1,5 @@
 #include "commands.hpp"
 
-#include "describe_files.hpp"
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +10,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "describe_files.hpp"
 #include "rtplan/environments/scenario_io.hpp"
 #include "rtplan/experiments/runner.hpp"
 #include "rtplan/experiments/slurm_script.hpp"

@@ -185,9 +185,9 @@ void mapSegmentBench(benchmark::State& state, const StaticWorld& world, bool ind
 void registerMapBenchmarks() {
   for (const auto& [width, height] : {std::pair{600, 300}, std::pair{2000, 2000}}) {
     const environments::OccupancyGrid grid = syntheticMap(width, height, 7);
-    auto world = std::make_shared<const StaticWorld>(
-        environments::gridExtent(grid), environments::mergeObstacleCells(grid, true),
-        std::vector<Circle>{});
+    auto world = std::make_shared<const StaticWorld>(environments::gridExtent(grid),
+                                                     environments::mergeObstacleCells(grid, true),
+                                                     std::vector<Circle>{});
     for (const bool indexed : {true, false}) {
       benchmark::RegisterBenchmark(
           fmt::format("collision/segment/map={}x{}/{}", width, height,

@@ -1,12 +1,11 @@
 #include "map_image.hpp"
 
-#include <png.h>
-
 #include <cctype>
 #include <cstring>
 #include <string_view>
 
 #include <fmt/format.h>
+#include <png.h>
 
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/file_io.hpp"
@@ -44,8 +43,8 @@ class PgmTokens {
       fail(path_, fmt::format("truncated PGM: the file ends before the {}", what));
     }
     if (!std::isdigit(static_cast<unsigned char>(bytes_[pos_]))) {
-      fail(path_, fmt::format("bad PGM {}: expected a decimal number at byte {}, found '{}'",
-                              what, pos_, printable(bytes_[pos_])));
+      fail(path_, fmt::format("bad PGM {}: expected a decimal number at byte {}, found '{}'", what,
+                              pos_, printable(bytes_[pos_])));
     }
     long long value = 0;
     while (pos_ < bytes_.size() && std::isdigit(static_cast<unsigned char>(bytes_[pos_]))) {
@@ -130,8 +129,8 @@ MapImage decodePgm(const std::string& bytes, const std::string& path) {
   const std::size_t start = tokens.rasterStart();
   const std::size_t available = bytes.size() - std::min(start, bytes.size());
   if (available < pixels) {
-    fail(path, fmt::format("truncated PGM: {} x {} needs {} pixel bytes, found {}", width,
-                           height, pixels, available));
+    fail(path, fmt::format("truncated PGM: {} x {} needs {} pixel bytes, found {}", width, height,
+                           pixels, available));
   }
   if (available > pixels) {
     fail(path, fmt::format("PGM has {} bytes after the last pixel", available - pixels));
@@ -200,7 +199,8 @@ MapImage decodeMapImage(const std::string& bytes, const std::string& path) {
   if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '2' || bytes[1] == '5')) {
     return decodePgm(bytes, path);
   }
-  if (bytes.size() >= 8 && png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) == 0) {
+  if (bytes.size() >= 8 &&
+      png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) == 0) {
     return decodePng(bytes, path);
   }
   fail(path, "not a PGM (P2 or P5) or PNG image");

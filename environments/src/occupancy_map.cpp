@@ -1,7 +1,5 @@
 #include "rtplan/environments/occupancy_map.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -9,6 +7,7 @@
 #include <string_view>
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
 #include "map_image.hpp"
 #include "rtplan/framework/errors.hpp"
@@ -32,8 +31,9 @@ class YamlFields {
   YAML::Node required(const char* key) const {
     const YAML::Node node = root_[key];
     if (!node) {
-      fail(key, "missing (a map_server map needs image, resolution, origin, negate, "
-                "occupied_thresh and free_thresh)");
+      fail(key,
+           "missing (a map_server map needs image, resolution, origin, negate, "
+           "occupied_thresh and free_thresh)");
     }
     return node;
   }
@@ -144,18 +144,17 @@ OccupancyGrid loadOccupancyMap(const std::string& yamlPath) {
                                   e.mark.line + 1, e.mark.column + 1, e.msg));
   }
   if (!root.IsMap()) {
-    throw ConfigError(fmt::format("{}: /: expected a YAML mapping of map_server fields",
-                                  yamlPath));
+    throw ConfigError(fmt::format("{}: /: expected a YAML mapping of map_server fields", yamlPath));
   }
   const YamlFields in(root, yamlPath);
-  static const std::set<std::string> kKnown = {"image",           "resolution", "origin",
-                                               "negate",          "mode",       "free_thresh",
-                                               "occupied_thresh"};
+  static const std::set<std::string> kKnown = {"image", "resolution",  "origin",         "negate",
+                                               "mode",  "free_thresh", "occupied_thresh"};
   for (const auto& entry : root) {
     const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
     if (kKnown.count(key) == 0) {
-      in.fail(key, "unknown key; known: image, resolution, origin, negate, occupied_thresh, "
-                   "free_thresh, mode");
+      in.fail(key,
+              "unknown key; known: image, resolution, origin, negate, occupied_thresh, "
+              "free_thresh, mode");
     }
   }
   OccupancyGrid grid;
@@ -214,7 +213,8 @@ OccupancyGrid loadOccupancyMap(const std::string& yamlPath) {
           "{}: pixel ({}, {}) has raw value {}: mode raw needs occupancies 0..100 or 255 "
           "(unknown)",
           grid.imagePath, i % static_cast<std::size_t>(grid.width),
-          i / static_cast<std::size_t>(grid.width), t.negate ? 255 - pixels.gray[i] : pixels.gray[i]));
+          i / static_cast<std::size_t>(grid.width),
+          t.negate ? 255 - pixels.gray[i] : pixels.gray[i]));
     }
   }
   return grid;
@@ -268,7 +268,7 @@ std::vector<Box> mergeObstacleCells(const OccupancyGrid& grid, bool unknownIsObs
       }
       for (int rr = r; rr <= r1; ++rr) {
         std::fill_n(open.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(rr) * w +
-                                                                static_cast<std::size_t>(c)),
+                                                               static_cast<std::size_t>(c)),
                     c1 - c + 1, 0);
       }
       boxes.push_back(cellRectangle(grid, c, c1, r, r1));

@@ -11,9 +11,9 @@
 #include <fmt/format.h>
 
 #include "json_fields.hpp"
+#include "rtplan/environments/occupancy_map.hpp"
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/file_io.hpp"
-#include "rtplan/environments/occupancy_map.hpp"
 #include "rtplan/framework/json_document.hpp"
 
 namespace rtplan::environments {
@@ -214,8 +214,8 @@ MapObstacles parseMap(const FieldReader& in, const Json& value, const std::strin
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     out.boxes.push_back(boxes[i]);
     out.boxLabels.push_back(fmt::format("map {} cells columns {}..{}, rows {}..{}",
-                                        map.grid.yamlPath, ranges[i][0], ranges[i][1],
-                                        ranges[i][2], ranges[i][3]));
+                                        map.grid.yamlPath, ranges[i][0], ranges[i][1], ranges[i][2],
+                                        ranges[i][3]));
   }
   return map;
 }

@@ -35,8 +35,8 @@ BoxGridIndex::BoxGridIndex(const std::vector<Box>& boxes) : boxCount_(boxes.size
   const double n = static_cast<double>(boxes.size());
   // About kCellsPerBox cells per box over the extent; a long thin extent gets one row.
   double cellSize = std::sqrt(extent.x() * extent.y() / (n * kCellsPerBox));
-  cellSize = std::max({cellSize, longest / (n * kCellsPerBox),
-                       longest / static_cast<double>(kMaxCellsPerAxis)});
+  cellSize = std::max(
+      {cellSize, longest / (n * kCellsPerBox), longest / static_cast<double>(kMaxCellsPerAxis)});
   if (!(cellSize > 0.0) || !std::isfinite(cellSize)) {
     cellSize = std::isfinite(longest) && longest > 0.0 ? longest : 1.0;
   }

@@ -30,9 +30,8 @@ StaticWorld::StaticWorld(Box bounds, std::vector<Box> boxes, std::vector<Circle>
 double StaticWorld::clearance(const Vec2& p) const {
   double best = std::numeric_limits<double>::infinity();
   if (index_) {
-    index_->nearestRings(p, best, [&](std::uint32_t i) {
-      best = std::min(best, distance(p, boxes_[i]));
-    });
+    index_->nearestRings(p, best,
+                         [&](std::uint32_t i) { best = std::min(best, distance(p, boxes_[i])); });
   } else {
     for (const Box& box : boxes_) {
       best = std::min(best, distance(p, box));
@@ -135,8 +134,7 @@ bool StaticWorld::isSegmentFree(const Vec2& a, const Vec2& b, double radius) con
 bool StaticWorld::isBoxFree(const Box& box) const {
   const auto hits = [&](const Box& other) { return distance(box, other) <= 0.0; };
   if (index_) {
-    if (index_->anyInRange(box.min, box.max,
-                           [&](std::uint32_t i) { return hits(boxes_[i]); })) {
+    if (index_->anyInRange(box.min, box.max, [&](std::uint32_t i) { return hits(boxes_[i]); })) {
       return false;
     }
   } else if (std::any_of(boxes_.begin(), boxes_.end(), hits)) {

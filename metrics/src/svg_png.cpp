@@ -1,12 +1,11 @@
 #include "rtplan/metrics/svg_png.hpp"
 
-#include <cairo.h>
-#include <librsvg/rsvg.h>
-
 #include <cmath>
 #include <memory>
 
+#include <cairo.h>
 #include <fmt/format.h>
+#include <librsvg/rsvg.h>
 
 #include "rtplan/framework/errors.hpp"
 
@@ -43,8 +42,8 @@ cairo_status_t appendBytes(void* closure, const unsigned char* data, unsigned in
 
 std::string renderSvgToPng(std::string_view svg) {
   GError* error = nullptr;
-  std::unique_ptr<RsvgHandle, HandleDeleter> handle(rsvg_handle_new_from_data(
-      reinterpret_cast<const guint8*>(svg.data()), svg.size(), &error));
+  std::unique_ptr<RsvgHandle, HandleDeleter> handle(
+      rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(svg.data()), svg.size(), &error));
   if (!handle) {
     throw ConfigError(fmt::format("cannot read the SVG: {}", takeMessage(error)));
   }
@@ -52,8 +51,8 @@ std::string renderSvgToPng(std::string_view svg) {
   double height = 0.0;
   if (!rsvg_handle_get_intrinsic_size_in_pixels(handle.get(), &width, &height) ||
       !(width >= 1.0 && height >= 1.0 && width <= kMaxSide && height <= kMaxSide)) {
-    throw ConfigError(fmt::format("the SVG has no pixel size in 1..{} (found {} x {})", kMaxSide,
-                                  width, height));
+    throw ConfigError(
+        fmt::format("the SVG has no pixel size in 1..{} (found {} x {})", kMaxSide, width, height));
   }
   const int w = static_cast<int>(std::ceil(width));
   const int h = static_cast<int>(std::ceil(height));

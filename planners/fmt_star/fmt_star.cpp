@@ -56,8 +56,8 @@ FmtStar::FmtStar(const PlanningProblem& problem, const FmtStarParams& params, Rn
                          static_cast<std::uint64_t>(params.maxTrialsPerSample);
   planner_kit::FreeSamples samples =
       planner_kit::sampleFree(*problem.world, problem.robotRadius, problem.samples, maxTrials, rng);
-  freeMeasure_ = freeMeasureOf(*problem.world, samples.trials, samples.points.size(),
-                               params.freeMeasure);
+  freeMeasure_ =
+      freeMeasureOf(*problem.world, samples.trials, samples.points.size(), params.freeMeasure);
   radius_ = prmStarRadius(samples.points.size(), freeMeasure_, params.gammaS, params.radiusLog);
   std::vector<Vec2> drawn = std::move(samples.points);
   const auto startDrawId = static_cast<Id>(drawn.size());

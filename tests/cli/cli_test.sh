@@ -103,6 +103,10 @@ cp scenarios/maps/office.yaml "$tmp/map/office.yaml"
 head -c 100 scenarios/maps/office.pgm >"$tmp/map/office.pgm"
 expect_error "office.pgm: truncated PGM" run --scenario "$tmp/map/office.json" --planner rt_fmt
 expect_error "cannot write" run --scenario wall --planner fmt_star --samples 200 --png /nonexistent/dir/x.png
+printf 'image: /dev/zero\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.2\n' >"$tmp/map/zero.yaml"
+expect_error "/dev/zero" describe "$tmp/map/zero.yaml"
+mkdir -p "$tmp/map/dir.yaml"
+expect_error "dir.yaml" describe "$tmp/map/dir.yaml"
 
 # A map scenario runs and draws to SVG and PNG; describe's template on a map runs too.
 if "$rtplan" run --scenario scenarios/maps/office.json --planner rt_fmt --samples 1000 \

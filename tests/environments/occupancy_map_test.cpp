@@ -2,9 +2,6 @@
 // free area and the errors for bad maps (docs/ros-maps.md).
 #include "rtplan/environments/occupancy_map.hpp"
 
-#include <png.h>
-#include <unistd.h>
-
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +11,8 @@
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <png.h>
+#include <unistd.h>
 
 #include "rtplan/environments/scenario_io.hpp"
 #include "rtplan/framework/errors.hpp"
@@ -71,8 +70,8 @@ class MapFiles : public ::testing::Test {
 const std::vector<int> kPixels = {0, 254, 205, 80, 210, 100};
 
 std::string pgmP5(const std::vector<int>& values, int width, int height, int maxval = 255) {
-  std::string out = fmt::format("P5\n# a comment line\n{} {}\n# another\n{}\n", width, height,
-                                maxval);
+  std::string out =
+      fmt::format("P5\n# a comment line\n{} {}\n# another\n{}\n", width, height, maxval);
   for (const int v : values) out.push_back(static_cast<char>(v));
   return out;
 }
@@ -128,12 +127,13 @@ TEST(OfficeMap, MergedBoxesCoverExactlyTheObstacleCells) {
         const bool inBox = std::any_of(boxes.begin(), boxes.end(),
                                        [&](const Box& b) { return b.contains(centre); });
         const CellState s = grid.at(c, r);
-        EXPECT_EQ(inBox, s == CellState::kOccupied || (unknownIsObstacle && s == CellState::kUnknown))
+        EXPECT_EQ(inBox,
+                  s == CellState::kOccupied || (unknownIsObstacle && s == CellState::kUnknown))
             << c << ", " << r;
       }
     }
-    const std::size_t obstacles =
-        grid.count(CellState::kOccupied) + (unknownIsObstacle ? grid.count(CellState::kUnknown) : 0);
+    const std::size_t obstacles = grid.count(CellState::kOccupied) +
+                                  (unknownIsObstacle ? grid.count(CellState::kUnknown) : 0);
     EXPECT_EQ(coveredCells, obstacles);
     EXPECT_LT(boxes.size(), obstacles / 10);  // runs and blocks, not cells
   }
@@ -146,7 +146,8 @@ TEST(OfficeMap, AScenarioOnTheMapHasItsBoxesBoundsAndFreeArea) {
   EXPECT_EQ(s.world->bounds().min, Vec2(-5.0, -3.0));
   EXPECT_EQ(s.world->bounds().max, Vec2(10.0, 7.0));
   ASSERT_TRUE(s.world->freeArea().has_value());
-  EXPECT_DOUBLE_EQ(*s.world->freeArea(), 0.0625 * static_cast<double>(grid.count(CellState::kFree)));
+  EXPECT_DOUBLE_EQ(*s.world->freeArea(),
+                   0.0625 * static_cast<double>(grid.count(CellState::kFree)));
   // Written out and read back: the boxes and the free area survive without the map.
   const Scenario again = parseScenario(toJson(s).dump(), "again.json");
   EXPECT_EQ(again.world->boxes().size(), s.world->boxes().size());

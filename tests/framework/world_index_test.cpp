@@ -105,8 +105,8 @@ RandomWorld randomWorld(Rng& rng, int count, bool gridAligned) {
     }
   }
   for (int i = 0; i < 3; ++i) {
-    w.circles.push_back(Circle{Vec2(rng.uniform(-40, 40), rng.uniform(-40, 40)),
-                               rng.uniform(0.5, 2.0)});
+    w.circles.push_back(
+        Circle{Vec2(rng.uniform(-40, 40), rng.uniform(-40, 40)), rng.uniform(0.5, 2.0)});
   }
   return w;
 }
@@ -135,8 +135,8 @@ void expectSameAnswers(const RandomWorld& w, Rng& rng, int queries, bool gridPoi
       ASSERT_EQ(a->y(), b->y()) << p.transpose();
     }
     ASSERT_EQ(indexed.isDiscFree(p, r), linear.isDiscFree(p, r)) << p.transpose() << " r " << r;
-    const Vec2 e = rng.uniform01() < 0.7 ? Vec2(p + Vec2(rng.uniform(-5, 5), rng.uniform(-5, 5)))
-                                         : point();
+    const Vec2 e =
+        rng.uniform01() < 0.7 ? Vec2(p + Vec2(rng.uniform(-5, 5), rng.uniform(-5, 5))) : point();
     ASSERT_EQ(indexed.isSegmentFree(p, e, r), linear.isSegmentFree(p, e, r))
         << p.transpose() << " -> " << e.transpose() << " r " << r;
     const Box box = Box::fromCenter(p, Vec2(rng.uniform(0.01, 4), rng.uniform(0.01, 4)));

@@ -2,14 +2,13 @@
 // size that shows the drawing, not a blank page.
 #include "rtplan/metrics/svg_png.hpp"
 
-#include <png.h>
-
 #include <cstring>
 #include <set>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <png.h>
 
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/metrics/trial_svg.hpp"
