@@ -36,11 +36,12 @@ class PgmTokens {
   PgmTokens(const std::string& bytes, const std::string& path)
       : bytes_(bytes), path_(path), pos_(2) {}
 
-  /// The next number; `what` names it in messages ("width", "maxval", "pixel 17").
-  long long number(std::string_view what) {
+  /// The next number; `what` names it in messages ("width", "maxval", "pixel" with its index
+  /// when `index` >= 0; formatted only on failure, as P2 bodies have millions of numbers).
+  long long number(std::string_view what, long long index = -1) {
     skipSpace();
     if (pos_ >= bytes_.size()) {
-      fail(path_, fmt::format("truncated PGM: the file ends before the {}", what));
+      fail(path_, fmt::format("truncated PGM: the file ends before the {}", name(what, index)));
     }
     if (!std::isdigit(static_cast<unsigned char>(bytes_[pos_]))) {
       fail(path_, fmt::format("bad PGM {}: expected a decimal number at byte {}, found '{}'", what,
@@ -50,7 +51,8 @@ class PgmTokens {
     while (pos_ < bytes_.size() && std::isdigit(static_cast<unsigned char>(bytes_[pos_]))) {
       value = value * 10 + (bytes_[pos_] - '0');
       if (value > 1000000000LL) {
-        fail(path_, fmt::format("bad PGM {}: number too large at byte {}", what, pos_));
+        fail(path_,
+             fmt::format("bad PGM {}: number too large at byte {}", name(what, index), pos_));
       }
       ++pos_;
     }
@@ -72,6 +74,9 @@ class PgmTokens {
   }
 
  private:
+  static std::string name(std::string_view what, long long index) {
+    return index < 0 ? std::string(what) : fmt::format("{} {}", what, index);
+  }
   static std::string printable(char c) {
     return std::isprint(static_cast<unsigned char>(c)) ? std::string(1, c)
                                                        : fmt::format("\\x{:02x}", c & 0xff);
@@ -117,7 +122,7 @@ MapImage decodePgm(const std::string& bytes, const std::string& path) {
   image.gray.resize(pixels);
   if (ascii) {
     for (std::size_t i = 0; i < pixels; ++i) {
-      const long long value = tokens.number(fmt::format("pixel {}", i));
+      const long long value = tokens.number("pixel", static_cast<long long>(i));
       if (value > maxval) {
         fail(path, fmt::format("PGM pixel {} is {}, above maxval {}", i, value, maxval));
       }

@@ -235,7 +235,8 @@ Box gridExtent(const OccupancyGrid& grid) {
 }
 
 std::vector<Box> mergeObstacleCells(const OccupancyGrid& grid, bool unknownIsObstacle,
-                                    std::vector<std::array<int, 4>>* cellRanges) {
+                                    std::vector<std::array<int, 4>>* cellRanges,
+                                    std::size_t maxBoxes) {
   const auto w = static_cast<std::size_t>(grid.width);
   std::vector<char> open(grid.cells.size(), 0);  // an obstacle cell not yet in a box
   for (std::size_t i = 0; i < grid.cells.size(); ++i) {
@@ -274,6 +275,9 @@ std::vector<Box> mergeObstacleCells(const OccupancyGrid& grid, bool unknownIsObs
       boxes.push_back(cellRectangle(grid, c, c1, r, r1));
       if (cellRanges != nullptr) {
         cellRanges->push_back({c, c1, r, r1});
+      }
+      if (boxes.size() > maxBoxes) {
+        return boxes;
       }
     }
   }

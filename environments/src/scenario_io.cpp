@@ -1,5 +1,6 @@
 #include "rtplan/environments/scenario_io.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -208,7 +209,9 @@ MapObstacles parseMap(const FieldReader& in, const Json& value, const std::strin
   }
   map.extent = gridExtent(map.grid);
   std::vector<std::array<int, 4>> ranges;
-  std::vector<Box> boxes = mergeObstacleCells(map.grid, map.unknownIsObstacle, &ranges);
+  const std::size_t room =
+      kMaxStaticObstacles - std::min(kMaxStaticObstacles, out.boxes.size() + out.circles.size());
+  std::vector<Box> boxes = mergeObstacleCells(map.grid, map.unknownIsObstacle, &ranges, room);
   requireRoom(in, yamlPath, out.boxes.size() + out.circles.size(), boxes.size(),
               kMaxStaticObstacles, "static obstacles (the map's merged cell boxes count one each)");
   for (std::size_t i = 0; i < boxes.size(); ++i) {

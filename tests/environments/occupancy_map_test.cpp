@@ -271,6 +271,27 @@ TEST_F(MapFiles, AScenarioNamesItsMapFieldAndTheMapsOwnField) {
   }
 }
 
+TEST_F(MapFiles, ANoiseMapBeyondTheObstacleLimitIsRefused) {
+  // A 500 x 500 checkerboard merges into 125000 one-cell boxes, above the 100000 limit.
+  std::vector<int> board;
+  for (int r = 0; r < 500; ++r) {
+    for (int c = 0; c < 500; ++c) board.push_back((r + c) % 2 == 0 ? 0 : 254);
+  }
+  write("board.pgm", pgmP5(board, 500, 500));
+  yaml("board.pgm");
+  const std::string scenario = write("s.json", R"({"format": "rtplan-scenario/1",
+    "map": {"yaml": "map.yaml"}, "start": [1.2, 2.2], "goal": [1.3, 2.3],
+    "robot": {"radius": 0.05, "speed": 1}, "blocking_radius": 1, "sensing_range": 1})");
+  try {
+    loadScenarioFile(scenario);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(std::string(e.what()),
+                AllOf(HasSubstr("s.json: /map/yaml: more than 100000 static obstacles"),
+                      HasSubstr("merged cell boxes")));
+  }
+}
+
 TEST_F(MapFiles, AStartOnAWallNamesTheMapCells) {
   write("a.pgm", pgmP5(kPixels, 3, 2));
   yaml("a.pgm");

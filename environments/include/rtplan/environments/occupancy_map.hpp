@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -64,9 +65,11 @@ Box gridExtent(const OccupancyGrid& grid);
 /// disjoint axis-aligned boxes whose union is exactly those cells: a greedy merge that grows
 /// each unused obstacle cell into the longest run along its row, then down while every cell
 /// of the run is an unused obstacle. `cellRanges`, when given, receives [c0, c1, r0, r1] per
-/// box (for messages).
+/// box (for messages). The merge stops after `maxBoxes` + 1 boxes (a noise image can have
+/// millions), so a caller with a limit sees that it is exceeded without the memory cost.
 std::vector<Box> mergeObstacleCells(const OccupancyGrid& grid, bool unknownIsObstacle,
-                                    std::vector<std::array<int, 4>>* cellRanges = nullptr);
+                                    std::vector<std::array<int, 4>>* cellRanges = nullptr,
+                                    std::size_t maxBoxes = SIZE_MAX);
 
 /// The measure of the free space inside `bounds`: the free cells (and the unknown ones unless
 /// `unknownIsObstacle`) clipped to the bounds, plus the part of the bounds outside the grid.
