@@ -154,6 +154,27 @@ TEST(OfficeMap, AScenarioOnTheMapHasItsBoxesBoundsAndFreeArea) {
   EXPECT_EQ(again.world->freeArea(), s.world->freeArea());
 }
 
+TEST(OfficeMap, TheFreeAreaIsClippedToTheBoundsAndCountsTheBoundsOutsideTheMap) {
+  const OccupancyGrid grid = loadOccupancyMap(kOfficeYaml);
+  const double cell = 0.0625;
+  const Box extent = gridExtent(grid);
+  const double free = cell * static_cast<double>(grid.count(CellState::kFree));
+  EXPECT_DOUBLE_EQ(freeAreaWithin(grid, true, extent), free);
+  // One metre of empty plane round the map: 17 x 12 - 15 x 10 = 54 m2 more.
+  const Box larger{extent.min - Vec2(1, 1), extent.max + Vec2(1, 1)};
+  EXPECT_NEAR(freeAreaWithin(grid, true, larger), free + 54.0, 1e-9);
+  // The left half, x < 2.5: columns 0..29 exactly.
+  std::size_t leftFree = 0;
+  for (int r = 0; r < grid.height; ++r) {
+    for (int c = 0; c < 30; ++c) leftFree += grid.at(c, r) == CellState::kFree ? 1U : 0U;
+  }
+  const Box left{extent.min, Vec2(2.5, extent.max.y())};
+  EXPECT_NEAR(freeAreaWithin(grid, true, left), cell * static_cast<double>(leftFree), 1e-9);
+  // Unknown cells as free space add their area.
+  EXPECT_NEAR(freeAreaWithin(grid, false, extent),
+              free + cell * static_cast<double>(grid.count(CellState::kUnknown)), 1e-9);
+}
+
 TEST_F(MapFiles, P2AndP5AndPngReadTheSameCells) {
   write("a.pgm", pgmP5(kPixels, 3, 2));
   write("b.pgm", "P2\n# CREATOR: hand\n3 2 # width height\n255\n0 254 205\n# row 2\n80 210 100\n");
