@@ -17,6 +17,11 @@ function(rtplan_add_fuzzer name)
 endfunction()
 
 rtplan_add_fuzzer(rtplan_fuzz_scenario SOURCES scenario_fuzzer.cpp LIBS rtplan::environments)
+# The map image reader is private to environments/: its header comes from the source folder,
+# its symbols from the shared library (default visibility).
+rtplan_add_fuzzer(rtplan_fuzz_map_image SOURCES map_image_fuzzer.cpp
+  LIBS rtplan::environments fmt::fmt)
+target_include_directories(rtplan_fuzz_map_image PRIVATE "${PROJECT_SOURCE_DIR}/environments/src")
 rtplan_add_fuzzer(rtplan_fuzz_suite SOURCES suite_fuzzer.cpp
   LIBS rtplan::experiments rtplan::builtin)
 rtplan_add_fuzzer(rtplan_fuzz_record SOURCES record_fuzzer.cpp

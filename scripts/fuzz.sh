@@ -13,7 +13,7 @@ if ! [[ $runs =~ ^[0-9]+$ ]]; then
   echo "usage: scripts/fuzz.sh [runs]" >&2
   exit 2
 fi
-targets=(scenario suite record)
+targets=(scenario suite record map_image)
 cmake --preset fuzz >/dev/null
 cmake --build build/fuzz -j "$(nproc)" --target "${targets[@]/#/rtplan_fuzz_}"
 for target in "${targets[@]}"; do
