@@ -22,8 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const rtplan::ConfigError&) {
     return 0;  // rejected with a message: the expected outcome for most inputs
   }
-  const auto pixels = static_cast<std::uint64_t>(image.width) *
-                      static_cast<std::uint64_t>(image.height);
+  const auto pixels =
+      static_cast<std::uint64_t>(image.width) * static_cast<std::uint64_t>(image.height);
   if (image.width < 1 || image.height < 1 || image.width > kMaxMapSide ||
       image.height > kMaxMapSide || pixels > kMaxMapPixels || image.gray.size() != pixels ||
       (!image.alpha.empty() && image.alpha.size() != pixels)) {
