@@ -7,9 +7,10 @@ option(RTPLAN_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP
 option(RTPLAN_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; the fuzz preset)" OFF)
 option(RTPLAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI presets turn this on)" OFF)
 set(RTPLAN_SANITIZERS "" CACHE STRING "Comma-separated -fsanitize= list, e.g. address,undefined")
-# The binary interface between rtplan and its runtime plugins ("planner contract v2"); the
+# The binary interface between rtplan and its runtime plugins (planner contract v2; ABI 3 since
+# StaticWorld grew a free area and a box index, which changed its size); the
 # bump rules are in docs/packaging.md. The plugin loader refuses any other number.
-set(RTPLAN_PLUGIN_ABI_VERSION 2)
+set(RTPLAN_PLUGIN_ABI_VERSION 3)
 # The built-in scenes (scenarios/<name>.json): compiled into rtplan_environments and
 # installed under share/rtplan/scenarios/.
 set(RTPLAN_BUILTIN_SCENARIOS maze mine wall dynamic)
