@@ -25,6 +25,7 @@ add_library(rtplan_metrics SHARED
   src/trial_svg.cpp
   src/trial_replay.cpp
   "${replayAssets}"
+  src/svg_png.cpp
   src/statistics.cpp
   src/suite_trial.cpp
   src/summary.cpp
@@ -37,3 +38,5 @@ target_include_directories(rtplan_metrics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sr
 # framework's PUBLIC links; Eigen is named too because statistics.cpp uses it directly.
 target_link_libraries(rtplan_metrics PUBLIC rtplan::framework Eigen3::Eigen
   nlohmann_json::nlohmann_json fmt::fmt)
+# --png: librsvg renders the trial SVG onto a cairo surface (docs/cli.md, "PNG snapshots").
+target_link_libraries(rtplan_metrics PRIVATE PkgConfig::RSVG)

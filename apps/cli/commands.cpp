@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iostream>
 #include <ostream>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "describe_files.hpp"
 #include "rtplan/environments/scenario_io.hpp"
 #include "rtplan/experiments/runner.hpp"
 #include "rtplan/experiments/slurm_script.hpp"
@@ -19,6 +21,7 @@
 #include "rtplan/framework/trial.hpp"
 #include "rtplan/metrics/summary.hpp"
 #include "rtplan/metrics/trial_replay.hpp"
+#include "rtplan/metrics/svg_png.hpp"
 #include "rtplan/metrics/trial_svg.hpp"
 
 namespace rtplan::cli {
@@ -75,6 +78,11 @@ std::string originText(const Provenance& provenance) {
 
 std::string formatOptional(const std::optional<double>& value, std::string_view unit) {
   return value ? fmt::format("{:.3f}{}", *value, unit) : std::string("-");
+}
+
+bool hasExtension(const std::string& name, std::initializer_list<std::string_view> extensions) {
+  const std::string extension = std::filesystem::path(name).extension().string();
+  return std::find(extensions.begin(), extensions.end(), extension) != extensions.end();
 }
 
 }  // namespace
@@ -138,6 +146,10 @@ void describe(const Registries& registries, const std::string& name, std::ostrea
     fmt::print(out, "scenario {} ({})\n  {}\nparameters (--scenario-set key=value):\n", name,
                originText(entry.provenance), entry.summary);
     printSchema(entry.schema, out);
+  } else if (hasExtension(name, {".yaml", ".yml"})) {
+    describeMapFile(name, out);
+  } else if (hasExtension(name, {".json"})) {
+    describeScenarioFile(name, out);
   } else {
     throw ConfigError(fmt::format("unknown planner or scenario '{}'; planners: {}; scenarios: {}",
                                   name, fmt::join(registries.planners.names(), ", "),
@@ -176,11 +188,21 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
     }
     result = std::move(replayed.result);
   }
-  if (!options.svgPath.empty()) {
-    try {
-      writeFileAtomically(options.svgPath, metrics::renderTrialSvg(scenario, result));
-    } catch (const ConfigError& e) {
-      throw ConfigError(fmt::format("--svg: {}", e.what()));
+  if (!options.svgPath.empty() || !options.pngPath.empty()) {
+    const std::string svg = metrics::renderTrialSvg(scenario, result);
+    if (!options.svgPath.empty()) {
+      try {
+        writeFileAtomically(options.svgPath, svg);
+      } catch (const ConfigError& e) {
+        throw ConfigError(fmt::format("--svg: {}", e.what()));
+      }
+    }
+    if (!options.pngPath.empty()) {
+      try {
+        writeFileAtomically(options.pngPath, metrics::renderSvgToPng(svg));
+      } catch (const ConfigError& e) {
+        throw ConfigError(fmt::format("--png: {}", e.what()));
+      }
     }
   }
   const TrialRecord& r = result.record;

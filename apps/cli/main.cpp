@@ -131,8 +131,13 @@ int main(int argc, char** argv) {
   app.add_subcommand("list", "list the registered planners and scenarios");
 
   std::string describeName;
-  auto* describeCmd = app.add_subcommand("describe", "print a planner's or scenario's parameters");
-  describeCmd->add_option("name", describeName, "planner or scenario name")->required();
+  auto* describeCmd = app.add_subcommand(
+      "describe", "print a planner's or scenario's parameters, or describe a map or scenario file");
+  describeCmd
+      ->add_option("name", describeName,
+                   "planner or scenario name, a ROS map_server map (.yaml: prints a scenario "
+                   "template on it) or a scenario file (.json)")
+      ->required();
 
   RunOptions run;
   auto* runCmd = app.add_subcommand("run", "run one trial and print its record");
@@ -169,6 +174,8 @@ int main(int argc, char** argv) {
   runCmd->add_option("--svg", run.svgPath, "draw the trial to this SVG file");
   runCmd->add_option("--replay", run.replayPath,
                      "write the trial's replay, one self-contained HTML page (docs/replay.md)");
+  runCmd->add_option("--png", run.pngPath,
+                     "draw the trial to this PNG file too (the SVG rendered by librsvg)");
 
   CompareOptions compare;
   auto* compareCmd =

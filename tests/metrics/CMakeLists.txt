@@ -3,5 +3,6 @@ rtplan_add_test(rtplan_metrics_test SOURCES
   suite_trial_test.cpp
   summary_test.cpp
   trial_replay_test.cpp
-  LIBS rtplan::metrics
+  svg_png_test.cpp
+  LIBS rtplan::metrics PNG::PNG
 )
