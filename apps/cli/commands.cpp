@@ -20,8 +20,8 @@
 #include "rtplan/framework/record_json.hpp"
 #include "rtplan/framework/trial.hpp"
 #include "rtplan/metrics/summary.hpp"
-#include "rtplan/metrics/trial_replay.hpp"
 #include "rtplan/metrics/svg_png.hpp"
+#include "rtplan/metrics/trial_replay.hpp"
 #include "rtplan/metrics/trial_svg.hpp"
 
 namespace rtplan::cli {

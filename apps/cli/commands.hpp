@@ -26,7 +26,7 @@ struct RunOptions {
   bool json = false;
   std::string svgPath;
   std::string replayPath;  ///< --replay: the trial's replay page (docs/replay.md)
-  std::string pngPath;  ///< --png: the same drawing as a bitmap
+  std::string pngPath;     ///< --png: the same drawing as a bitmap
 };
 
 struct CompareOptions {
