@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the dependencies, then builds and runs the whole test suite: the ci preset
-# (warnings as errors, assertions on), unless RTPLAN_SKIP_FUZZ=1 a short run of every fuzz
-# target (scripts/fuzz.sh, RTPLAN_FUZZ_RUNS executions each, default 200000), and unless
-# RTPLAN_SKIP_ASAN=1 the sanitizer preset.
+# (warnings as errors, assertions on), then unless RTPLAN_SKIP_ASAN=1 the sanitizer preset
+# (clang 14, ASan + UBSan, which also builds the fuzz targets) and, unless RTPLAN_SKIP_FUZZ=1,
+# a short run of every fuzz target from that build (scripts/fuzz.sh, RTPLAN_FUZZ_RUNS
+# executions each, default 200000; with RTPLAN_SKIP_ASAN=1 it builds the fuzz preset).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # Each phase prints its wall time at the end (CI's budget is about 15 minutes in all).
@@ -19,9 +20,7 @@ phase ci-configure cmake --preset ci
 phase ci-build cmake --build --preset ci -j "$jobs"
 phase ci-test ctest --preset ci -j "$jobs"
 phase format scripts/format-check.sh
-if [[ "${RTPLAN_SKIP_FUZZ:-0}" != 1 ]]; then
-  phase fuzz scripts/fuzz.sh "${RTPLAN_FUZZ_RUNS:-200000}"
-fi
+fuzz_preset=fuzz
 if [[ "${RTPLAN_SKIP_ASAN:-0}" != 1 ]]; then
   phase asan-configure cmake --preset asan
   phase asan-build cmake --build --preset asan -j "$jobs"
@@ -29,5 +28,9 @@ if [[ "${RTPLAN_SKIP_ASAN:-0}" != 1 ]]; then
   # package, not memory safety, and the ci preset runs them already.
   phase asan-test ctest --preset asan -j "$jobs" \
     -LE 'bench|package|rtplan_rt_fmt_paper_test|rtplan_rt_rrt_star_test|rtplan_pinned_records_test'
+  fuzz_preset=asan
+fi
+if [[ "${RTPLAN_SKIP_FUZZ:-0}" != 1 ]]; then
+  phase fuzz env RTPLAN_FUZZ_PRESET="$fuzz_preset" scripts/fuzz.sh "${RTPLAN_FUZZ_RUNS:-200000}"
 fi
 echo "test.sh: all passed in $SECONDS s: ${phases[*]/%/;}"
