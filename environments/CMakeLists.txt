@@ -24,6 +24,7 @@ const std::vector<BuiltinScenarioText>& builtinScenarioTexts() {
 
 add_library(rtplan_environments SHARED
   src/scenario_io.cpp
+  src/scenario_to_json.cpp
   src/register.cpp
   src/random_boxes.cpp
   src/occupancy_map.cpp

@@ -20,6 +20,19 @@ fail() {
   failures=$((failures + 1))
 }
 
+# wait_for_first_record <trials.jsonl> <pid>: until the sweep has written a record (it has read
+# its scenario files by then) or has ended; a fixed sleep raced with a slow start on a loaded
+# machine, and an edit before the read changed what the sweep ran.
+wait_for_first_record() {
+  local i
+  for ((i = 0; i < 600; i++)); do
+    if [[ -s $1 ]] || ! kill -0 "$2" 2>/dev/null; then
+      return 0
+    fi
+    sleep 0.05
+  done
+}
+
 # expect_error <substring> <args...>: exit code 2, exactly one stderr line, naming the problem.
 expect_error() {
   local want="$1"
@@ -225,9 +238,14 @@ else
 fi
 
 # --- 3. One writer per folder: a held lock is a clear error.
-flock -n "$tmp/ref/.rtplan.lock" sleep 5 &
+# The holder waits for the lock (a probe below may hold it for an instant) and keeps it itself
+# (-o: not its sleep), so killing it frees the lock.
+flock -o "$tmp/ref/.rtplan.lock" sleep 10 >/dev/null 2>&1 </dev/null &
 holder=$!
-sleep 0.2
+for ((i = 0; i < 600; i++)); do  # until the holder has the lock (no fixed sleep: load)
+  flock -n "$tmp/ref/.rtplan.lock" true 2>/dev/null || break
+  sleep 0.05
+done
 expect_error "--out: '$tmp/ref' is in use by another rtplan process" experiment "$suite" --out "$tmp/ref"
 expect_error "merge --out: '$tmp/ref' is in use by another rtplan process" merge --out "$tmp/ref" "$tmp/jobs1"
 kill "$holder" 2>/dev/null
@@ -249,7 +267,7 @@ mkdir -p "$tmp/edit"
 cp "$inputs/edited_scenario_suite.json" "$inputs/editable.json" "$tmp/edit/"
 "$rtplan" experiment "$tmp/edit/edited_scenario_suite.json" --out "$tmp/edit/out" --quiet --jobs 1 >/dev/null 2>&1 &
 pid=$!
-sleep 0.3
+wait_for_first_record "$tmp/edit/out/trials.jsonl" "$pid"
 sed -i 's/"speed": \([0-9.]*\)/"speed": 0.5/' "$tmp/edit/editable.json"
 wait "$pid"
 if [[ $(grep -o '"scenario":"fnv1a64:[0-9a-f]*"' "$tmp/edit/out/trials.jsonl" | sort -u | wc -l) -eq 1 &&
@@ -267,7 +285,7 @@ mkdir -p "$tmp/edit8"
 cp "$inputs/edited_utf8_suite.json" "$inputs/editable.json" "$tmp/edit8/"
 "$rtplan" experiment "$tmp/edit8/edited_utf8_suite.json" --out "$tmp/edit8/out" --quiet --jobs 2 >/dev/null 2>&1 &
 pid=$!
-sleep 0.2
+wait_for_first_record "$tmp/edit8/out/trials.jsonl" "$pid"
 printf '{"format": "rtplan-scenario/1", "name": "a\xff"}' >"$tmp/edit8/editable.json"
 wait "$pid"
 code=$?
