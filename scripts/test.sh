@@ -25,9 +25,12 @@ if [[ "${RTPLAN_SKIP_ASAN:-0}" != 1 ]]; then
   phase asan-configure cmake --preset asan
   phase asan-build cmake --build --preset asan -j "$jobs"
   # The package tests build and install whole consumer projects: they check the CMake
-  # package, not memory safety, and the ci preset runs them already.
+  # package, not memory safety, and the ci preset runs them already. The safe preset's
+  # every-tick invariant check of a 4500-sample trial took 43 s under the sanitizers; the ci
+  # preset runs it, and the other RT-FMT invariant tests run here.
   phase asan-test ctest --preset asan -j "$jobs" \
-    -LE 'bench|package|rtplan_rt_fmt_paper_test|rtplan_rt_rrt_star_test|rtplan_pinned_records_test'
+    -LE 'bench|package|rtplan_rt_fmt_paper_test|rtplan_rt_rrt_star_test|rtplan_pinned_records_test' \
+    -E 'RtFmtSafePreset.KeepsThePlannerInvariantsOverAMazeExperiment3Trial'
   fuzz_preset=asan
 fi
 if [[ "${RTPLAN_SKIP_FUZZ:-0}" != 1 ]]; then
