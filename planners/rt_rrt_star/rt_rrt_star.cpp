@@ -171,8 +171,10 @@ void RtRrtStar::reviveAncestors(Id node) {
 
 RtRrtStar::NearRange RtRrtStar::nearOfNode(Id node) {
   // The rewiring queues visit the same nodes again and again once the tree has stopped
-  // growing (the steady state of a trial); their balls are then answered from the arena. A
-  // list is the index's answer itself, in its order, so every result is unchanged.
+  // growing (the steady state of a trial); their balls are then answered from the kept
+  // lists. A list is the index's answer itself, in its order, with the distances the loops
+  // would compute (the same expression), so every result is unchanged. Adding a node drops
+  // every list (the ball of eq. (2) shrinks with n).
   if (nearCacheNodes_ != position_.size()) {
     nearCacheNodes_ = position_.size();
     ++nearCacheEpoch_;

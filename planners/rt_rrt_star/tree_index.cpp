@@ -116,29 +116,14 @@ void GridTreeIndex::add(Id id, const Vec2& p) {
       static_cast<std::size_t>(cell) * static_cast<std::size_t>(subdivisions_ * subdivisions_) +
       static_cast<std::size_t>(subIndex(p.y() - originY) * subdivisions_ +
                                subIndex(p.x() - originX));
-  const auto id32 = static_cast<Id>(points_.size() - 1);
-  subNodes_[sub].ids.push_back(id32);
-  subNodes_[sub].points.push_back(points_.back());
+  subNodes_[sub].push_back(static_cast<Id>(points_.size() - 1));
   for (Bounds* b : {&subBounds_[sub], &cellBounds_[static_cast<std::size_t>(cell)]}) {
     *b = {std::min(b->x0, p.x()), std::min(b->y0, p.y()), std::max(b->x1, p.x()),
           std::max(b->y1, p.y())};
   }
-  cellNodes_[static_cast<std::size_t>(cell)].ids.push_back(id32);
-  cellNodes_[static_cast<std::size_t>(cell)].points.push_back(points_.back());
+  cellNodes_[static_cast<std::size_t>(cell)].push_back(static_cast<Id>(points_.size() - 1));
   if (++cellCount_[static_cast<std::size_t>(cell)] == 1) {
     linkNewlyPopulated(cell);
-  }
-}
-
-void GridTreeIndex::appendBucketInBall(const Bucket& bucket, const Point& q, double r2,
-                                       std::vector<Id>& out) const {
-  const std::size_t n = bucket.ids.size();
-  pointsScanned_ += n;
-  const Point* points = bucket.points.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (squaredDistance(points[i], q) < r2) {
-      out.push_back(bucket.ids[i]);
-    }
   }
 }
 
@@ -162,7 +147,13 @@ void GridTreeIndex::appendInBall(std::int32_t cell, double qx, double qy, double
   if (wholeCell) {
     // Few nodes, or a ball over the whole cell (e.g. an obstacle's r_b): the cell in id
     // order, as without sub-cells, rather than paying for sub-cells or sorting many hits.
-    appendBucketInBall(cellNodes_[static_cast<std::size_t>(cell)], query, r2, out);
+    const auto& nodes = cellNodes_[static_cast<std::size_t>(cell)];
+    pointsScanned_ += nodes.size();
+    for (Id id : nodes) {
+      if (squaredDistance(points_[id], query) < r2) {
+        out.push_back(id);
+      }
+    }
     return;
   }
   const SubRange range = subRange(cell, qx, qy, radius);
@@ -176,8 +167,14 @@ void GridTreeIndex::appendInBall(std::int32_t cell, double qx, double qy, double
       if (outside(subBounds_[sub])) {
         continue;
       }
+      const auto& nodes = subNodes_[sub];
+      pointsScanned_ += nodes.size();
       const std::size_t before = out.size();
-      appendBucketInBall(subNodes_[sub], query, r2, out);
+      for (Id id : nodes) {
+        if (squaredDistance(points_[id], query) < r2) {
+          out.push_back(id);
+        }
+      }
       runs += out.size() > before ? 1 : 0;
     }
   }
@@ -219,12 +216,10 @@ std::optional<TreeIndex::Id> GridTreeIndex::closest(const Vec2& q) const {
     const double dy = std::max({0.0, b.y0 - query.y, query.y - b.y1});
     return dx * dx + dy * dy;
   };
-  const auto consider = [&](std::size_t position, const Bucket& bucket) {
-    const std::size_t n = bucket.ids.size();
-    pointsScanned_ += n;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Id id = bucket.ids[i];
-      const double d = squaredDistance(bucket.points[i], query);
+  const auto consider = [&](std::size_t position, const std::vector<Id>& nodes) {
+    pointsScanned_ += nodes.size();
+    for (Id id : nodes) {
+      const double d = squaredDistance(points_[id], query);
       if (d < bestDistance || (d == bestDistance && (position < bestPosition ||
                                                      (position == bestPosition && id < *best)))) {
         bestDistance = d;

@@ -124,17 +124,8 @@ class GridTreeIndex final : public TreeIndex {
   };
   std::vector<Origin> cellOrigin_;  ///< lower-left corner of each cell
   std::vector<std::size_t> cellCount_;
-  // A bucket (a cell or a sub-cell) keeps its nodes' ids in id order and, beside them, their
-  // coordinates: the scans read memory contiguously instead of points_[id] at random.
-  struct Bucket {
-    std::vector<Id> ids;
-    std::vector<Point> points;
-  };
-  /// Appends the ids of the bucket's nodes strictly within sqrt(r2) of q.
-  void appendBucketInBall(const Bucket& bucket, const Point& q, double r2,
-                          std::vector<Id>& out) const;
-  std::vector<Bucket> cellNodes_;  ///< by cell, in id order
-  std::vector<Bucket> subNodes_;   ///< cell * subdivisions^2 + sub-row * s + sub-column
+  std::vector<std::vector<Id>> cellNodes_;  ///< by cell, in id order
+  std::vector<std::vector<Id>> subNodes_;   ///< cell * subdivisions^2 + sub-row * s + sub-column
   struct Bounds {  // of a sub-cell's nodes: the lower bound on their distance to a query
     double x0, y0, x1, y1;
   };
