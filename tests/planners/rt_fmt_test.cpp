@@ -172,6 +172,31 @@ TEST(RtFmt, ReopenGuardEndsTheEndlessReopenCycle) {
   config.timeLimitS = 2.0 * guarded.durationS;
   const TrialRecord unguarded = runTrial(trap, planners::RtFmt::entry(), config).record;
   EXPECT_EQ(unguarded.status, TrialStatus::kTimeout);
+
+  // reopen_guard_moving=wait keeps reopening only while a sensed obstacle moves: the trap's
+  // obstacle is parked, so the guard still ends the trial.
+  config.plannerParams = {{"reopen_guard_moving", "wait"}};
+  config.timeLimitS = 120.0;
+  const TrialRecord waiting = runTrial(trap, planners::RtFmt::entry(), config).record;
+  EXPECT_EQ(waiting.status, TrialStatus::kPlannerFailed);
+  EXPECT_THAT(waiting.failureReason, HasSubstr("reopen cycle"));
+}
+
+TEST(RtFmt, ReopenGuardWaitsWhileAMovingObstacleCutsTheGoalOff) {
+  // narrow_passage, safe preset: the shuttle in the corridor cuts the goal off for a while.
+  // With the guard's plain rule the trial ends as planner_failed; with wait (the safe
+  // preset's value) the robot gets through (docs/hard-cases.md, suite repetition 6).
+  TrialConfig config;
+  config.experiment = Experiment::kDynamic;
+  config.samples = 4500;
+  config.seed = 6621945103490291378ULL;
+  config.plannerParams = {{"preset", "safe"}, {"reopen_guard_moving", "fail"}};
+  const TrialRecord failing = testing::runBuiltin("narrow_passage", "rt_fmt", config).record;
+  EXPECT_EQ(failing.status, TrialStatus::kPlannerFailed);
+  EXPECT_THAT(failing.failureReason, HasSubstr("reopen cycle"));
+  config.plannerParams = {{"preset", "safe"}};
+  const TrialRecord waiting = testing::runBuiltin("narrow_passage", "rt_fmt", config).record;
+  EXPECT_EQ(waiting.status, TrialStatus::kReachedGoal);
 }
 
 TEST(RtFmt, PresetsChooseTheSwitchesAndExplicitValuesWin) {
