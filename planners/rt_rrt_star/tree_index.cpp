@@ -50,6 +50,9 @@ GridTreeIndex::GridTreeIndex(const Box& bounds, double cellSize, std::int32_t su
   std::array<std::int32_t, kDirections> none{};
   none.fill(kNone);
   links_.assign(cells, none);
+  std::array<std::int64_t, kDirections> far{};
+  far.fill(std::numeric_limits<std::int64_t>::max());
+  linkDistance_.assign(cells, far);
 }
 
 std::int32_t GridTreeIndex::cellOf(const Vec2& p) const {
@@ -67,20 +70,24 @@ std::int32_t GridTreeIndex::cellOf(const Vec2& p) const {
 void GridTreeIndex::linkNewlyPopulated(std::int32_t cell) {
   // Every cell that sees `cell` in some direction takes it as that direction's link when it is
   // strictly nearer than the current link: the earlier-populated cell wins ties, as in [A].
+  // Row by row, with each link's distance kept beside it: no division in the loop (it runs
+  // over every cell, up to once per cell: 3479 cells in the mine).
   const std::int32_t row = cell / columns_;
   const std::int32_t column = cell % columns_;
-  for (std::int32_t j = 0; j < rows_ * columns_; ++j) {
-    if (j == cell) {
-      continue;
-    }
-    const std::int32_t dRow = row - j / columns_;
-    const std::int32_t dColumn = column - j % columns_;
-    std::int32_t& link =
-        links_[static_cast<std::size_t>(j)][static_cast<std::size_t>(directionOf(dRow, dColumn))];
-    if (link == kNone ||
-        squaredIndexDistance(dRow, dColumn) <
-            squaredIndexDistance(link / columns_ - j / columns_, link % columns_ - j % columns_)) {
-      link = cell;
+  std::size_t j = 0;
+  for (std::int32_t r = 0; r < rows_; ++r) {
+    const std::int32_t dRow = row - r;
+    for (std::int32_t c = 0; c < columns_; ++c, ++j) {
+      const std::int32_t dColumn = column - c;
+      if (dRow == 0 && dColumn == 0) {
+        continue;
+      }
+      const auto direction = static_cast<std::size_t>(directionOf(dRow, dColumn));
+      const std::int64_t distance = squaredIndexDistance(dRow, dColumn);
+      if (distance < linkDistance_[j][direction]) {  // kNone links are infinitely far
+        links_[j][direction] = cell;
+        linkDistance_[j][direction] = distance;
+      }
     }
   }
 }

@@ -132,6 +132,8 @@ class GridTreeIndex final : public TreeIndex {
   std::vector<Bounds> subBounds_;
   std::vector<Bounds> cellBounds_;
   std::vector<std::array<std::int32_t, kDirections>> links_;
+  /// The squared index distance of each link (the maximum for kNone).
+  std::vector<std::array<std::int64_t, kDirections>> linkDistance_;
   mutable std::vector<std::int32_t> scratchCells_;
   mutable std::uint64_t pointsScanned_ = 0;
 };
