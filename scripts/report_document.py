@@ -187,10 +187,34 @@ def header_blocks(data: Dataset, out_dir: Path) -> list:
              "trials. Every status is counted in the tables; none is dropped. Cells are "
              "mean ± sd [bootstrap 95 % interval of the mean]."),
     ]
-    blocks += error_blocks(data.trials)
+    blocks += error_blocks(data.trials) + clock_blocks(data.trials)
     if data.warnings:
         blocks += [Heading(3, "Warnings"), Bullets(data.warnings)]
     blocks += files_blocks(out_dir)
+    return blocks
+
+
+def clock_blocks(trials: list[dict]) -> list:
+    """Which clock the CPU-time figures come from (records before the choice: thread CPU), and,
+    for the monotonic clock, how many trials waited for a core: their figures include waits."""
+    clocks = sorted({t.get("tick_clock", "thread_cpu") for t in trials})
+    if not clocks:
+        return []
+    text = ("CPU-time figures (planning CPU, tick CPU percentiles) are measured on "
+            + " and ".join({"thread_cpu": "the thread's CPU clock",
+                            "monotonic": "the monotonic clock"}.get(c, f"`{c}`") for c in clocks)
+            + " (docs/trial-record.md, Tick clock).")
+    monotonic = [t for t in trials if t.get("tick_clock") == "monotonic"]
+    shared = [t for t in monotonic if (t.get("thread_cpu_share") or 1.0) < 0.9]
+    if monotonic:
+        text += (f" {len(shared)} of the {len(monotonic)} monotonic-clock trials had less than "
+                 "90 % of a core (`thread_cpu_share`)"
+                 + (": their CPU-time figures include time spent waiting for a core."
+                    if shared else "."))
+    blocks: list = [Para(text)]
+    if shared:
+        blocks[0] = Para(text + " Re-run on an idle machine, or with `\"tick_clock\": "
+                         "\"thread_cpu\"`, for CPU times unaffected by load.")
     return blocks
 
 

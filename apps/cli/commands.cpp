@@ -169,6 +169,7 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
   config.iterationsPerTick = options.iterationsPerTick;
   config.timeLimitS = options.timeLimitS;
   config.wallClockCapS = options.wallClockCapS;
+  config.tickClock = parseTickClock(options.tickClock).value();  // CLI11 checked the name
   if (options.tickBudgetUs > 0.0) {
     config.budgetMode = BudgetMode::kWallClock;
     config.tickBudgetUs = options.tickBudgetUs;

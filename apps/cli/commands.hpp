@@ -22,6 +22,7 @@ struct RunOptions {
   double dt = 0.02;
   double timeLimitS = 300.0;
   double tickBudgetUs = 0.0;   ///< > 0 selects real-time (wall-clock) mode
+  std::string tickClock = "thread_cpu";  ///< TickClock name
   double wallClockCapS = 0.0;  ///< > 0: end the trial as timeout after this wall-clock time
   bool json = false;
   std::string svgPath;

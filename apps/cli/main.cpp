@@ -166,6 +166,11 @@ int main(int argc, char** argv) {
       ->check(kFinite)
       ->check(CLI::Range(1.0, 1e7));
   runCmd
+      ->add_option("--tick-clock", run.tickClock,
+                   "clock of the CPU-time fields: thread_cpu (default; unaffected by load) or "
+                   "monotonic (cheaper to read; counts waits for a core)")
+      ->check(CLI::IsMember({"thread_cpu", "monotonic"}));
+  runCmd
       ->add_option("--wall-clock-cap-s", run.wallClockCapS,
                    "end the trial as timeout after this much wall-clock time (not reproducible)")
       ->check(kFinite)

@@ -74,7 +74,7 @@ Json trialFingerprint(const Suite& suite, const Registries& registries, const Tr
     }
   }
   const bool wallClock = suite.tickBudgetUs > 0.0;
-  return Json{
+  Json fingerprint{
       {"rtplan", RTPLAN_VERSION_STRING},
       {"planner", fmt::format("{} ({} {})", planner.name, planner.provenance.origin,
                               planner.provenance.version)},
@@ -90,6 +90,12 @@ Json trialFingerprint(const Suite& suite, const Registries& registries, const Tr
       {"tick_budget_us", wallClock ? suite.tickBudgetUs : 0.0},
       {"wall_clock_cap_s", suite.wallClockCapS},
   };
+  // Only when it is not the default, so that sweeps written before the clock was a choice
+  // (all thread CPU) still resume; a change either way is still a difference.
+  if (suite.tickClock != TickClock::kThreadCpu) {
+    fingerprint["tick_clock"] = toString(suite.tickClock);
+  }
+  return fingerprint;
 }
 
 std::string fingerprintDifference(const Json& stored, const Json& expected) {

@@ -72,6 +72,7 @@ TrialConfig trialConfigOf(const Suite& suite, const TrialSpec& spec) {
   config.iterationsPerTick = suite.iterationsPerTick;
   config.timeLimitS = suite.timeLimitS;
   config.wallClockCapS = suite.wallClockCapS;
+  config.tickClock = suite.tickClock;
   if (suite.tickBudgetUs > 0.0) {
     config.budgetMode = BudgetMode::kWallClock;
     config.tickBudgetUs = suite.tickBudgetUs;

@@ -292,7 +292,8 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
 
   if (doc.contains("trial")) {
     const Json& t = doc["trial"];
-    in.keys(t, "/trial", {"dt", "n_e", "time_limit_s", "tick_budget_us", "wall_clock_cap_s"});
+    in.keys(t, "/trial",
+            {"dt", "n_e", "time_limit_s", "tick_budget_us", "wall_clock_cap_s", "tick_clock"});
     if (t.contains("dt")) suite.dt = in.number(t["dt"], "/trial/dt", 1e-4, 1.0);
     if (t.contains("n_e")) suite.iterationsPerTick = in.integer(t["n_e"], "/trial/n_e", 1, 1000000);
     if (t.contains("time_limit_s")) {
@@ -300,6 +301,15 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
     }
     if (t.contains("tick_budget_us")) {
       suite.tickBudgetUs = in.number(t["tick_budget_us"], "/trial/tick_budget_us", 0.0, 1e7);
+    }
+    if (t.contains("tick_clock")) {
+      const std::string name = in.string(t["tick_clock"], "/trial/tick_clock");
+      const std::optional<TickClock> clock = parseTickClock(name);
+      if (!clock) {
+        in.fail("/trial/tick_clock",
+                fmt::format("expected \"thread_cpu\" or \"monotonic\", found \"{}\"", name));
+      }
+      suite.tickClock = *clock;
     }
     if (t.contains("wall_clock_cap_s")) {
       suite.wallClockCapS = in.number(t["wall_clock_cap_s"], "/trial/wall_clock_cap_s", 0.0, 1e7);

@@ -107,6 +107,8 @@ nlohmann::json toJson(const TrialRecord& r) {
       {"tick_cpu_p50_us", r.tickCpuP50Us},
       {"tick_cpu_p99_us", r.tickCpuP99Us},
       {"tick_cpu_max_us", r.tickCpuMaxUs},
+      {"tick_clock", r.tickClock},
+      {"thread_cpu_share", r.threadCpuShare},
       {"min_clearance", orNull(r.minClearance)},
       {"legs", detail::legsJson(r.legs)},
       {"collision", detail::collisionJson(r.collision)},
@@ -156,6 +158,13 @@ TrialRecord fromJson(const json& object, std::string_view source) {
   r.tickCpuP50Us = in.number("tick_cpu_p50_us");
   r.tickCpuP99Us = in.number("tick_cpu_p99_us");
   r.tickCpuMaxUs = in.number("tick_cpu_max_us");
+  // Both optional when read: records written before the tick clock was a choice.
+  r.tickClock = in.optionalString("tick_clock", "thread_cpu");
+  if (!parseTickClock(r.tickClock)) {
+    in.fail("tick_clock", fmt::format("expected \"thread_cpu\" or \"monotonic\", found \"{}\"",
+                                      r.tickClock));
+  }
+  r.threadCpuShare = object.contains("thread_cpu_share") ? in.number("thread_cpu_share") : 1.0;
   r.minClearance = in.numberOrNull("min_clearance");
   r.legs = detail::legsFromJson(object, source);
   r.collision = detail::collisionFromJson(object, source);

@@ -23,6 +23,8 @@ TrialSimulation::TrialSimulation(const Scenario& scenario, const PlannerEntry& p
       robot_(scenario.start),
       minClearance_(std::numeric_limits<double>::infinity()) {
   validate(config_);
+  shareStartCpuS_ = threadCpuSeconds();
+  shareStartWallS_ = wallSeconds();
   wallStart_ = config_.wallClockCapS > 0.0 ? wallNow() : 0.0;
   if (!scenario_.world) {
     throw ConfigError(fmt::format("scenario '{}' has no world", scenario_.name));
@@ -47,6 +49,7 @@ TrialSimulation::TrialSimulation(const Scenario& scenario, const PlannerEntry& p
   record.budgetMode = std::string(toString(config_.budgetMode));
   record.iterationsPerTick = config_.iterationsPerTick;
   record.tickBudgetUs = config_.budgetMode == BudgetMode::kWallClock ? config_.tickBudgetUs : 0.0;
+  record.tickClock = std::string(toString(config_.tickClock));
   record.timeLimitS = config_.timeLimitS;
   record.params = params.values();
 
@@ -64,9 +67,9 @@ TrialSimulation::TrialSimulation(const Scenario& scenario, const PlannerEntry& p
   firstSensed_.resize(obstacles_.size());
 
   const PlanningProblem problem = planningProblem(scenario_, config_.samples);
-  const double setupStart = threadCpuSeconds();
+  const double setupStart = clockSeconds();
   planner_ = planner.factory(problem, params, Rng(record.plannerSeed));
-  record.setupCpuS = threadCpuSeconds() - setupStart;
+  record.setupCpuS = clockSeconds() - setupStart;
   plannerCpuS_ = record.setupCpuS;
   record.resolved = planner_->resolvedSettings();
 
@@ -81,6 +84,10 @@ TrialSimulation::TrialSimulation(const Scenario& scenario, const PlannerEntry& p
 }
 
 TrialSimulation::~TrialSimulation() = default;
+
+double TrialSimulation::clockSeconds() const {
+  return config_.tickClock == TickClock::kThreadCpu ? threadCpuSeconds() : wallSeconds();
+}
 
 double TrialSimulation::wallNow() const {
   return config_.wallClock ? config_.wallClock() : wallSeconds();
@@ -110,11 +117,11 @@ bool TrialSimulation::step() {
     }
   }
 
-  // The planner's share of the tick, between two thread-CPU clock reads (a system call here,
-  // 1.4 to 1.7 us): the previous tick's root hand-over (deferred to here, see below),
-  // UpdateContext, the iterations, GeneratePath. The planner sees the same calls in the same
-  // order as with the hand-over at the end of its own tick.
-  const double planStart = threadCpuSeconds();
+  // The planner's share of the tick, between two reads of the tick clock (thread CPU: a system
+  // call here, 1.2 to 1.7 us; monotonic: about 25 ns): the previous tick's root hand-over (deferred
+  // to here, see below), UpdateContext, the iterations, GeneratePath. The planner sees the same
+  // calls in the same order as with the hand-over at the end of its own tick.
+  const double planStart = clockSeconds();
   if (handOverPending_) {
     planner_->handOverRoot(robot_);
     handOverPending_ = false;
@@ -131,7 +138,7 @@ bool TrialSimulation::step() {
   }
   planner_->generatePath();  // GeneratePath runs exactly once per tick
   const Plan& plan = planner_->currentPlan();
-  const double tickCpu = threadCpuSeconds() - planStart;
+  const double tickCpu = clockSeconds() - planStart;
 
   record.ticks = tick + 1;
   if (!record.planningTimeS && plan.status == PlanStatus::kSolved) {
@@ -218,10 +225,10 @@ bool TrialSimulation::step() {
   if (finished_ && handOverPending_) {
     // The last tick's hand-over, so that the final tree and counters are as before; its CPU
     // time belongs to this tick (two more clock reads, once per trial).
-    const double handOverStart = threadCpuSeconds();
+    const double handOverStart = clockSeconds();
     planner_->handOverRoot(robot_);
     handOverPending_ = false;
-    const double handOverCpu = threadCpuSeconds() - handOverStart;
+    const double handOverCpu = clockSeconds() - handOverStart;
     plannerCpuS_ += handOverCpu;
     lastTickCpuS_ += handOverCpu;
     tickCpuUs_.back() += 1e6 * handOverCpu;
@@ -296,10 +303,10 @@ void TrialSimulation::startNextLeg(double time) {
     PlanningProblem problem = planningProblem(scenario_, config_.samples);
     problem.start = robot_;
     problem.goal = goals_[leg_].position;
-    const double setupStart = threadCpuSeconds();
+    const double setupStart = clockSeconds();
     planner_ = plannerEntry_.factory(problem, plannerParams_,
                                      Rng(deriveSeed(record.plannerSeed, "leg", leg_)));
-    plannerCpuS_ += threadCpuSeconds() - setupStart;
+    plannerCpuS_ += clockSeconds() - setupStart;
   }
   legStartCpuS_ = cpuAtStart;  // a fresh planner's set-up counts to the leg's planning
   legStartIterations_ = planner_->counters().iterations + retiredCounters_.iterations;
@@ -346,6 +353,10 @@ TrialResult TrialSimulation::result() const {
   if (!obstacles_.empty()) {
     record.minClearance = minClearance_;
   }
+  const double wallSpan = wallSeconds() - shareStartWallS_;
+  record.threadCpuShare =
+      wallSpan > 0.0 ? std::clamp((threadCpuSeconds() - shareStartCpuS_) / wallSpan, 0.0, 1.0)
+                     : 1.0;
   result.finalTree = planner_->tree();
   return result;
 }

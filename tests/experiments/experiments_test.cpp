@@ -143,6 +143,29 @@ TEST(Suite, MatrixKeysAreUniqueAndSeedsArePairedByRepetition) {
   }
 }
 
+TEST(Runner, TheTickClockIsASuiteSettingAndPartOfTheFingerprint) {
+  std::string text = kSmallSuite;
+  text.replace(text.find(R"("time_limit_s": 60)"), 18,
+               R"("time_limit_s": 60, "tick_clock": "monotonic")");
+  const Suite monotonic = parseSuite(text, "small.json", testing::builtins());
+  EXPECT_EQ(monotonic.tickClock, TickClock::kMonotonic);
+  EXPECT_EQ(smallSuite().tickClock, TickClock::kThreadCpu);
+  const fs::path dir = freshDir("tick_clock");
+  runSuite(monotonic, testing::builtins(), dir.string(), quietOptions(2));
+  const std::vector<StoredTrial> trials = readTrials((dir / "trials.jsonl").string());
+  ASSERT_EQ(trials.size(), 12U);
+  for (const StoredTrial& t : trials) {
+    EXPECT_EQ(t.json.at("tick_clock"), "monotonic");
+  }
+  // The other clock's CPU times must not be mixed into this sweep.
+  EXPECT_THAT([&] { runSuite(smallSuite(), testing::builtins(), dir.string(), quietOptions(2)); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("tick_clock was \"monotonic\"")));
+  std::string bad = kSmallSuite;
+  bad.replace(bad.find(R"("time_limit_s": 60)"), 18, R"("time_limit_s": 60, "tick_clock": "tsc")");
+  EXPECT_THAT(suiteError(bad),
+              HasSubstr(R"(/trial/tick_clock: expected "thread_cpu" or "monotonic", found "tsc")"));
+}
+
 TEST(Runner, ResultsDoNotDependOnTheNumberOfJobs) {
   const Suite suite = smallSuite();
   const fs::path one = freshDir("jobs1");

@@ -51,6 +51,8 @@ void expectSameRecord(const TrialRecord& a, const TrialRecord& b) {
   RTPLAN_EXPECT_FIELD(tickCpuP50Us);
   RTPLAN_EXPECT_FIELD(tickCpuP99Us);
   RTPLAN_EXPECT_FIELD(tickCpuMaxUs);
+  RTPLAN_EXPECT_FIELD(tickClock);
+  RTPLAN_EXPECT_FIELD(threadCpuShare);
   RTPLAN_EXPECT_FIELD(minClearance);
   RTPLAN_EXPECT_FIELD(dt);
   RTPLAN_EXPECT_FIELD(budgetMode);
@@ -99,6 +101,8 @@ TrialRecord everyFieldSet() {
   r.tickCpuP50Us = 12.5;
   r.tickCpuP99Us = 80.25;
   r.tickCpuMaxUs = 1234.0;
+  r.tickClock = "monotonic";
+  r.threadCpuShare = 0.875;
   r.minClearance = -0.125;
   r.dt = 0.01;
   r.budgetMode = "wall_clock";
@@ -177,6 +181,37 @@ TEST(RecordJson, RealRecordsRoundTripExactly) {
   }
 }
 
+TEST(TickClock, TheMonotonicClockChangesNoFieldButTheCpuTimes) {
+  // Both clocks time the same calls: every deterministic field is the same, and the record
+  // says which clock its CPU-time fields come from.
+  for (const char* planner : {"rt_fmt", "rt_rrt_star"}) {
+    TrialConfig config;
+    config.experiment = Experiment::kDynamic;
+    config.samples = 500;
+    config.timeLimitS = 10.0;
+    const TrialRecord threadCpu = testing::runBuiltin("maze", planner, config).record;
+    config.tickClock = TickClock::kMonotonic;
+    const TrialRecord monotonic = testing::runBuiltin("maze", planner, config).record;
+    EXPECT_EQ(threadCpu.tickClock, "thread_cpu");
+    EXPECT_EQ(monotonic.tickClock, "monotonic");
+    json a = withoutCpuFields(toJson(threadCpu));
+    json b = withoutCpuFields(toJson(monotonic));
+    EXPECT_FALSE(a.contains("thread_cpu_share"));  // a CPU field: it differs run to run
+    a.erase("tick_clock");
+    b.erase("tick_clock");
+    EXPECT_EQ(a, b) << planner;
+    for (const TrialRecord* r : {&threadCpu, &monotonic}) {
+      EXPECT_GT(r->threadCpuShare, 0.0) << planner;
+      EXPECT_LE(r->threadCpuShare, 1.0) << planner;
+      EXPECT_GT(r->totalCpuS, 0.0) << planner;
+      EXPECT_LE(r->tickCpuP50Us, r->tickCpuMaxUs) << planner;
+    }
+  }
+  EXPECT_EQ(parseTickClock("monotonic"), TickClock::kMonotonic);
+  EXPECT_EQ(parseTickClock("thread_cpu"), TickClock::kThreadCpu);
+  EXPECT_EQ(parseTickClock("Monotonic"), std::nullopt);
+}
+
 std::string readError(const json& j) {
   try {
     fromJson(j, "trials.jsonl:9");
@@ -196,7 +231,7 @@ TEST(RecordJson, EveryFieldIsReadAndTypeChecked) {
     EXPECT_THAT(readError(bad), HasSubstr("trials.jsonl:9: /" + key + ": expected")) << key;
     bad.erase(key);
     if (key == "planner_origin" || key == "planner_version" || key == "legs" ||
-        key == "collision") {
+        key == "collision" || key == "tick_clock" || key == "thread_cpu_share") {
       EXPECT_EQ(readError(bad), "") << key;  // optional: records from before they existed
     } else {
       EXPECT_EQ(readError(bad), "trials.jsonl:9: /" + key + ": missing") << key;
@@ -231,6 +266,16 @@ TEST(RecordJson, PluginFieldsDefaultWhenAbsent) {
   EXPECT_EQ(r.plannerVersion, "");
 }
 
+TEST(RecordJson, TickClockFieldsDefaultWhenAbsent) {
+  // Records written before the tick clock was a choice were all measured on the thread CPU.
+  json j = toJson(everyFieldSet());
+  j.erase("tick_clock");
+  j.erase("thread_cpu_share");
+  const TrialRecord r = fromJson(j, "x");
+  EXPECT_EQ(r.tickClock, "thread_cpu");
+  EXPECT_EQ(r.threadCpuShare, 1.0);
+}
+
 TEST(RecordJson, BadValuesNameTheFieldAndTheProblem) {
   const json good = toJson(everyFieldSet());
   const auto with = [&](const char* key, json value) {
@@ -241,6 +286,9 @@ TEST(RecordJson, BadValuesNameTheFieldAndTheProblem) {
   EXPECT_EQ(with("status", "crashed"),
             "trials.jsonl:9: /status: unknown status 'crashed'; expected reached_goal, "
             "collision, planner_failed or timeout");
+  EXPECT_EQ(with("tick_clock", "tsc"),
+            "trials.jsonl:9: /tick_clock: expected \"thread_cpu\" or \"monotonic\", found "
+            "\"tsc\"");
   EXPECT_EQ(with("experiment", 4), "trials.jsonl:9: /experiment: must be in [1, 3], got 4");
   EXPECT_THAT(with("seed", -1), HasSubstr("/seed: expected a non-negative integer, found -1"));
   EXPECT_THAT(with("samples", 2.5), HasSubstr("/samples: expected a non-negative integer"));

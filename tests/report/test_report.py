@@ -453,12 +453,28 @@ def check_realtime_overview(ctx: dict) -> None:
     assert "(#exp3-overview)" in ctx["md"]
 
 
+def check_tick_clock_note(ctx: dict) -> None:
+    """The header names the clock of the CPU-time figures; with the monotonic clock it counts
+    the trials that waited for a core."""
+    assert "measured on the thread's CPU clock" in ctx["md"]  # records without tick_clock
+    trials = [{"tick_clock": "monotonic", "thread_cpu_share": 0.99},
+              {"tick_clock": "monotonic", "thread_cpu_share": 0.5}, {}]
+    text = " ".join(b.text for b in REPORT_DOCUMENT.clock_blocks(trials))
+    assert "the thread's CPU clock and the monotonic clock" not in text, text  # sorted names
+    assert "the monotonic clock and the thread's CPU clock" in text, text
+    assert "1 of the 2 monotonic-clock trials had less than 90 % of a core" in text, text
+    assert "include time spent waiting" in text, text
+    calm = " ".join(b.text for b in REPORT_DOCUMENT.clock_blocks(trials[:1]))
+    assert "0 of the 1 monotonic-clock trials" in calm and "waiting" not in calm, calm
+
+
 CHECKS = [check_full_report, check_header, check_config_table, check_group_rows,
           check_statistics_come_from_summary, check_excluded_visible, check_omitted_group,
           check_error_visible, check_comparisons, check_claims_last, check_figures,
           check_ellipses_from_summary, check_html_tables, check_partial_dir, check_empty_dir,
           check_truncated_last_line, check_bad_inputs, check_deterministic,
-          check_traffic_sections, check_replay_links, check_realtime_overview]
+          check_traffic_sections, check_replay_links, check_realtime_overview,
+          check_tick_clock_note]
 
 
 def main() -> int:

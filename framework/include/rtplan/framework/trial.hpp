@@ -27,9 +27,22 @@ enum class BudgetMode {
   kWallClock,   ///< iterate until a wall-clock budget per tick is spent: real time
 };
 
+/// The clock of a trial's CPU-time fields (docs/trial-record.md, "Tick clock").
+enum class TickClock {
+  /// The thread's CPU time: what the planner used, whatever the load. One read is a system
+  /// call (about 1.2 us on the reference VM), two per tick.
+  kThreadCpu,
+  /// The monotonic clock (vDSO, about 25 ns a read): the same as the thread's CPU time while
+  /// the thread has a core to itself; it also counts the time the thread waits for a core.
+  kMonotonic,
+};
+
 enum class TrialStatus { kReachedGoal, kCollision, kPlannerFailed, kTimeout };
 std::string_view toString(TrialStatus status);
 std::string_view toString(BudgetMode mode);
+std::string_view toString(TickClock clock);
+/// "thread_cpu" or "monotonic"; nullopt for anything else.
+std::optional<TickClock> parseTickClock(std::string_view name);
 
 struct TrialConfig {
   Experiment experiment = Experiment::kWaitForGlobalPath;
@@ -39,6 +52,7 @@ struct TrialConfig {
   BudgetMode budgetMode = BudgetMode::kIterations;
   std::int64_t iterationsPerTick = 32;  ///< N_e
   double tickBudgetUs = 1000.0;         ///< wall-clock budget per tick in kWallClock mode
+  TickClock tickClock = TickClock::kThreadCpu;  ///< of the CPU-time fields
   double timeLimitS = 300.0;            ///< simulated time after which the trial times out
   /// > 0: wall-clock seconds after which a trial still running ends as timeout (checked after
   /// each tick). Only a guard against runaway trials: where such a trial stops depends on the
@@ -120,6 +134,12 @@ struct TrialRecord {
   double tickCpuP50Us = 0.0;
   double tickCpuP99Us = 0.0;
   double tickCpuMaxUs = 0.0;
+  /// The clock of the CPU-time fields: "thread_cpu" or "monotonic" (TickClock).
+  std::string tickClock = "thread_cpu";
+  /// The trial's thread CPU time over its monotonic time, from set-up to the record: 1 when
+  /// the thread had a core to itself, less when it waited for one (with the monotonic clock
+  /// the CPU-time fields then include the wait).
+  double threadCpuShare = 1.0;
   std::optional<double> minClearance;  ///< to active dynamic obstacles [m]; null without any
   /// One entry per goal given so far (one for a single-goal scene).
   std::vector<LegRecord> legs;

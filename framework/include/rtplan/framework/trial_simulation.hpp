@@ -58,6 +58,8 @@ class TrialSimulation {
   TrialResult result() const;
 
  private:
+  /// The tick clock (TrialConfig::tickClock) [s].
+  double clockSeconds() const;
   double wallNow() const;
   void iterateUntilDeadline();
   void startNextLeg(double time);
@@ -78,6 +80,8 @@ class TrialSimulation {
   std::vector<std::optional<double>> firstSensed_;  // per obstacle, end time of that tick
   std::int64_t maxTicks_ = 0;
   double wallStart_ = 0.0;  // for TrialConfig::wallClockCapS
+  double shareStartCpuS_ = 0.0;  // thread CPU and monotonic time at construction, for
+  double shareStartWallS_ = 0.0;  // TrialRecord::threadCpuShare
   std::unique_ptr<Planner> planner_;
   std::vector<DynamicObstacle> obstacles_;
   TrialResult result_;
