@@ -21,7 +21,7 @@ struct RunOptions {
   std::int64_t iterationsPerTick = 32;
   double dt = 0.02;
   double timeLimitS = 300.0;
-  double tickBudgetUs = 0.0;   ///< > 0 selects real-time (wall-clock) mode
+  double tickBudgetUs = 0.0;             ///< > 0 selects real-time (wall-clock) mode
   std::string tickClock = "thread_cpu";  ///< TickClock name
   double wallClockCapS = 0.0;  ///< > 0: end the trial as timeout after this wall-clock time
   bool json = false;

@@ -41,7 +41,7 @@ struct Suite {
   double dt = 0.02;
   std::int64_t iterationsPerTick = 32;
   double timeLimitS = 300.0;
-  double tickBudgetUs = 0.0;  ///< > 0: real-time (wall-clock) mode
+  double tickBudgetUs = 0.0;                    ///< > 0: real-time (wall-clock) mode
   TickClock tickClock = TickClock::kThreadCpu;  ///< of the records' CPU-time fields
   /// > 0: a trial still running after this much wall-clock time ends as `timeout`. The wall
   /// clock then decides where such a trial stops, so its record is not reproducible.

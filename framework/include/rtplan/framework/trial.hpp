@@ -50,10 +50,10 @@ struct TrialConfig {
   std::uint64_t seed = 1;
   double dt = 0.02;  ///< tick length [s]
   BudgetMode budgetMode = BudgetMode::kIterations;
-  std::int64_t iterationsPerTick = 32;  ///< N_e
-  double tickBudgetUs = 1000.0;         ///< wall-clock budget per tick in kWallClock mode
+  std::int64_t iterationsPerTick = 32;          ///< N_e
+  double tickBudgetUs = 1000.0;                 ///< wall-clock budget per tick in kWallClock mode
   TickClock tickClock = TickClock::kThreadCpu;  ///< of the CPU-time fields
-  double timeLimitS = 300.0;            ///< simulated time after which the trial times out
+  double timeLimitS = 300.0;                    ///< simulated time after which the trial times out
   /// > 0: wall-clock seconds after which a trial still running ends as timeout (checked after
   /// each tick). Only a guard against runaway trials: where such a trial stops depends on the
   /// machine, so its record is not reproducible. 0 = no cap.

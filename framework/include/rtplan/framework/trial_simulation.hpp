@@ -79,8 +79,8 @@ class TrialSimulation {
   PlannerCounters retiredCounters_;                 // of planners replaced at a goal change
   std::vector<std::optional<double>> firstSensed_;  // per obstacle, end time of that tick
   std::int64_t maxTicks_ = 0;
-  double wallStart_ = 0.0;  // for TrialConfig::wallClockCapS
-  double shareStartCpuS_ = 0.0;  // thread CPU and monotonic time at construction, for
+  double wallStart_ = 0.0;        // for TrialConfig::wallClockCapS
+  double shareStartCpuS_ = 0.0;   // thread CPU and monotonic time at construction, for
   double shareStartWallS_ = 0.0;  // TrialRecord::threadCpuShare
   std::unique_ptr<Planner> planner_;
   std::vector<DynamicObstacle> obstacles_;
