@@ -292,10 +292,14 @@ std::vector<std::string> rtFmtPaperCaveats() {
 
 json checkRtFmtPaperClaims(const SuiteSummary& summary) {
   // The paper's scenes always get their claims (null when the suite lacks them), plus every
-  // other scene on which either planner of the paper ran.
+  // other scene on which either planner of the paper ran. A scene with bracketed parameters
+  // ("maze[walk_rate_hz=200]") is a sensitivity variant of another scene, not a scene the
+  // paper's claims are about: the report shows it in its own table.
   std::set<std::string> scenarios = {"maze", "mine"};
   for (const auto& [key, g] : summary.groups()) {
-    if (key.config == kRtFmt || key.config == kRtRrtStar) {
+    const bool variant = !key.scenario.empty() && key.scenario.back() == ']' &&
+                         key.scenario.find('[') != std::string::npos;
+    if (!variant && (key.config == kRtFmt || key.config == kRtRrtStar)) {
       scenarios.insert(key.scenario);
     }
   }

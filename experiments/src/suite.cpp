@@ -185,6 +185,121 @@ std::string folderOf(const std::string& path) {
   return dir.empty() ? "." : dir;
 }
 
+/// The sample counts a configuration runs: its own, else the suite's.
+const std::vector<std::size_t>& samplesOf(const Suite& suite, const PlannerConfig& config) {
+  return config.samples.empty() ? suite.samples : config.samples;
+}
+
+template <typename T>
+bool contains(const std::vector<T>& list, const T& value) {
+  return std::find(list.begin(), list.end(), value) != list.end();
+}
+
+/// Whether a scenario with these cells (nullptr: all) runs `config` in `experiment`, at some
+/// sample count.
+bool keepsRun(const Suite& suite, const ScenarioCells* cells, int experiment,
+              const PlannerConfig& config) {
+  const auto& experiments = config.experiments.empty() ? suite.experiments : config.experiments;
+  return contains(suite.experiments, experiment) && contains(experiments, experiment) &&
+         (cells == nullptr ||
+          ((cells->experiments.empty() || contains(cells->experiments, experiment)) &&
+           (cells->configs.empty() || contains(cells->configs, config.config))));
+}
+
+bool keepsCell(const Suite& suite, const ScenarioCells* cells, int experiment,
+               const PlannerConfig& config, std::size_t samples) {
+  return keepsRun(suite, cells, experiment, config) &&
+         contains(samplesOf(suite, config), samples) &&
+         (cells == nullptr || cells->samples.empty() || contains(cells->samples, samples));
+}
+
+/// The number of (experiment, configuration, samples) cells of a scenario with these cells.
+std::size_t cellCount(const Suite& suite, const ScenarioCells* cells) {
+  std::size_t total = 0;
+  for (const int experiment : suite.experiments) {
+    for (const PlannerConfig& config : suite.planners) {
+      if (!keepsRun(suite, cells, experiment, config)) {
+        continue;
+      }
+      if (cells == nullptr || cells->samples.empty()) {
+        total += samplesOf(suite, config).size();
+        continue;
+      }
+      for (const std::size_t n : cells->samples) {
+        total += contains(samplesOf(suite, config), n) ? 1U : 0U;
+      }
+    }
+  }
+  return total;
+}
+
+const ScenarioCells* cellsAt(const Suite& suite, std::size_t scenarioIndex) {
+  return scenarioIndex < suite.scenarioCells.size() ? &suite.scenarioCells[scenarioIndex] : nullptr;
+}
+
+/// The cells an entry of "scenarios" keeps; nothing kept for a string. Read after the
+/// experiments and configurations, which it must name from the suite's.
+ScenarioCells parseCells(const Reader& in, const Json& entry, std::size_t index,
+                         const Suite& suite) {
+  ScenarioCells cells;
+  if (!entry.is_object()) {
+    return cells;
+  }
+  const std::string pointer = fmt::format("/scenarios/{}", index);
+  if (entry.contains("experiments")) {
+    cells.experiments = in.experiments(entry["experiments"], pointer + "/experiments");
+    for (std::size_t i = 0; i < cells.experiments.size(); ++i) {
+      if (!contains(suite.experiments, cells.experiments[i])) {
+        in.fail(fmt::format("{}/experiments/{}", pointer, i),
+                fmt::format("experiment {} is not one of the suite's experiments ({})",
+                            cells.experiments[i], fmt::join(suite.experiments, ", ")));
+      }
+    }
+  }
+  if (entry.contains("samples")) {
+    cells.samples = in.samples(entry["samples"], pointer + "/samples");
+    for (std::size_t i = 0; i < cells.samples.size(); ++i) {
+      const std::size_t n = cells.samples[i];
+      const bool used =
+          std::any_of(suite.planners.begin(), suite.planners.end(),
+                      [&](const PlannerConfig& c) { return contains(samplesOf(suite, c), n); });
+      if (!used) {
+        in.fail(fmt::format("{}/samples/{}", pointer, i),
+                fmt::format("{} samples is a sample count of neither the suite nor any "
+                            "configuration",
+                            n));
+      }
+    }
+  }
+  if (entry.contains("configs")) {
+    const Json& list = in.array(entry["configs"], pointer + "/configs", true);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string itemPointer = fmt::format("{}/configs/{}", pointer, i);
+      std::string name = in.string(list[i], itemPointer);
+      const bool known = std::any_of(suite.planners.begin(), suite.planners.end(),
+                                     [&](const PlannerConfig& c) { return c.config == name; });
+      if (!known) {
+        std::vector<std::string> names;
+        for (const PlannerConfig& c : suite.planners) {
+          names.push_back(c.config);
+        }
+        in.fail(itemPointer, fmt::format("unknown configuration '{}'; the suite's: {}", name,
+                                         fmt::join(names, ", ")));
+      }
+      if (contains(cells.configs, name)) {
+        in.fail(itemPointer, fmt::format("configuration '{}' is listed twice", name));
+      }
+      cells.configs.push_back(std::move(name));
+    }
+  }
+  if (cellCount(suite, &cells) == 0) {
+    in.fail(pointer,
+            "the entry selects no trial: none of its configurations runs its experiments at its "
+            "sample counts");
+  }
+  return cells;
+}
+
 }  // namespace
 
 Suite parseSuite(std::string_view jsonText, std::string_view source, const Registries& registries,
@@ -213,8 +328,20 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
   std::map<std::string, std::string> pointerOfKey;   // a trial key's scenario part
   std::map<std::string, std::string> pointerOfName;  // the scenario's own name (records, summary)
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    const std::string pointer = fmt::format("/scenarios/{}", i);
-    std::string name = in.string(scenarios[i], pointer);
+    // A string names the scenario; an object names it under "scenario" and keeps some cells
+    // (read below, once the experiments and configurations are known).
+    const Json& entry = scenarios[i];
+    const std::string entryPointer = fmt::format("/scenarios/{}", i);
+    if (!entry.is_string() && !entry.is_object()) {
+      in.fail(entryPointer,
+              fmt::format("expected a scenario name or an object, found {}", entry.type_name()));
+    }
+    if (entry.is_object()) {
+      in.keys(entry, entryPointer, {"scenario", "experiments", "samples", "configs"});
+    }
+    const std::string pointer = entry.is_object() ? entryPointer + "/scenario" : entryPointer;
+    std::string name = in.string(
+        entry.is_object() ? in.required(entry, entryPointer, "scenario") : entry, pointer);
     if (!registries.environments.contains(name) &&
         !environments::splitScenarioName(registries.environments, name)) {
       const std::filesystem::path path = std::filesystem::path(baseDir) / name;
@@ -289,6 +416,9 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
     }
     suite.planners.push_back(std::move(config));
   }
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    suite.scenarioCells.push_back(parseCells(in, scenarios[i], i, suite));
+  }
 
   if (doc.contains("trial")) {
     const Json& t = doc["trial"];
@@ -353,24 +483,21 @@ std::string scenarioKey(const std::string& scenario) {
   return bracketed ? scenario : std::filesystem::path(scenario).stem().string();
 }
 
+bool runsCell(const Suite& suite, std::size_t scenarioIndex, int experiment,
+              const PlannerConfig& config, std::size_t samples) {
+  return keepsCell(suite, cellsAt(suite, scenarioIndex), experiment, config, samples);
+}
+
 std::size_t matrixSize(const Suite& suite) {
   // Saturating: a suite written to exhaust memory must not wrap around to a small number.
   const auto times = [](std::size_t a, std::size_t b) {
     return a != 0 && b > SIZE_MAX / a ? SIZE_MAX : a * b;
   };
   std::size_t total = 0;
-  for (const int experiment : suite.experiments) {
-    for (const PlannerConfig& config : suite.planners) {
-      const auto& experiments = config.experiments.empty() ? suite.experiments : config.experiments;
-      if (std::find(experiments.begin(), experiments.end(), experiment) == experiments.end()) {
-        continue;
-      }
-      const std::size_t samples =
-          config.samples.empty() ? suite.samples.size() : config.samples.size();
-      const std::size_t cell = times(times(suite.scenarios.size(), samples),
-                                     static_cast<std::size_t>(suite.repetitions));
-      total = total > SIZE_MAX - cell ? SIZE_MAX : total + cell;
-    }
+  for (std::size_t s = 0; s < suite.scenarios.size(); ++s) {
+    const std::size_t trials =
+        times(cellCount(suite, cellsAt(suite, s)), static_cast<std::size_t>(suite.repetitions));
+    total = total > SIZE_MAX - trials ? SIZE_MAX : total + trials;
   }
   return total;
 }
@@ -382,12 +509,10 @@ std::vector<TrialSpec> expandMatrix(const Suite& suite) {
     const std::string keyPrefix = scenarioKey(scenario);
     for (const int experiment : suite.experiments) {
       for (const PlannerConfig& config : suite.planners) {
-        const auto& experiments =
-            config.experiments.empty() ? suite.experiments : config.experiments;
-        if (std::find(experiments.begin(), experiments.end(), experiment) == experiments.end()) {
-          continue;
-        }
-        for (const std::size_t samples : config.samples.empty() ? suite.samples : config.samples) {
+        for (const std::size_t samples : samplesOf(suite, config)) {
+          if (!runsCell(suite, s, experiment, config, samples)) {
+            continue;
+          }
           for (int rep = 0; rep < suite.repetitions; ++rep) {
             TrialSpec spec;
             spec.key = fmt::format("{}/{}/exp{}/n{}/rep{}", keyPrefix, config.config, experiment,

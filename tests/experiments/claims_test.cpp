@@ -129,5 +129,27 @@ TEST(RtFmtPaperClaims, OtherScenesOfThePapersPlannersGetClaims) {
   EXPECT_THAT(claim(s, "exp1_cost", "wall")["note"].get<std::string>(), HasSubstr("data missing"));
 }
 
+TEST(RtFmtPaperClaims, ParameterVariantsOfASceneGetNoClaims) {
+  // The paper suite runs maze[walk_rate_hz=...] in Exp 3 beside the maze: the claims stay on
+  // the paper's scenes, and the maze's Exp 3 claim is computed from the maze's own trials.
+  std::vector<SuiteTrial> trials;
+  for (int rep = 0; rep < 6; ++rep) {
+    for (const char* scene : {"maze", "maze[walk_rate_hz=200]", "maze[walk_rate_hz=500]"}) {
+      const bool variant = std::string(scene) != "maze";
+      trials.push_back(syntheticTrial(scene, 3, "rt_fmt", 4500, rep,
+                                      variant ? "collision" : "reached_goal", 50, 3, 40));
+      trials.push_back(
+          syntheticTrial(scene, 3, "rt_rrt_star", 4500, rep, "reached_goal", 50, 3, 40));
+    }
+  }
+  const json s = paperSummary(trials);
+  EXPECT_EQ(s["claims"].size(), 14U);  // 7 claims each for maze and mine
+  for (const json& c : s["claims"]) {
+    EXPECT_TRUE(c["scenario"] == "maze" || c["scenario"] == "mine") << c["scenario"];
+  }
+  EXPECT_THAT(claim(s, "exp3_success", "maze")["measured"].get<std::string>(),
+              HasSubstr("RT-FMT 100 % (6/6)"));
+}
+
 }  // namespace
 }  // namespace rtplan::experiments

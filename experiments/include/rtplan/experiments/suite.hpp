@@ -23,8 +23,17 @@ struct PlannerConfig {
   std::vector<std::size_t> samples;  ///< empty: the suite's
 };
 
+/// The trial cells one `scenarios` entry keeps (docs/experiment-suites.md, "Scenario
+/// entries"): an empty list keeps every experiment, sample count or configuration the suite
+/// and the configurations give, so a plain entry (a string) restricts nothing.
+struct ScenarioCells {
+  std::vector<int> experiments;
+  std::vector<std::size_t> samples;
+  std::vector<std::string> configs;  ///< PlannerConfig::config names
+};
+
 /// An experiment suite (docs/experiment-suites.md): scenarios x experiments x planner
-/// configurations x sample counts x repetitions.
+/// configurations x sample counts x repetitions, each scenario restricted to its cells.
 struct Suite {
   std::string name;
   std::string description;
@@ -34,6 +43,9 @@ struct Suite {
   /// so editing a file mid-sweep changes nothing. Empty for a hand-made Suite (the runner then
   /// reads each scenario once itself).
   std::vector<Scenario> loadedScenarios;
+  /// One per entry of `scenarios`, or fewer (a hand-made Suite): a scenario without one runs
+  /// every cell.
+  std::vector<ScenarioCells> scenarioCells;
   std::vector<int> experiments;
   std::vector<std::size_t> samples;
   int repetitions = 1;
@@ -79,6 +91,11 @@ struct TrialSpec {
   int repetition = 0;
   std::uint64_t seed = 0;
 };
+
+/// Whether the matrix has the trials of (scenario, experiment, configuration, samples): the
+/// configuration runs that experiment and sample count, and the scenario's entry keeps them.
+bool runsCell(const Suite& suite, std::size_t scenarioIndex, int experiment,
+              const PlannerConfig& config, std::size_t samples);
 
 /// The whole matrix in a fixed order. The seed depends only on the suite seed and the
 /// repetition, so every configuration, experiment and sample count of repetition r sees the
