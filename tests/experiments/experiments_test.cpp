@@ -119,8 +119,10 @@ TEST(Suite, ShippedSuitesLoad) {
   }
   const Suite paper = loadSuiteFile("bench/suites/paper.json", testing::builtins());
   // 2 scenes x (3 experiments x 2 real-time planners + 2 x RT-FMT safe + 1 x 2 static
-  // ones), x 5 sample counts x 50.
-  EXPECT_EQ(expandMatrix(paper).size(), (2U * 3U * 2U + 2U * 2U + 2U * 1U * 2U) * 5U * 50U);
+  // ones), x 5 sample counts x 50; + 2 walk-rate variants x 3 configurations in Exp 3 at one
+  // sample count x 50 (suite_cells_test.cpp).
+  EXPECT_EQ(expandMatrix(paper).size(),
+            (2U * 3U * 2U + 2U * 2U + 2U * 1U * 2U) * 5U * 50U + 2U * 3U * 50U);
   // 6 scenes x 4 real-time configurations, Exp 3 at 4500 samples, x 20.
   EXPECT_EQ(expandMatrix(loadSuiteFile("bench/suites/hard_cases.json", testing::builtins())).size(),
             6U * 4U * 20U);
