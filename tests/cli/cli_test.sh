@@ -40,6 +40,9 @@ expect_error "cannot read the suite file" experiment "$tmp/none.json" --out "$tm
 expect_error "expected I/N" experiment bench/suites/quick.json --out "$tmp/out" --shard 5/2
 printf '{"format": "rtplan-suite/1", "name": "x"}' >"$tmp/suite.json"
 expect_error "suite.json: /scenarios: missing" experiment "$tmp/suite.json" --out "$tmp/out"
+printf '{"format": "rtplan-suite/1", "name": "x", "scenarios": [{"scenario": "wall", "configs": ["rrt"]}],
+  "experiments": [1], "samples": [300], "repetitions": 1, "planners": [{"planner": "fmt_star"}]}' >"$tmp/cells.json"
+expect_error "cells.json: /scenarios/0/configs/0: unknown configuration 'rrt'" experiment "$tmp/cells.json" --out "$tmp/out"
 expect_error "merge: " merge --out "$tmp/merged" "$tmp/nothing-here"
 expect_error "cannot write" run --scenario wall --planner fmt_star --samples 200 --svg /nonexistent/dir/x.svg
 
