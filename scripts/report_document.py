@@ -334,6 +334,11 @@ def claims_table(claims: list[dict]) -> Table:
 
 def scene_blocks(data: Dataset, scenario: str, figures: list[Figure]) -> list:
     blocks: list = [Heading(2, f"Scene {scenario}", f"scene-{slug(scenario)}")]
+    match = WALK_RATE.match(scenario or "")
+    if match and match.group(1) in data.scenarios:
+        blocks.append(Para(f"The {match.group(1)} with its random walk at {match.group(2)} Hz: "
+                           "see [Random-walk rate sensitivity](#walk-rate) for it beside the "
+                           f"{match.group(1)}."))
     if figures:
         blocks.append(Heading(3, "Figures"))
         blocks += figures
@@ -464,37 +469,81 @@ def leg_blocks(data: Dataset) -> list:
                   rows, numeric=set(range(3, 11)))]
 
 
-def walk_rate_blocks(data: Dataset) -> list:
-    """Success and collisions of one scene at several random-walk rates, when the sweep has
-    scenes named <base>[walk_rate_hz=R] beside <base>."""
-    pattern = re.compile(r"^(.*)\[walk_rate_hz=([0-9.eE+-]+)\]$")
-    variants = {}
+WALK_RATE = re.compile(r"^(.*)\[walk_rate_hz=([0-9.eE+-]+)\]$")
+# Scenes whose obstacles do not random-walk, so that a walk rate does not apply to them
+# (docs/scenario-format.md, Walk rate); the walk-rate section says so when the sweep has them.
+NO_RANDOM_WALK = {"mine": "the mine's trucks move in straight lines at constant speed"}
+
+
+def walk_rate_variants(data: Dataset) -> dict[str, list[tuple[float, str]]]:
+    """The scenes named <base>[walk_rate_hz=R] whose base the sweep also has, per base."""
+    variants: dict[str, list[tuple[float, str]]] = {}
     for scenario in data.scenarios:
-        match = pattern.match(scenario or "")
+        match = WALK_RATE.match(scenario or "")
         if match and match.group(1) in data.scenarios:
             variants.setdefault(match.group(1), []).append((float(match.group(2)), scenario))
+    return variants
+
+
+def walk_rate_row(data: Dataset, scene: str, rate: str, key: tuple) -> list:
+    g = data.groups[key]
+    counts = g.get("collisions") or {}
+    return [scene, rate, data.labels.get(key[2], key[2]), fmt_num(key[3]),
+            fmt_num(g.get("trials")), fmt_success(g.get("success")),
+            fmt_num(counts.get("avoidable", 0)), fmt_num(counts.get("unavoidable", 0))]
+
+
+def walk_rate_blocks(data: Dataset) -> list:
+    """Exp 3 success and collisions of one scene at several random-walk rates, when the sweep
+    has scenes named <base>[walk_rate_hz=R] beside <base>: one row per rate at each
+    (configuration, sample count) the variants ran. A scene without random-walk obstacles
+    (NO_RANDOM_WALK) gets its rows at those cells, marked as not applicable."""
+    variants = walk_rate_variants(data)
+    order = {c: i for i, c in enumerate(data.configs)}
+
+    def cells_of(scenes: list[str]) -> list[tuple]:
+        found = {(c, n) for (s, e, c, n) in data.groups if s in scenes and e == 3}
+        return sorted(found, key=lambda cn: (order.get(cn[0], len(order)), cn[1] or 0))
+
     rows = []
+    ran = set()
     for base, rated in variants.items():
-        for rate, scenario in [(0.0, base)] + sorted(rated):
-            for (s, experiment, config, samples), g in sorted(data.groups.items(),
-                                                             key=lambda kv: str(kv[0])):
-                if s != scenario or experiment != 3:
-                    continue
-                counts = g.get("collisions") or {}
-                rows.append([base, "per tick" if rate == 0.0 else f"{rate:g} Hz",
-                             data.labels.get(config, config), fmt_num(samples),
-                             fmt_num(g.get("trials")), fmt_success(g.get("success")),
-                             fmt_num(counts.get("avoidable", 0)),
-                             fmt_num(counts.get("unavoidable", 0))])
+        cells = cells_of([s for _, s in rated])
+        ran.update(cells)
+        for config, samples in cells:
+            for rate, scenario in [(0.0, base)] + sorted(rated):
+                if (scenario, 3, config, samples) in data.groups:
+                    rows.append(walk_rate_row(data, base, "per tick" if rate == 0.0 else
+                                              f"{rate:g} Hz", (scenario, 3, config, samples)))
     if not rows:
         return []
+    notes = []
+    for scene, reason in NO_RANDOM_WALK.items():
+        if scene in variants or scene not in data.scenarios:
+            continue
+        notes.append(f"The walk rate does not apply to the {scene}: {reason}, so the sweep "
+                     f"has no variants of it; its rows at the same cells (once per tick, the "
+                     f"only rate there is) are given for comparison.")
+        for config, samples in sorted(ran, key=lambda cn: (order.get(cn[0], len(order)),
+                                                            cn[1] or 0)):
+            if (scene, 3, config, samples) in data.groups:
+                rows.append(walk_rate_row(data, scene, "does not apply",
+                                          (scene, 3, config, samples)))
+    others = [s for s in data.scenarios if s not in variants and s not in NO_RANDOM_WALK
+              and not WALK_RATE.match(s or "") and any(k[0] == s and k[1] == 3
+                                                       for k in data.groups)]
+    if others:
+        notes.append("Scenes run in Exp 3 without walk-rate variants in this sweep: "
+                     + ", ".join(others) + ".")
     return [Heading(2, "Random-walk rate sensitivity (Exp 3)", "walk-rate"),
             Para("The same scene with its random-walk obstacles updated once per tick (the "
                  "default: 50 Hz at dt = 0.02 s) and at higher rates, closer to the authors' "
-                 "per-frame updates (docs/scenario-format.md, Walk rate)."),
-            Table(["Scene", "Walk rate", "Config", "Samples", "Trials",
-                   "Success [Wilson 95 %]", "Avoidable collisions", "Unavoidable"], rows,
-                  numeric={3, 4, 5, 6, 7})]
+                 "per-frame updates (docs/scenario-format.md, Walk rate). One row per rate at "
+                 "each configuration and sample count the variants ran.")] + \
+        [Para(note) for note in notes] + \
+        [Table(["Scene", "Walk rate", "Config", "Samples", "Trials",
+                "Success [Wilson 95 %]", "Avoidable collisions", "Unavoidable"], rows,
+               numeric={3, 4, 5, 6, 7})]
 
 
 def build_document(data: Dataset, out_dir: Path, figures: dict[str, list[Figure]]) -> list:

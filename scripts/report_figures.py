@@ -195,6 +195,8 @@ def figure_vs_exp1(plt, data: Dataset, scenario: str, experiment: int, path: Pat
                if any(series(data, scenario, experiment, c, m)[0] for m, _ in panels)]
     if not configs:
         return False
+    if not any(series(data, scenario, 1, c, m)[0] for c in configs for m, _ in panels):
+        return False  # nothing to set against (a scene run in Exp 2 or 3 only)
     colours = config_colours(data)
     fig, axes = plt.subplots(1, 2, figsize=(FIG_WIDTH_IN, FIG_WIDTH_IN * 0.38))
     for ax, (metric, title) in zip(axes, panels):
@@ -234,7 +236,10 @@ def success_series(data: Dataset, scenario: str, experiment: int, config: str):
 
 
 def figure_success(plt, data: Dataset, scenario: str, path: Path) -> bool:
-    """Success rate vs samples, one panel per experiment, Wilson 95 % intervals."""
+    """Success rate vs samples, one panel per experiment, Wilson 95 % intervals; none for a
+    scene run at one sample count (its table gives the same numbers)."""
+    if len({k[3] for k in data.groups if k[0] == scenario}) < 2:
+        return False
     experiments = [e for e in experiments_of(data, scenario)
                    if any(success_series(data, scenario, e, c)[0] for c in data.configs)]
     if not experiments:

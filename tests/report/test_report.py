@@ -406,6 +406,42 @@ def check_traffic_sections(ctx: dict) -> None:
     assert "(#walk-rate)" in md and "(#collisions)" in md and "(#legs)" in md
 
 
+def check_walk_rate_section(ctx: dict) -> None:
+    """The paper suite's shape: maze and mine in Exp 3 at two sample counts, the maze's
+    walk-rate variants at one (RT-FMT only), and one more scene. The table has one row per
+    rate at the variants' cells only, the mine's rows marked as not applicable with a
+    sentence saying why; a variant's scene section links to it and has no degenerate
+    figures (one sample count, no Exp 1)."""
+    cells = [(scene, CONFIGS[c], n) for scene in ("maze", "mine", "wall") for c in (0, 1)
+             for n in SAMPLES]
+    cells += [(f"maze[walk_rate_hz={rate}]", CONFIGS[0], 1500) for rate in (500, 200)]
+    trials, groups = [], []
+    for scene, config, samples in cells:
+        members = [dict(make_trial("maze", 3, config, samples, r), scenario=scene)
+                   for r in range(REPS)]
+        trials += members
+        groups.append(make_group((scene, 3, config[0], samples), members))
+    summary = {"format": "rtplan-summary/2", "groups": groups, "comparisons": [],
+               "configs": [], "claim_sets": [], "claims": []}
+    out = write_dir(ctx["tmp"] / "walk_rate", trials, summary)
+    result = run_report(out)
+    assert result.returncode == 0, result.stderr
+    md = (out / "report.md").read_text()
+    rates = section(md, "## Random-walk rate sensitivity (Exp 3)")
+    rows = [line.split(" | ")[:4] for line in rates.splitlines() if line.startswith("| ")][1:]
+    assert rows == [["| maze", "per tick", "RT-FMT", "1500"],
+                    ["| maze", "200 Hz", "RT-FMT", "1500"],
+                    ["| maze", "500 Hz", "RT-FMT", "1500"],
+                    ["| mine", "does not apply", "RT-FMT", "1500"]], rows
+    assert "The walk rate does not apply to the mine: the mine's trucks move in straight " \
+           "lines at constant speed" in rates, rates
+    assert "Scenes run in Exp 3 without walk-rate variants in this sweep: wall." in rates
+    variant = section(md, "## Scene maze[walk\\_rate\\_hz=200]")
+    assert "(#walk-rate)" in variant and "### Figures" not in variant, variant
+    figures = sorted(p.name for p in (out / "figures").iterdir())
+    assert figures == ["maze_success.svg", "mine_success.svg", "wall_success.svg"], figures
+
+
 def check_replay_links(ctx: dict) -> None:
     """replays/index.json gives a Replays section with relative links (Markdown and HTML); an
     entry whose page is missing is left out with a warning; without the index no section."""
@@ -458,7 +494,8 @@ CHECKS = [check_full_report, check_header, check_config_table, check_group_rows,
           check_error_visible, check_comparisons, check_claims_last, check_figures,
           check_ellipses_from_summary, check_html_tables, check_partial_dir, check_empty_dir,
           check_truncated_last_line, check_bad_inputs, check_deterministic,
-          check_traffic_sections, check_replay_links, check_realtime_overview]
+          check_traffic_sections, check_walk_rate_section, check_replay_links,
+          check_realtime_overview]
 
 
 def main() -> int:
