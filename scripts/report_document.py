@@ -38,6 +38,11 @@ TABLE_METRICS = (
 )
 REPLAY_FILE = re.compile(r"replays/[A-Za-z0-9._-]+\.html")
 METRIC_BY_KEY = {m.key: m for m in TABLE_METRICS + (Metric("planned_cost", "Planned cost", "m"),)}
+# A walk-rate variant of a scene (docs/scenario-format.md, Walk rate).
+WALK_RATE = re.compile(r"^(.*)\[walk_rate_hz=([0-9.eE+-]+)\]$")
+# Scenes whose obstacles do not random-walk, so that a walk rate does not apply to them
+# (docs/scenario-format.md, Walk rate); the walk-rate section says so when the sweep has them.
+NO_RANDOM_WALK = {"mine": "the mine's trucks move in straight lines at constant speed"}
 
 
 # --------------------------------------------------------------------------------------------
@@ -467,12 +472,6 @@ def leg_blocks(data: Dataset) -> list:
             Table(["Scene", "Exp", "Config", "Samples", "Leg", "Given", "Reached",
                    "Tree kept", "Planning time mean (s)", "Median (s)", "Iterations mean"],
                   rows, numeric=set(range(3, 11)))]
-
-
-WALK_RATE = re.compile(r"^(.*)\[walk_rate_hz=([0-9.eE+-]+)\]$")
-# Scenes whose obstacles do not random-walk, so that a walk rate does not apply to them
-# (docs/scenario-format.md, Walk rate); the walk-rate section says so when the sweep has them.
-NO_RANDOM_WALK = {"mine": "the mine's trucks move in straight lines at constant speed"}
 
 
 def walk_rate_variants(data: Dataset) -> dict[str, list[tuple[float, str]]]:
