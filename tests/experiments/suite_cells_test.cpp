@@ -195,6 +195,15 @@ TEST(SuiteCells, ThePaperSuiteRunsItsWalkRateVariantsInExp3Only) {
   }
   EXPECT_EQ(variantConfigs, (std::set<std::string>{"rt_fmt", "rt_fmt_safe", "rt_rrt_star"}));
   EXPECT_EQ(matrix[5000].key, "maze[walk_rate_hz=200]/rt_fmt/exp3/n4500/rep0");
+  // The maze's and the mine's trials are those of the full product, in its order.
+  std::vector<std::string> plain;
+  for (const std::string& key : fullProductKeys(paper)) {
+    if (key.rfind("maze/", 0) == 0 || key.rfind("mine/", 0) == 0) {
+      plain.push_back(key);
+    }
+  }
+  const std::vector<std::string> keys = keysOf(matrix);
+  EXPECT_EQ(std::vector<std::string>(keys.begin(), keys.begin() + 5000), plain);
 }
 
 // ---- the runner on a restricted matrix -----------------------------------------------------
