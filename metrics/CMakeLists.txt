@@ -40,3 +40,6 @@ target_link_libraries(rtplan_metrics PUBLIC rtplan::framework Eigen3::Eigen
   nlohmann_json::nlohmann_json fmt::fmt)
 # --png: librsvg renders the trial SVG onto a cairo surface (docs/cli.md, "PNG snapshots").
 target_link_libraries(rtplan_metrics PRIVATE PkgConfig::RSVG)
+# The summary's groups are summarized on every core (summary.cpp).
+find_package(Threads REQUIRED)
+target_link_libraries(rtplan_metrics PRIVATE Threads::Threads)

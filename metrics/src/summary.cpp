@@ -1,10 +1,14 @@
 #include "rtplan/metrics/summary.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <mutex>
 #include <set>
 #include <stdexcept>
+#include <thread>
 #include <tuple>
 #include <utility>
 
@@ -344,11 +348,46 @@ SuiteSummary::SuiteSummary(std::vector<SuiteTrial> trials, std::uint64_t seed) :
     }
     g.trials.push_back(std::move(t));
   }
-  for (auto& [key, g] : groups_) {
-    summarizeGroup(g, seed_);
-  }
+  summarizeGroups();
   for (auto& [name, c] : configs) {
     configs_.push_back(std::move(c));
+  }
+}
+
+void SuiteSummary::summarizeGroups() {
+  // The bootstrap dominates a large sweep's summary (2000 resamples per metric and group), and
+  // each group draws from its own seeded stream: the groups are shared among the cores, and
+  // the result does not depend on how.
+  std::vector<Group*> pending;
+  for (auto& [key, g] : groups_) {
+    pending.push_back(&g);
+  }
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  const auto worker = [&] {
+    try {
+      for (std::size_t i = next++; i < pending.size(); i = next++) {
+        summarizeGroup(*pending[i], seed_);
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(failureMutex);
+      failure = std::current_exception();
+      next = pending.size();
+    }
+  };
+  const std::size_t threads = std::min<std::size_t>(
+      pending.size(), std::max<std::size_t>(1, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (std::size_t j = 1; j < threads; ++j) {
+    pool.emplace_back(worker);
+  }
+  worker();
+  for (std::thread& t : pool) {
+    t.join();
+  }
+  if (failure) {
+    std::rethrow_exception(failure);
   }
 }
 

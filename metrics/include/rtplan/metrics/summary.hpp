@@ -107,6 +107,8 @@ class SuiteSummary {
   nlohmann::json toJson() const;
 
  private:
+  void summarizeGroups();
+
   std::uint64_t seed_;
   std::map<GroupKey, Group> groups_;
   std::vector<ConfigSummary> configs_;
