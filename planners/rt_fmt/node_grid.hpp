@@ -60,9 +60,11 @@ class NodeGrid {
   /// A point added after build (a new goal): kept aside and always tested.
   void add(Id id, const Vec2& point) { extra_.push_back({id, point}); }
 
-  /// Calls f(id) for every point p with |p - centre|^2 < r^2.
-  template <typename F>
-  void forEachWithin(const Vec2& centre, double r, F&& f) const {
+  /// Appends the ids of every point p with |p - centre|^2 < r^2: row by row of cells, and
+  /// the points added after build last. Branch-free: each scanned id is written and the count
+  /// advances on a hit (a box of cells holds about twice the disc's points, a branch the predictor
+  /// cannot learn).
+  void appendWithin(const Vec2& centre, double r, std::vector<Id>& out) const {
     const double r2 = r * r;
     if (!start_.empty()) {
       const std::int64_t x0 = cellX(centre.x() - r);
@@ -71,17 +73,21 @@ class NodeGrid {
       const std::int64_t y1 = cellY(centre.y() + r);
       for (std::int64_t y = y0; y <= y1; ++y) {
         const std::size_t rowBegin = start_[cellIndex(x0, y)];
-        const std::size_t rowEnd = start_[cellIndex(x1, y) + 1];  // cells x0..x1 are contiguous
+        const std::size_t rowEnd = start_[cellIndex(x1, y) + 1];
+        const std::size_t first = out.size();
+        out.resize(first + (rowEnd - rowBegin));
+        Id* const slot = out.data() + first;
+        std::size_t hits = 0;
         for (std::size_t s = rowBegin; s < rowEnd; ++s) {
-          if (within(centre, positions_[s], r2)) {
-            f(ids_[s]);
-          }
+          slot[hits] = ids_[s];
+          hits += within(centre, positions_[s], r2) ? 1U : 0U;
         }
+        out.resize(first + hits);
       }
     }
     for (const Extra& e : extra_) {
       if (within(centre, e.point, r2)) {
-        f(e.id);
+        out.push_back(e.id);
       }
     }
   }

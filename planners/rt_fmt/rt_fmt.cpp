@@ -134,11 +134,9 @@ const std::vector<RtFmt::Id>& RtFmt::near(Id x) {
     // test), in the same order: by id.
     ++counters_.neighborQueries;
     nearScratch_.clear();
-    nearGrid_.forEachWithin(position_[x], radius_, [&](Id y) {
-      if (y != x) {
-        nearScratch_.push_back(y);
-      }
-    });
+    nearGrid_.appendWithin(position_[x], radius_, nearScratch_);
+    nearScratch_.erase(std::remove(nearScratch_.begin(), nearScratch_.end(), x),
+                       nearScratch_.end());
     // The grid gives ascending runs (ids ascend within each cell): an insertion sort over a
     // few dozen ids costs less than introsort's set-up. The order is the same: ids are unique.
     for (std::size_t i = 1; i < nearScratch_.size(); ++i) {

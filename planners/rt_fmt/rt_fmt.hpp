@@ -244,6 +244,7 @@ class RtFmt final : public Planner, public TreeObservable {
   std::vector<Id> obstructedList_;
   std::vector<Id> obstructedNow_;
   std::vector<Id> newlyObstructed_;
+  std::vector<Id> blockingHits_;  // one r_b query's nodes (UpdateContext's scratch)
   std::vector<Id> freed_;
   std::vector<std::uint32_t> sensedStamp_;  ///< == sensedEpoch_: within r_b in this context
   std::uint32_t sensedEpoch_ = 0;

@@ -51,9 +51,11 @@ void RtFmt::updateContext(const PlannerContext& context) {
     const double queryRadius = blockingQueryRadius(obstacle.shape, params_);
     blockingCentres(obstacle, params_, blockingCentres_);
     for (const Vec2& centre : blockingCentres_) {
-      blockingGrid_.forEachWithin(centre, queryRadius, [&](Id x) {
+      blockingHits_.clear();
+      blockingGrid_.appendWithin(centre, queryRadius, blockingHits_);
+      for (const Id x : blockingHits_) {
         if (x == root_ && rootExempt) {
-          return;  // root_blocking=exempt
+          continue;  // root_blocking=exempt
         }
         if (inTree_[x] != 0 && sensedStamp_[x] != sensedEpoch_ &&
             (byCentre || obstructs(position_[x], centre, obstacle.shape, params_))) {
@@ -63,7 +65,7 @@ void RtFmt::updateContext(const PlannerContext& context) {
             newlyObstructed_.push_back(x);
           }
         }
-      });
+      }
     }
   }
   for (Id x : obstructedList_) {

@@ -134,6 +134,21 @@ void GridTreeIndex::add(Id id, const Vec2& p) {
   }
 }
 
+void GridTreeIndex::appendHits(const std::vector<Id>& nodes, const Point& query, double r2,
+                               std::vector<Id>& out) const {
+  // Branch-free compaction: every id is written, the count advances on a hit. About a third of
+  // a window's nodes are hits, a branch the predictor cannot learn. Same ids, same order.
+  const std::size_t first = out.size();
+  out.resize(first + nodes.size());
+  Id* const slot = out.data() + first;
+  std::size_t hits = 0;
+  for (const Id id : nodes) {
+    slot[hits] = id;
+    hits += squaredDistance(points_[id], query) < r2 ? 1U : 0U;
+  }
+  out.resize(first + hits);
+}
+
 void GridTreeIndex::appendInBall(std::int32_t cell, double qx, double qy, double radius,
                                  std::vector<Id>& out) const {
   // A node in the ball has |x - qx| < radius and |y - qy| < radius, also in floating point
@@ -156,11 +171,7 @@ void GridTreeIndex::appendInBall(std::int32_t cell, double qx, double qy, double
     // order, as without sub-cells, rather than paying for sub-cells or sorting many hits.
     const auto& nodes = cellNodes_[static_cast<std::size_t>(cell)];
     pointsScanned_ += nodes.size();
-    for (Id id : nodes) {
-      if (squaredDistance(points_[id], query) < r2) {
-        out.push_back(id);
-      }
-    }
+    appendHits(nodes, query, r2, out);
     return;
   }
   const SubRange range = subRange(cell, qx, qy, radius);
@@ -177,11 +188,7 @@ void GridTreeIndex::appendInBall(std::int32_t cell, double qx, double qy, double
       const auto& nodes = subNodes_[sub];
       pointsScanned_ += nodes.size();
       const std::size_t before = out.size();
-      for (Id id : nodes) {
-        if (squaredDistance(points_[id], query) < r2) {
-          out.push_back(id);
-        }
-      }
+      appendHits(nodes, query, r2, out);
       runs += out.size() > before ? 1 : 0;
     }
   }

@@ -109,6 +109,9 @@ class GridTreeIndex final : public TreeIndex {
     const double dy = a.y - b.y;
     return dx * dx + dy * dy;
   }
+  /// Appends the ids of `nodes` whose squared distance to `query` is below r2, in order.
+  void appendHits(const std::vector<Id>& nodes, const Point& query, double r2,
+                  std::vector<Id>& out) const;
 
   Box bounds_;
   double cellSize_;

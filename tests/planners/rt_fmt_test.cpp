@@ -318,7 +318,7 @@ TEST(RtFmtNodeGrid, FindsExactlyThePointsStrictlyWithinTheRadius) {
         q == 0 ? points[10] : Vec2(rng.uniform(-8.0, 28.0), rng.uniform(-3.0, 13.0));
     const double r = q == 0 ? 0.5 : rng.uniform(0.05, 3.0);
     std::vector<std::uint32_t> found;
-    grid.forEachWithin(centre, r, [&](std::uint32_t id) { found.push_back(id); });
+    grid.appendWithin(centre, r, found);
     std::sort(found.begin(), found.end());
     std::vector<std::uint32_t> expected;
     for (std::size_t i = 0; i < points.size(); ++i) {
