@@ -218,8 +218,8 @@ def clock_blocks(trials: list[dict]) -> list:
                     if shared else "."))
     blocks: list = [Para(text)]
     if shared:
-        blocks[0] = Para(text + " Re-run on an idle machine, or with `\"tick_clock\": "
-                         "\"thread_cpu\"`, for CPU times unaffected by load.")
+        blocks[0] = Para(text + " Re-run on an idle machine, or with `--tick-clock thread_cpu`, "
+                         "for CPU times unaffected by load.")
     return blocks
 
 

@@ -279,8 +279,12 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
 
 void experiment(const Registries& registries, const std::string& suitePath,
                 const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet,
-                const std::string& reportScript, bool replays) {
-  const experiments::Suite suite = experiments::loadSuiteFile(suitePath, registries);
+                const std::string& reportScript, bool replays, const std::string& tickClock) {
+  experiments::Suite suite = experiments::loadSuiteFile(suitePath, registries);
+  if (!tickClock.empty()) {
+    // Before the sweep: the records' fingerprints carry it, so a resume notices a change.
+    suite.tickClock = parseTickClock(tickClock).value();  // CLI11 checked the name
+  }
   experiments::RunOptions options;
   options.reportScript = reportScript;
   options.writeReplays = replays;

@@ -43,9 +43,10 @@ void listPlugins(const Registries& registries, const std::vector<LoadedPlugin>& 
 void describe(const Registries& registries, const std::string& name, std::ostream& out);
 void run(const Registries& registries, const RunOptions& options, std::ostream& out);
 void compare(const Registries& registries, const CompareOptions& options, std::ostream& out);
+/// `tickClock` non-empty overrides the suite's trial.tick_clock ("thread_cpu"/"monotonic").
 void experiment(const Registries& registries, const std::string& suitePath,
                 const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet,
-                const std::string& reportScript, bool replays);
+                const std::string& reportScript, bool replays, const std::string& tickClock);
 /// `experiment --emit slurm`: the Slurm job array, merge job and submit script of a sharded
 /// sweep (experiments/slurm_script.hpp), written into outDir; `shards` 0 = min(8, trials).
 void emitSlurm(const Registries& registries, const std::string& suitePath,

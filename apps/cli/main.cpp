@@ -215,6 +215,11 @@ int main(int argc, char** argv) {
   experimentCmd->add_flag("--no-replays", noReplays,
                           "write no replay pages (replays/: failed trials and one success per "
                           "group, docs/reports.md)");
+  std::string experimentTickClock;
+  experimentCmd
+      ->add_option("--tick-clock", experimentTickClock,
+                   "override the suite's trial.tick_clock: thread_cpu or monotonic")
+      ->check(CLI::IsMember({"thread_cpu", "monotonic"}));
   std::string emit;
   std::size_t emitShards = 0;
   experimentCmd
@@ -265,6 +270,10 @@ int main(int argc, char** argv) {
       if (experimentCmd->count("--shard") != 0) {
         throw rtplan::ConfigError("--emit writes a script for every shard; drop --shard");
       }
+      if (!experimentTickClock.empty()) {  // every shard must measure with the same clock
+        throw rtplan::ConfigError(
+            "--tick-clock does not reach the shards of --emit; set trial.tick_clock in the suite");
+      }
       rtplan::cli::emitSlurm(registries, suitePath, outDir, emitShards,
                              experimentCmd->count("--jobs") != 0 ? jobs : 1, plugins, std::cout);
     } else if (experimentCmd->parsed()) {
@@ -272,7 +281,7 @@ int main(int argc, char** argv) {
         throw rtplan::ConfigError("--shards goes with --emit; to run one shard use --shard I/N");
       }
       rtplan::cli::experiment(registries, suitePath, outDir, jobs, shard, quiet, reportScript,
-                              !noReplays);
+                              !noReplays, experimentTickClock);
     } else if (mergeCmd->parsed()) {
       rtplan::cli::merge(mergeInputs, mergeOut, reportScript);
     }

@@ -98,9 +98,17 @@ Json trialFingerprint(const Suite& suite, const Registries& registries, const Tr
   return fingerprint;
 }
 
-std::string fingerprintDifference(const Json& stored, const Json& expected) {
-  if (!stored.is_object()) {
+std::string fingerprintDifference(const Json& storedFingerprint, const Json& expectedFingerprint) {
+  if (!storedFingerprint.is_object()) {
     return "the record has no fingerprint (written by an older rtplan)";
+  }
+  // A fingerprint names the tick clock only when it is not the default: compare it as named.
+  Json stored = storedFingerprint;
+  Json expected = expectedFingerprint;
+  for (Json* f : {&stored, &expected}) {
+    if (!f->contains("tick_clock")) {
+      (*f)["tick_clock"] = toString(TickClock::kThreadCpu);
+    }
   }
   for (const auto& item : expected.items()) {
     const auto it = stored.find(item.key());
@@ -136,7 +144,11 @@ void MergeConsistency::add(const Json& record, const std::string& where) {
     throw ConfigError(fmt::format(
         "merge: {}: the record has no fingerprint (written by an older rtplan)", where));
   }
-  for (const auto& field : it->items()) {
+  Json fingerprint = *it;
+  if (!fingerprint.contains("tick_clock")) {  // named only when not the default
+    fingerprint["tick_clock"] = toString(TickClock::kThreadCpu);
+  }
+  for (const auto& field : fingerprint.items()) {
     const std::string scope = scopeOf(field.key(), record);
     const auto [seen, fresh] = seen_.emplace(field.key() + "@" + scope, Seen{field.value(), where});
     if (!fresh && seen->second.value != field.value()) {

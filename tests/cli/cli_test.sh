@@ -100,6 +100,20 @@ if [[ -x /usr/bin/python3 ]]; then  # the runner needs it to run any report scri
     --jobs 1 >/dev/null
   RTPLAN_DATA_DIR="$tmp/data" "$rtplan" experiment "$tmp/tiny.json" --out "$tmp/tiny_bare" \
     --quiet --jobs 1 --no-replays >/dev/null
+  # --tick-clock overrides the suite's clock, and a resume with the other clock is refused.
+  RTPLAN_DATA_DIR="$tmp/data" "$rtplan" experiment "$tmp/tiny.json" --out "$tmp/tiny_mono" \
+    --quiet --jobs 1 --no-replays --tick-clock monotonic >/dev/null
+  if grep -q '"tick_clock":"monotonic"' "$tmp/tiny_mono/trials.jsonl"; then
+    passed=$((passed + 1))
+  else
+    echo "FAIL: experiment --tick-clock monotonic: the record does not say so"
+    failures=$((failures + 1))
+  fi
+  expect_error "tick_clock was \"monotonic\"" experiment "$tmp/tiny.json" --out "$tmp/tiny_mono" \
+    --quiet --jobs 1 --no-replays
+  expect_error "tsc not in" experiment "$tmp/tiny.json" --out "$tmp/tiny_x" --tick-clock tsc
+  expect_error "does not reach the shards" experiment "$tmp/tiny.json" --out "$tmp/tiny_x" \
+    --emit slurm --tick-clock monotonic
   # The one trial reached the goal: its group's success example is replayed, unless --no-replays.
   if RTPLAN_DATA_DIR="$tmp/data" "$rtplan" --version | grep -qF "data $tmp/data)" &&
     grep -qx "from RTPLAN_DATA_DIR" "$tmp/tiny/report.html" &&

@@ -159,9 +159,18 @@ TEST(Runner, TheTickClockIsASuiteSettingAndPartOfTheFingerprint) {
   for (const StoredTrial& t : trials) {
     EXPECT_EQ(t.json.at("tick_clock"), "monotonic");
   }
-  // The other clock's CPU times must not be mixed into this sweep.
+  // The other clock's CPU times must not be mixed into this sweep, by a resume or a merge.
   EXPECT_THAT([&] { runSuite(smallSuite(), testing::builtins(), dir.string(), quietOptions(2)); },
-              ::testing::ThrowsMessage<ConfigError>(HasSubstr("tick_clock was \"monotonic\"")));
+              ::testing::ThrowsMessage<ConfigError>(
+                  HasSubstr(R"(tick_clock was "monotonic", now "thread_cpu")")));
+  const fs::path threadCpu = freshDir("tick_clock_thread");
+  runSuite(smallSuite(), testing::builtins(), threadCpu.string(), quietOptions(2));
+  EXPECT_THAT(
+      [&] {
+        mergeShards({dir.string(), threadCpu.string()}, freshDir("tick_clock_merged").string(),
+                    quietOptions(1));
+      },
+      ::testing::ThrowsMessage<ConfigError>(HasSubstr("disagree on tick_clock")));
   std::string bad = kSmallSuite;
   bad.replace(bad.find(R"("time_limit_s": 60)"), 18, R"("time_limit_s": 60, "tick_clock": "tsc")");
   EXPECT_THAT(suiteError(bad),
