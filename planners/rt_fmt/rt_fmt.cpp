@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "rtplan/planner_kit/sampling.hpp"
+#include "rtplan/planner_kit/small_sort.hpp"
 
 using rtplan::planner_kit::FreeSamples;
 using rtplan::planner_kit::sampleFree;
@@ -137,16 +138,7 @@ const std::vector<RtFmt::Id>& RtFmt::near(Id x) {
     nearGrid_.appendWithin(position_[x], radius_, nearScratch_);
     nearScratch_.erase(std::remove(nearScratch_.begin(), nearScratch_.end(), x),
                        nearScratch_.end());
-    // The grid gives ascending runs (ids ascend within each cell): an insertion sort over a
-    // few dozen ids costs less than introsort's set-up. The order is the same: ids are unique.
-    for (std::size_t i = 1; i < nearScratch_.size(); ++i) {
-      const Id id = nearScratch_[i];
-      std::size_t j = i;
-      for (; j > 0 && nearScratch_[j - 1] > id; --j) {
-        nearScratch_[j] = nearScratch_[j - 1];
-      }
-      nearScratch_[j] = id;
-    }
+    planner_kit::insertionSort(nearScratch_.begin(), nearScratch_.end());  // ascending runs
     near_[x].assign(nearScratch_.begin(), nearScratch_.end());  // one allocation per list
     nearFree_[x].assign(nearScratch_.size(), EdgeFlag::kUnknown);
     neighborsKnown_[x] = 1;

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+
+#include "rtplan/planner_kit/small_sort.hpp"
 
 namespace rtplan::planners {
 namespace {
@@ -193,15 +196,7 @@ void GridTreeIndex::appendInBall(std::int32_t cell, double qx, double qy, double
     }
   }
   if (runs > 1) {  // the whole cell scanned in id order would give the few hits in id order
-    // Insertion sort: a few dozen ids in a few ascending runs, no introsort set-up.
-    for (std::size_t i = first + 1; i < out.size(); ++i) {
-      const Id id = out[i];
-      std::size_t j = i;
-      for (; j > first && out[j - 1] > id; --j) {
-        out[j] = out[j - 1];
-      }
-      out[j] = id;
-    }
+    planner_kit::insertionSort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
   }
 }
 
