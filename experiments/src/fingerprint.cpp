@@ -44,6 +44,15 @@ std::string scopeOf(const std::string& field, const Json& record) {
   return "every trial";
 }
 
+/// A stored fingerprint with the fields that records written before them lack, at the value
+/// those records had: their CPU times were all thread CPU time.
+Json withOlderDefaults(Json fingerprint) {
+  if (!fingerprint.contains("tick_clock")) {
+    fingerprint["tick_clock"] = toString(TickClock::kThreadCpu);
+  }
+  return fingerprint;
+}
+
 }  // namespace
 
 std::string scenarioHash(const Scenario& scenario) {
@@ -89,27 +98,16 @@ Json trialFingerprint(const Suite& suite, const Registries& registries, const Tr
       {"budget_mode", wallClock ? "wall_clock" : "iterations"},
       {"tick_budget_us", wallClock ? suite.tickBudgetUs : 0.0},
       {"wall_clock_cap_s", suite.wallClockCapS},
+      {"tick_clock", toString(suite.tickClock)},
   };
-  // Only when it is not the default, so that sweeps written before the clock was a choice
-  // (all thread CPU) still resume; a change either way is still a difference.
-  if (suite.tickClock != TickClock::kThreadCpu) {
-    fingerprint["tick_clock"] = toString(suite.tickClock);
-  }
   return fingerprint;
 }
 
-std::string fingerprintDifference(const Json& storedFingerprint, const Json& expectedFingerprint) {
+std::string fingerprintDifference(const Json& storedFingerprint, const Json& expected) {
   if (!storedFingerprint.is_object()) {
     return "the record has no fingerprint (written by an older rtplan)";
   }
-  // A fingerprint names the tick clock only when it is not the default: compare it as named.
-  Json stored = storedFingerprint;
-  Json expected = expectedFingerprint;
-  for (Json* f : {&stored, &expected}) {
-    if (!f->contains("tick_clock")) {
-      (*f)["tick_clock"] = toString(TickClock::kThreadCpu);
-    }
-  }
+  const Json stored = withOlderDefaults(storedFingerprint);
   for (const auto& item : expected.items()) {
     const auto it = stored.find(item.key());
     if (it == stored.end()) {
@@ -144,10 +142,7 @@ void MergeConsistency::add(const Json& record, const std::string& where) {
     throw ConfigError(fmt::format(
         "merge: {}: the record has no fingerprint (written by an older rtplan)", where));
   }
-  Json fingerprint = *it;
-  if (!fingerprint.contains("tick_clock")) {  // named only when not the default
-    fingerprint["tick_clock"] = toString(TickClock::kThreadCpu);
-  }
+  const Json fingerprint = withOlderDefaults(*it);
   for (const auto& field : fingerprint.items()) {
     const std::string scope = scopeOf(field.key(), record);
     const auto [seen, fresh] = seen_.emplace(field.key() + "@" + scope, Seen{field.value(), where});

@@ -165,6 +165,22 @@ TEST(Runner, TheTickClockIsASuiteSettingAndPartOfTheFingerprint) {
                   HasSubstr(R"(tick_clock was "monotonic", now "thread_cpu")")));
   const fs::path threadCpu = freshDir("tick_clock_thread");
   runSuite(smallSuite(), testing::builtins(), threadCpu.string(), quietOptions(2));
+  // Records from before the clock was a choice have no tick_clock: read as thread CPU, they
+  // resume under the default clock.
+  std::string older;
+  for (const StoredTrial& t : readTrials((threadCpu / "trials.jsonl").string())) {
+    Json record = t.json;
+    record["fingerprint"].erase("tick_clock");
+    older += record.dump() + "\n";
+  }
+  const fs::path olderDir = freshDir("tick_clock_older");
+  fs::create_directories(olderDir);
+  std::ofstream(olderDir / "trials.jsonl") << older;
+  EXPECT_EQ(runSuite(smallSuite(), testing::builtins(), olderDir.string(), quietOptions(2)).skipped,
+            12U);
+  EXPECT_THAT([&] { runSuite(monotonic, testing::builtins(), olderDir.string(), quietOptions(2)); },
+              ::testing::ThrowsMessage<ConfigError>(
+                  HasSubstr(R"(tick_clock was "thread_cpu", now "monotonic")")));
   EXPECT_THAT(
       [&] {
         mergeShards({dir.string(), threadCpu.string()}, freshDir("tick_clock_merged").string(),
