@@ -59,6 +59,7 @@ RtRrtStar::RtRrtStar(const PlanningProblem& problem, const RtRrtStarParams& para
   goalRegion_ = params.goalRegion > 0.0 ? params.goalRegion : robotRadius_;
   // Initialise T with x_a as the root (Algorithm 1). The goal is known before the tree exists,
   // as in [F], so the initial goal is reached only by a node landing within r_g of it.
+  reserveNodes(problem.samples + 2);
   root_ = addNode(problem.start, kNone);
   restartRootRewiring();
 }
@@ -111,6 +112,25 @@ RtRrtStar::Id RtRrtStar::addNode(const Vec2& x, Id parent) {
     }
   }
   return id;
+}
+
+void RtRrtStar::reserveNodes(std::size_t n) {
+  // The tree holds at most the sample budget's nodes plus the goals': reserved once, so that
+  // adding a node never copies the per-node arrays (O(n) in one iteration otherwise).
+  index_->reserve(n);
+  position_.reserve(n);
+  point_.reserve(n);
+  parent_.reserve(n);
+  edge_.reserve(n);
+  children_.reserve(n);
+  cost_.reserve(n);
+  nodeStamp_.reserve(n);
+  blocked_.reserve(n);
+  qsEpoch_.reserve(n);
+  deadEpoch_.reserve(n);
+  nearFirst_.reserve(n);
+  nearCount_.reserve(n);
+  nearEpoch_.reserve(n);
 }
 
 double RtRrtStar::rootCost() const { return blocked_[root_] ? kInf : 0.0; }

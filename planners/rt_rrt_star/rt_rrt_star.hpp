@@ -76,6 +76,7 @@ class RtRrtStar final : public Planner, public TreeObservable {
   // Algorithm 6.
   void planPathForKSteps();
   std::vector<Id> treePath(Id to) const;
+  void reserveNodes(std::size_t n);
 
   Id addNode(const Vec2& x, Id parent);
   void reparent(Id node, Id newParent);

@@ -115,6 +115,11 @@ GridTreeIndex::SubRange GridTreeIndex::subRange(std::int32_t cell, double qx, do
           subIndex(qy + radius - o.y)};
 }
 
+void GridTreeIndex::reserve(std::size_t n) {
+  points_.reserve(n);
+  nodeCell_.reserve(n);
+}
+
 void GridTreeIndex::add(Id id, const Vec2& p) {
   (void)id;
   const std::int32_t cell = cellOf(p);

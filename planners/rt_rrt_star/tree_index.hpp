@@ -33,6 +33,9 @@ class TreeIndex {
   using Id = std::uint32_t;
   virtual ~TreeIndex() = default;
 
+  /// Room for `n` nodes, so that no add() up to that count copies the per-node arrays: a copy
+  /// is O(n) inside one iteration (about 500 us at 2048 nodes in the maze, a tick's worst case).
+  virtual void reserve(std::size_t n) = 0;
   /// Appends node `id` (ids are dense and added in order).
   virtual void add(Id id, const Vec2& p) = 0;
   /// The closest node among those the index lets a query at q see.
@@ -69,6 +72,7 @@ class GridTreeIndex final : public TreeIndex {
  public:
   GridTreeIndex(const Box& bounds, double cellSize, std::int32_t subdivisions = 4);
 
+  void reserve(std::size_t n) override;
   void add(Id id, const Vec2& p) override;
   std::optional<Id> closest(const Vec2& q) const override;
   void near(const Vec2& q, double radius, std::vector<Id>& out) const override;
@@ -146,6 +150,7 @@ class KdTreeTreeIndex final : public TreeIndex {
  public:
   KdTreeTreeIndex();
 
+  void reserve(std::size_t /*n*/) override {}  // the shared index grows by its own rule
   void add(Id id, const Vec2& p) override;
   std::optional<Id> closest(const Vec2& q) const override;
   void near(const Vec2& q, double radius, std::vector<Id>& out) const override;
