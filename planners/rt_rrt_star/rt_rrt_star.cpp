@@ -14,6 +14,7 @@
 
 #include "rt_rrt_star/rt_rrt_star_detail.hpp"
 #include "rtplan/framework/errors.hpp"
+#include "rtplan/planner_kit/reserve.hpp"
 
 namespace rtplan::planners {
 using namespace rt_rrt_star_detail;  // NOLINT(google-build-using-namespace): this planner's own
@@ -115,22 +116,24 @@ RtRrtStar::Id RtRrtStar::addNode(const Vec2& x, Id parent) {
 }
 
 void RtRrtStar::reserveNodes(std::size_t n) {
-  // The tree holds at most the sample budget's nodes plus the goals': reserved once, so that
-  // adding a node never copies the per-node arrays (O(n) in one iteration otherwise).
+  // The tree holds at most the sample budget's nodes plus the goals': room claimed once, so
+  // that adding a node never copies the per-node arrays nor maps fresh pages in a tick
+  // (planner_kit/reserve.hpp).
+  using planner_kit::reserveTouched;
   index_->reserve(n);
-  position_.reserve(n);
-  point_.reserve(n);
-  parent_.reserve(n);
-  edge_.reserve(n);
-  children_.reserve(n);
-  cost_.reserve(n);
-  nodeStamp_.reserve(n);
-  blocked_.reserve(n);
-  qsEpoch_.reserve(n);
-  deadEpoch_.reserve(n);
-  nearFirst_.reserve(n);
-  nearCount_.reserve(n);
-  nearEpoch_.reserve(n);
+  reserveTouched(position_, n);
+  reserveTouched(point_, n);
+  reserveTouched(parent_, n);
+  reserveTouched(edge_, n);
+  reserveTouched(children_, n);
+  reserveTouched(cost_, n);
+  reserveTouched(nodeStamp_, n);
+  reserveTouched(blocked_, n);
+  reserveTouched(qsEpoch_, n);
+  reserveTouched(deadEpoch_, n);
+  reserveTouched(nearFirst_, n);
+  reserveTouched(nearCount_, n);
+  reserveTouched(nearEpoch_, n);
 }
 
 double RtRrtStar::rootCost() const { return blocked_[root_] ? kInf : 0.0; }

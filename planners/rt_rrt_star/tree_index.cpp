@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <limits>
 
+#include "rtplan/planner_kit/reserve.hpp"
 #include "rtplan/planner_kit/small_sort.hpp"
 
 namespace rtplan::planners {
@@ -116,8 +117,8 @@ GridTreeIndex::SubRange GridTreeIndex::subRange(std::int32_t cell, double qx, do
 }
 
 void GridTreeIndex::reserve(std::size_t n) {
-  points_.reserve(n);
-  nodeCell_.reserve(n);
+  planner_kit::reserveTouched(points_, n);
+  planner_kit::reserveTouched(nodeCell_, n);
 }
 
 void GridTreeIndex::add(Id id, const Vec2& p) {

@@ -1,0 +1,68 @@
+#include "rtplan/planner_kit/reserve.hpp"
+
+#include <sys/resource.h>
+
+#include <cstdint>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace rtplan {
+namespace {
+
+long minorFaults() {
+  rusage usage{};
+  getrusage(RUSAGE_THREAD, &usage);
+  return usage.ru_minflt;
+}
+
+TEST(ReserveTouched, KeepsTheContentsAndNeverReallocatesUpToTheReservedCount) {
+  std::vector<std::uint32_t> v = {4, 8, 15};
+  planner_kit::reserveTouched(v, 1000);
+  EXPECT_EQ(v, (std::vector<std::uint32_t>{4, 8, 15}));
+  ASSERT_GE(v.capacity(), 1000U);
+  const std::uint32_t* data = v.data();
+  while (v.size() < 1000) {
+    v.push_back(static_cast<std::uint32_t>(v.size()));
+  }
+  EXPECT_EQ(v.data(), data);
+  planner_kit::reserveTouched(v, 10);  // already larger: unchanged
+  EXPECT_EQ(v.size(), 1000U);
+  EXPECT_EQ(v[999], 999U);
+
+  std::vector<std::vector<int>> lists(2, std::vector<int>{1});
+  planner_kit::reserveTouched(lists, 50);
+  ASSERT_EQ(lists.size(), 2U);
+  EXPECT_EQ(lists[1], std::vector<int>{1});
+}
+
+TEST(ReserveTouched, FillingTheRoomMapsNoFreshPages) {
+  // 8 MiB, 2048 pages: a plain reserve maps each page on its first write, inside whatever
+  // iteration gets there. After reserveTouched nearly none is left to map (a few may be taken
+  // back by the kernel meanwhile; the bound leaves room for that).
+  constexpr std::size_t kCount = std::size_t{1} << 20;
+  constexpr long kPages = static_cast<long>(kCount * sizeof(double) / 4096);
+  std::vector<double> plain;
+  plain.reserve(kCount);
+  long before = minorFaults();
+  for (std::size_t i = 0; i < kCount; ++i) {
+    plain.push_back(1.0);
+  }
+  const long plainFaults = minorFaults() - before;
+  if (plainFaults < kPages / 2) {
+    GTEST_SKIP() << "only " << plainFaults << " faults for " << kPages
+                 << " pages: the kernel maps this region in huge pages, nothing to measure";
+  }
+
+  std::vector<double> touched;
+  planner_kit::reserveTouched(touched, kCount);
+  before = minorFaults();
+  for (std::size_t i = 0; i < kCount; ++i) {
+    touched.push_back(1.0);
+  }
+  const long touchedFaults = minorFaults() - before;
+  EXPECT_LT(touchedFaults, kPages / 20);
+}
+
+}  // namespace
+}  // namespace rtplan
