@@ -10,6 +10,7 @@ add_library(rtplan_planners SHARED
   rt_fmt/rt_fmt_params.cpp
   rt_fmt/rt_fmt_path.cpp
   rt_fmt/rt_fmt_rewire.cpp
+  rt_fmt/rt_fmt_time_check.cpp
   rt_rrt_star/rt_rrt_star.cpp
   rt_rrt_star/rt_rrt_star_replan.cpp
   rt_rrt_star/rt_rrt_star_checks.cpp

@@ -102,7 +102,8 @@ PlanningProblem planningProblem(const Scenario& scenario, std::size_t samples) {
 
 ParamOverrides sceneParameterDefaults(const Scenario& scenario) {
   // fmt's "{}" is the shortest text that reads back to the same double.
-  return {{"blocking_radius", fmt::format("{}", scenario.blockingRadius)}};
+  return {{"blocking_radius", fmt::format("{}", scenario.blockingRadius)},
+          {"robot_speed", fmt::format("{}", scenario.robot.speed)}};
 }
 
 ParamSet resolvePlannerParams(const PlannerEntry& planner, const Scenario& scenario,

@@ -52,6 +52,7 @@ RtFmt::RtFmt(const PlanningProblem& problem, const RtFmtParams& params, std::vec
 
 void RtFmt::setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete) {
   const std::size_t n = samples.size();
+  robot_ = problem_.start;
   if (!complete) {
     setupFailure_ =
         fmt::format("drew only {} free samples of {} in {} trials", n, problem_.samples, trials);
@@ -188,10 +189,13 @@ std::vector<std::pair<std::string, std::string>> RtFmt::resolvedSettings() const
       {"root_hand_back", std::string(enumName(kRootHandBackNames, p.rootHandBack))},
       {"root_blocking", std::string(enumName(kRootBlockingNames, p.rootBlocking))},
       {"blocking_shape", std::string(enumName(kBlockingShapeNames, p.blockingShape))},
+      {"blocking_radius_rule",
+       std::string(enumName(kBlockingRadiusRuleNames, p.blockingRadiusRule))},
       {"predictive_blocking",
        std::string(enumName(kPredictiveBlockingNames, p.predictiveBlocking))},
       {"edge_guard", std::string(enumName(kEdgeGuardNames, p.edgeGuard))},
       {"evasion", std::string(enumName(kEvasionNames, p.evasion))},
+      {"time_check", std::string(enumName(kTimeCheckNames, p.timeCheck))},
       {"r_n", fmt::format("{:.6g}", radius_)},
       {"free_measure_m2", fmt::format("{:.6g}", freeMeasure_)},
   };

@@ -68,6 +68,11 @@ class RtFmt final : public Planner, public TreeObservable {
   /// Ticks at which evasion published a step away from the obstacles.
   std::uint64_t evasionSteps() const { return evasionSteps_; }
   std::uint64_t detourWaits() const { return detourWaits_; }
+  /// Ticks at which time_check kept the robot at the root, or sent it to a refuge.
+  std::uint64_t timeCheckWaits() const { return timeCheckWaits_; }
+  std::uint64_t refugeMoves() const { return refugeMoves_; }
+  /// Sensed obstacles that time_check currently predicts (tests).
+  std::size_t predictableSensed() const;
   /// Whether the node nearest to p is obstructed by the last context's obstacles (tests).
   bool obstructedNear(const Vec2& p) const;
   /// Tree nodes found within r_b of a sensed obstacle, summed over the contexts so far, and
@@ -144,16 +149,41 @@ class RtFmt final : public Planner, public TreeObservable {
   std::vector<Id> pathToRoot(Id node) const;
   /// edge_guard: path_[0] -> path_[1] within the robot's radius of a sensed footprint.
   bool firstEdgeIsUnsafe() const;
-  bool waitForDetour();
+  bool waitForDetour(std::int64_t patienceTicks, double tolerance);
   /// edge_guard: the segment [a, b] passes within the robot's radius of a sensed footprint.
   bool segmentIsUnsafe(const Vec2& a, const Vec2& b) const;
   /// Distance from p to the nearest current or predicted footprint of a sensed obstacle.
   double clearance(const Vec2& p) const;
-  /// evasion: the root's child to step to (kNone: stay).
-  std::int32_t evasionStep() const;
+  /// evasion: the root's child to step to (kNone: stay); fromPredictable: whether the
+  /// obstacles time_check follows count as threats.
+  std::int32_t evasionStep(bool fromPredictable) const;
   std::vector<Id> greedyDescent();
   std::vector<Id> argminCostToGo() const;
   void setRoot(Id node);
+
+  // time_check (rt_fmt_time_check.cpp).
+  enum class TimeCheckResult {
+    kClear,    ///< the plan keeps its clearance over the horizon: unchanged
+    kChanged,  ///< the plan became a wait at the root or the way to a refuge
+    kNoAnswer  ///< a conflict, and neither waiting nor a refuge is clear: unchanged
+  };
+  TimeCheckResult applyTimeCheck();
+  /// Associates the context's observations with the last context's (UpdateContext).
+  void trackObstacles(const std::vector<ObstacleObservation>& observed);
+  /// Whether sensed obstacle i has moved steadily for predictable_after contexts.
+  bool predictable(std::size_t obstacle) const;
+  bool predictableMoverSensed() const;
+  /// The centres sensed obstacle i blocks around (rt_fmt_blocking.hpp).
+  void blockingCentresOf(std::size_t obstacle, std::vector<Vec2>& centres) const;
+  /// Whether the robot keeps its clearance from every sensed obstacle, moving on at its
+  /// observed velocity, while it drives from a to b during [t0, t1] (a == b: stands).
+  bool legClear(const Vec2& a, const Vec2& b, double t0, double t1) const;
+  /// Whether it does so driving `points` in order from time 0 at robot_speed (up to the
+  /// horizon) and standing at the last one until standUntil (at least the horizon).
+  bool timedClear(const std::vector<Vec2>& points, double standUntil) const;
+  /// The nearest tree node the robot can reach and stand at clear of the obstacles until the
+  /// horizon (kNone: none among the refuge_search_nodes nearest).
+  std::int32_t findRefuge();
 
   PlanningProblem problem_;
   RtFmtParams params_;
@@ -257,7 +287,24 @@ class RtFmt final : public Planner, public TreeObservable {
   std::uint64_t rootHandBacks_ = 0;
   std::uint64_t evasionSteps_ = 0;  ///< ticks at which evasion stepped away from the obstacles
   std::uint64_t detourWaits_ = 0;   ///< ticks at which the robot waited instead of a detour
-  double travelled_ = 0.0;          ///< length of the root's moves so far (this goal)
+  std::uint64_t timeCheckWaits_ = 0;
+  std::uint64_t refugeMoves_ = 0;
+  Vec2 robot_{0.0, 0.0};           ///< the robot's position at the last hand-over
+  std::vector<Vec2> timedPoints_;  ///< time_check's scratch: the robot's way ahead
+  struct RefugeItem {
+    double time;  ///< when the robot gets there [s from now]
+    Id node;
+  };
+  std::vector<RefugeItem> refugeHeap_;
+  struct ObstacleTrack {
+    Vec2 center;
+    Vec2 runVelocity;            ///< the velocity its steady run began with
+    std::int64_t runLength = 0;  ///< contexts in that run
+  };
+  std::vector<ObstacleTrack> tracks_;  ///< parallel to sensedObstacles_
+  std::vector<ObstacleTrack> nextTracks_;
+  std::vector<std::uint8_t> trackTaken_;
+  double travelled_ = 0.0;  ///< length of the root's moves so far (this goal)
   double bestProjection_ = std::numeric_limits<double>::infinity();  ///< travelled + c(goal)
   std::int64_t detourWaited_ = 0;     ///< ticks waited for the current detour
   std::uint64_t edgeGuardStops_ = 0;  ///< ticks at which edge_guard kept the robot at the root

@@ -102,10 +102,11 @@ std::vector<std::string> RtFmt::checkInvariants() const {
     }
     bool within = false;
     std::vector<Vec2> centres;
-    for (const ObstacleObservation& obstacle : sensedObstacles_) {
-      blockingCentres(obstacle, params_, centres);
+    for (std::size_t k = 0; k < sensedObstacles_.size(); ++k) {
+      blockingCentresOf(k, centres);
       for (const Vec2& c : centres) {
-        within = within || obstructs(position_[i], c, obstacle.shape, params_);
+        within = within || obstructs(position_[i], c, sensedObstacles_[k].shape, params_,
+                                     problem_.robotRadius);
       }
     }
     if (within != (obstructed_[i] != 0)) {

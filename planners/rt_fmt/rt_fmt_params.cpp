@@ -36,6 +36,12 @@ ParamSchema RtFmtParams::schema() {
       .addEnumOrAuto("blocking_shape", kBlockingShapeNames,
                      "nodes within r_b of a sensed obstacle's centre (center, as the code, the "
                      "paper and safe) or of its footprint (footprint)")
+      .addEnumOrAuto("blocking_radius_rule", kBlockingRadiusRuleNames,
+                     "r_b is blocking_radius for every obstacle (scene, as the code and the "
+                     "paper) or, per obstacle, the robot's radius + the obstacle's circumradius "
+                     "+ blocking_margin (obstacle; safe)")
+      .addReal("blocking_margin", 0.4, 0.0, 1e3,
+               "clearance [m] beyond contact that blocking_radius_rule=obstacle adds")
       .addEnumOrAuto("predictive_blocking", kPredictiveBlockingNames,
                      "also block along the obstacle's velocity over prediction_horizon_s (on; "
                      "safe) or not (off, as the code and the paper)")
@@ -63,6 +69,32 @@ ParamSchema RtFmtParams::schema() {
               "detour_tolerance); 0 = never wait (the code and the paper)")
       .addReal("detour_tolerance", 0.05, 0.0, 100.0,
                "relative increase of the projected executed cost that counts as a detour")
+      .addEnumOrAuto("time_check", kTimeCheckNames,
+                     "check the plan in time against the sensed obstacles' motion and wait or "
+                     "go to a refuge on a conflict (on) or not (off, as the code and the "
+                     "paper)")
+      .addReal("time_check_horizon_s", 6.0, 0.1, 60.0,
+               "how far ahead [s] time_check follows the robot and the obstacles")
+      .addReal("time_check_stand_s", 15.0, 0.0, 600.0,
+               "a wait of time_check (at the root or a refuge) must stay clear this long [s]")
+      .addReal("time_check_margin", 0.25, 0.0, 100.0,
+               "clearance [m] beyond the robot's radius that time_check keeps from a "
+               "footprint")
+      .addReal("robot_speed", 1.0, 1e-3, 1e3,
+               "the robot's speed [m/s] that time_check assumes; default: the scene's")
+      .addInt("refuge_search_nodes", 1024, 1, 1000000,
+              "most tree nodes one refuge search of time_check visits (bounded work)")
+      .addInt("time_check_patience_ticks", 1000, 0, 1000000,
+              "with time_check, wait at most this many ticks for a detour around a predictable "
+              "moving obstacle to become unnecessary")
+      .addReal("time_check_tolerance", 0.02, 0.0, 100.0,
+               "relative increase of the projected executed cost that time_check's waiting "
+               "counts as a detour (as detour_tolerance)")
+      .addInt("predictable_after", 25, 0, 1000000,
+              "time_check trusts an obstacle's constant-velocity prediction once its observed "
+              "velocity stayed within predictable_tolerance for this many contexts; 0 = always")
+      .addReal("predictable_tolerance", 0.05, 0.0, 1e3,
+               "velocity change [m/s] that ends an obstacle's steady run (predictable_after)")
       .addInt("max_trials_per_sample", 1000, 1, 1000000,
               "rejection-sampling cap: give up after n * this many candidates");
   return s;
@@ -103,6 +135,10 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
   // mine trial, footprint in 49 of 50 mine trials (docs/rt-fmt.md, "Safe preset").
   p.blockingShape =
       pick("blocking_shape", kBlockingShapeNames, BlockingShape::kCenter, BlockingShape::kCenter);
+  p.blockingRadiusRule =
+      pickSafe("blocking_radius_rule", kBlockingRadiusRuleNames, BlockingRadiusRule::kScene,
+               BlockingRadiusRule::kScene, BlockingRadiusRule::kObstacle);
+  p.blockingMargin = set.real("blocking_margin");
   p.predictiveBlocking =
       pickSafe("predictive_blocking", kPredictiveBlockingNames, PredictiveBlocking::kOff,
                PredictiveBlocking::kOff, PredictiveBlocking::kOn);
@@ -117,6 +153,17 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
                ReopenGuardMoving::kFail, ReopenGuardMoving::kWait);
   p.detourPatienceTicks = set.integer("detour_patience_ticks");
   p.detourTolerance = set.real("detour_tolerance");
+  p.timeCheck =
+      pickSafe("time_check", kTimeCheckNames, TimeCheck::kOff, TimeCheck::kOff, TimeCheck::kOn);
+  p.timeCheckHorizonS = set.real("time_check_horizon_s");
+  p.timeCheckMargin = set.real("time_check_margin");
+  p.timeCheckStandS = set.real("time_check_stand_s");
+  p.robotSpeed = set.real("robot_speed");
+  p.refugeSearchNodes = set.integer("refuge_search_nodes");
+  p.timeCheckPatienceTicks = set.integer("time_check_patience_ticks");
+  p.timeCheckTolerance = set.real("time_check_tolerance");
+  p.predictableAfter = set.integer("predictable_after");
+  p.predictableTolerance = set.real("predictable_tolerance");
   p.maxTrialsPerSample = set.integer("max_trials_per_sample");
   return p;
 }

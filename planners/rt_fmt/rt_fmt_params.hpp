@@ -71,6 +71,13 @@ enum class BlockingShape {
 inline constexpr EnumTable<BlockingShape, 2> kBlockingShapeNames{
     {{BlockingShape::kCenter, "center"}, {BlockingShape::kFootprint, "footprint"}}};
 
+/// Where r_b comes from (docs/rt-fmt.md, "Safe preset").
+enum class BlockingRadiusRule {
+  kScene,     ///< blocking_radius (by default the scene's r_b), the same for every obstacle
+  kObstacle,  ///< per obstacle: robot radius + its circumradius + blocking_margin (safe)
+};
+inline constexpr EnumTable<BlockingRadiusRule, 2> kBlockingRadiusRuleNames{
+    {{BlockingRadiusRule::kScene, "scene"}, {BlockingRadiusRule::kObstacle, "obstacle"}}};
 /// Whether a sensed obstacle also blocks along its observed velocity (docs/rt-fmt.md, "Safe
 /// preset"): at centre + velocity * t for t in (0, prediction_horizon_s].
 enum class PredictiveBlocking { kOff, kOn };
@@ -97,6 +104,14 @@ enum class ReopenGuardMoving { kFail, kWait };
 inline constexpr EnumTable<ReopenGuardMoving, 2> kReopenGuardMovingNames{
     {{ReopenGuardMoving::kFail, "fail"}, {ReopenGuardMoving::kWait, "wait"}}};
 
+/// Whether the plan is checked in time before the robot follows it (docs/rt-fmt.md, "Time
+/// check"): the robot driving the path at robot_speed against every sensed obstacle moving on
+/// at its observed velocity, over time_check_horizon_s. On a conflict the robot waits at the
+/// root if the root stays clear, else it drives to the nearest refuge (a tree node it reaches
+/// and can stand at, clear for the rest of the horizon).
+enum class TimeCheck { kOff, kOn };
+inline constexpr EnumTable<TimeCheck, 2> kTimeCheckNames{
+    {{TimeCheck::kOff, "off"}, {TimeCheck::kOn, "on"}}};
 /// Which text the `auto` switches follow; `safe` is ours (docs/rt-fmt.md, "Safe preset").
 enum class RtFmtPreset { kReferenceCode, kPaper, kSafe };
 inline constexpr EnumTable<RtFmtPreset, 3> kRtFmtPresetNames{
@@ -118,6 +133,8 @@ struct RtFmtParams {
   RootHandBack rootHandBack = RootHandBack::kAllow;
   RootBlocking rootBlocking = RootBlocking::kBlocked;
   BlockingShape blockingShape = BlockingShape::kCenter;
+  BlockingRadiusRule blockingRadiusRule = BlockingRadiusRule::kScene;
+  double blockingMargin = 0.4;  ///< [m] beyond contact, with blocking_radius_rule=obstacle
   PredictiveBlocking predictiveBlocking = PredictiveBlocking::kOff;
   double predictionHorizonS = 0.5;  ///< H of predictive blocking [s]
   EdgeGuard edgeGuard = EdgeGuard::kOff;
@@ -134,6 +151,24 @@ struct RtFmtParams {
   /// waits at the root for at most this many ticks, then takes the detour.
   std::int64_t detourPatienceTicks = 0;
   double detourTolerance = 0.05;
+  TimeCheck timeCheck = TimeCheck::kOff;
+  double timeCheckHorizonS = 6.0;  ///< how far ahead the time check looks [s]
+  double timeCheckMargin = 0.25;   ///< clearance beyond the robot's radius it keeps [m]
+  /// A wait (at the root or a refuge) must stay clear this long [s]: an obstacle that would
+  /// reach a waiting robot later than the horizon still rules the wait out.
+  double timeCheckStandS = 15.0;
+  /// The robot's top speed, which the time check assumes it drives at [m/s]; default: the
+  /// scene's robot speed.
+  double robotSpeed = 1.0;
+  std::int64_t refugeSearchNodes = 1024;  ///< most tree nodes one refuge search visits
+  /// With time_check=on, the robot waits up to this many ticks for a detour around a
+  /// predictable moving obstacle to become unnecessary (detour waiting, detour_tolerance).
+  std::int64_t timeCheckPatienceTicks = 1000;
+  double timeCheckTolerance = 0.02;  ///< its detour_tolerance
+  /// An obstacle is predictable once its observed velocity has stayed within
+  /// predictable_tolerance [m/s] of one value for this many consecutive contexts.
+  std::int64_t predictableAfter = 25;
+  double predictableTolerance = 0.05;
   std::int64_t maxTrialsPerSample = 1000;
 
   /// The declared parameters. `preset` chooses the defaults of the switches whose value is

@@ -105,10 +105,31 @@ void RtFmt::generatePath() {
       path_ = candidate;
     }
   }
-  if (global && params_.detourPatienceTicks > 0 && path_.size() >= 2 && waitForDetour()) {
+  // Detour waiting: by detour_patience_ticks, or with time_check while a predictable moving
+  // obstacle is sensed (one that will pass); the projection is followed in either case.
+  const bool timeChecked = params_.timeCheck == TimeCheck::kOn;
+  std::int64_t patience = params_.detourPatienceTicks;
+  if (timeChecked && patience == 0 && predictableMoverSensed()) {
+    patience = params_.timeCheckPatienceTicks;
+  }
+  const double tolerance =
+      params_.detourPatienceTicks > 0 ? params_.detourTolerance : params_.timeCheckTolerance;
+  if (global && (params_.detourPatienceTicks > 0 || timeChecked) && path_.size() >= 2 &&
+      waitForDetour(patience, tolerance)) {
     path_.resize(1);  // stay at the root: the obstacle may pass before the detour pays
     reachesGoal = false;
     ++detourWaits_;
+  }
+  // time_check=on: a plan that meets a predictable obstacle in time becomes a wait or the
+  // way to a refuge. Evasion then answers only for the obstacles the check does not follow,
+  // unless the check found no answer.
+  bool evadeAll = true;
+  if (params_.timeCheck == TimeCheck::kOn && !sensedObstacles_.empty()) {
+    const TimeCheckResult result = applyTimeCheck();
+    if (result == TimeCheckResult::kChanged) {
+      reachesGoal = false;
+    }
+    evadeAll = result == TimeCheckResult::kNoAnswer;
   }
   if (params_.edgeGuard == EdgeGuard::kOn && path_.size() >= 2 && firstEdgeIsUnsafe()) {
     // edge_guard=on: the first edge passes within the robot's radius of a sensed obstacle's
@@ -118,7 +139,7 @@ void RtFmt::generatePath() {
     ++edgeGuardStops_;
   }
   if (params_.evasion == Evasion::kOn && path_.size() < 2) {
-    const std::int32_t step = evasionStep();
+    const std::int32_t step = evasionStep(evadeAll);
     if (step != kNone) {
       path_ = {root_, static_cast<Id>(step)};
       reachesGoal = false;
@@ -138,7 +159,7 @@ void RtFmt::generatePath() {
   }
 }
 
-bool RtFmt::waitForDetour() {
+bool RtFmt::waitForDetour(std::int64_t patienceTicks, double tolerance) {
   // The projected executed cost: what the robot has driven plus the tree's cost to the goal.
   // Following a path keeps it constant; a rewiring around a blocked region raises it by the
   // detour's extra length, and it falls back when the obstacle has passed and Q_r restores
@@ -149,12 +170,12 @@ bool RtFmt::waitForDetour() {
     return false;  // the path is blocked: blocked_path decides
   }
   const double projection = travelled_ + goalCost;
-  if (projection <= bestProjection_ * (1.0 + params_.detourTolerance)) {
+  if (projection <= bestProjection_ * (1.0 + tolerance)) {
     bestProjection_ = std::min(bestProjection_, projection);
     detourWaited_ = 0;
     return false;
   }
-  if (detourWaited_ < params_.detourPatienceTicks) {
+  if (detourWaited_ < patienceTicks) {
     ++detourWaited_;
     return true;
   }
@@ -177,29 +198,34 @@ bool RtFmt::segmentIsUnsafe(const Vec2& a, const Vec2& b) const {
 double RtFmt::clearance(const Vec2& p) const {
   double nearest = kInf;
   std::vector<Vec2> centres;
-  for (const ObstacleObservation& o : sensedObstacles_) {
-    blockingCentres(o, params_, centres);
+  for (std::size_t i = 0; i < sensedObstacles_.size(); ++i) {
+    blockingCentresOf(i, centres);
     for (const Vec2& c : centres) {
-      nearest = std::min(nearest, distanceToFootprint(p, c, o.shape));
+      nearest = std::min(nearest, distanceToFootprint(p, c, sensedObstacles_[i].shape));
     }
   }
   return nearest;
 }
 
-std::int32_t RtFmt::evasionStep() const {
+std::int32_t RtFmt::evasionStep(bool fromPredictable) const {
   // Only when the root is where an obstacle blocks (now or, with prediction, soon): then the
   // root's child with the largest clearance, if it gains clearance and its edge is safe.
+  // Without fromPredictable the obstacles time_check follows do not count as a threat.
   const Vec2& here = position_[root_];
-  const bool threatened =
-      params_.evasionDistance > 0.0
-          ? clearance(here) < params_.evasionDistance
-          : std::any_of(sensedObstacles_.begin(), sensedObstacles_.end(), [&](const auto& o) {
-              std::vector<Vec2> centres;
-              blockingCentres(o, params_, centres);
-              return std::any_of(centres.begin(), centres.end(), [&](const Vec2& c) {
-                return obstructs(here, c, o.shape, params_);
-              });
-            });
+  bool threatened = false;
+  std::vector<Vec2> centres;
+  for (std::size_t i = 0; i < sensedObstacles_.size() && !threatened; ++i) {
+    if (!fromPredictable && params_.timeCheck == TimeCheck::kOn && predictable(i)) {
+      continue;
+    }
+    const ObstacleObservation& o = sensedObstacles_[i];
+    blockingCentresOf(i, centres);
+    threatened = std::any_of(centres.begin(), centres.end(), [&](const Vec2& c) {
+      return params_.evasionDistance > 0.0
+                 ? distanceToFootprint(here, c, o.shape) < params_.evasionDistance
+                 : obstructs(here, c, o.shape, params_, problem_.robotRadius);
+    });
+  }
   if (!threatened) {
     return kNone;
   }
@@ -216,6 +242,7 @@ std::int32_t RtFmt::evasionStep() const {
 }
 
 void RtFmt::handOverRoot(const Vec2& robot) {
+  robot_ = robot;
   // UpdateRoot: within r_robot of the root, the next path node becomes the root (3.13).
   if (path_.size() < 2 || (robot - position_[path_[0]]).norm() >= problem_.robotRadius) {
     return;

@@ -35,6 +35,7 @@ void RtFmt::updateContext(const PlannerContext& context) {
   // (the order in which the code blocks them), the freed ones in any order (unblocking
   // gives the same flags and costs in every order).
   ++sensedEpoch_;
+  trackObstacles(context.obstacles);
   sensedObstacles_ = context.obstacles;
   sensedMoving_ =
       std::any_of(context.obstacles.begin(), context.obstacles.end(),
@@ -45,11 +46,12 @@ void RtFmt::updateContext(const PlannerContext& context) {
   const bool rootExempt = params_.rootBlocking == RootBlocking::kExempt;
   contextRoot_ = static_cast<std::int32_t>(root_);
   const bool byCentre = params_.blockingShape == BlockingShape::kCenter;
-  for (const ObstacleObservation& obstacle : context.obstacles) {
+  for (std::size_t i = 0; i < sensedObstacles_.size(); ++i) {
     // blocking_shape=footprint queries r_b plus the circumradius and keeps the nodes within
     // r_b of the footprint; center keeps every node of the r_b query (the code's rule).
-    const double queryRadius = blockingQueryRadius(obstacle.shape, params_);
-    blockingCentres(obstacle, params_, blockingCentres_);
+    const ObstacleObservation& obstacle = sensedObstacles_[i];
+    const double queryRadius = blockingQueryRadius(obstacle.shape, params_, problem_.robotRadius);
+    blockingCentresOf(i, blockingCentres_);
     for (const Vec2& centre : blockingCentres_) {
       blockingHits_.clear();
       blockingGrid_.appendWithin(centre, queryRadius, blockingHits_);
@@ -58,7 +60,8 @@ void RtFmt::updateContext(const PlannerContext& context) {
           continue;  // root_blocking=exempt
         }
         if (inTree_[x] != 0 && sensedStamp_[x] != sensedEpoch_ &&
-            (byCentre || obstructs(position_[x], centre, obstacle.shape, params_))) {
+            (byCentre ||
+             obstructs(position_[x], centre, obstacle.shape, params_, problem_.robotRadius))) {
           sensedStamp_[x] = sensedEpoch_;
           obstructedNow_.push_back(x);
           if (obstructed_[x] == 0) {

@@ -1,11 +1,10 @@
 #include "rtplan/planner_kit/reserve.hpp"
 
-#include <sys/resource.h>
-
 #include <cstdint>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 namespace rtplan {
 namespace {

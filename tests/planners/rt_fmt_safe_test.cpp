@@ -128,7 +128,10 @@ TEST(RtFmtDetourWaiting, WaitsAtMostThePatienceInARowAndReachesTheGoal) {
   config.experiment = Experiment::kDynamic;
   config.samples = 4500;
   config.seed = 1;
-  config.plannerParams = {{"preset", "safe"}, {"detour_patience_ticks", std::to_string(kPatience)}};
+  // time_check=off: its own detour waiting (time_check_patience_ticks) stays out of this.
+  config.plannerParams = {{"preset", "safe"},
+                          {"time_check", "off"},
+                          {"detour_patience_ticks", std::to_string(kPatience)}};
   std::uint64_t waits = 0;
   std::int64_t inARow = 0;
   std::int64_t longest = 0;
@@ -149,7 +152,7 @@ TEST(RtFmtDetourWaiting, WaitsAtMostThePatienceInARowAndReachesTheGoal) {
   EXPECT_GT(waits, 0U);
   EXPECT_LE(longest, kPatience);
 
-  config.plannerParams = {{"preset", "safe"}};  // off by default: never waits
+  config.plannerParams = {{"preset", "safe"}, {"time_check", "off"}};  // 0: never waits
   std::uint64_t defaultWaits = 0;
   testing::runTicked(testing::scenario("mine"), testing::builtins().planners.get("rt_fmt"), config,
                      [&](const Planner& planner, std::int64_t /*tick*/) {

@@ -185,16 +185,21 @@ TEST(RtFmt, ReopenGuardEndsTheEndlessReopenCycle) {
 TEST(RtFmt, ReopenGuardWaitsWhileAMovingObstacleCutsTheGoalOff) {
   // narrow_passage, safe preset: the shuttle in the corridor cuts the goal off for a while.
   // With the guard's plain rule the trial ends as planner_failed; with wait (the safe
-  // preset's value) the robot gets through (docs/hard-cases.md, suite repetition 6).
+  // preset's value) the robot gets through (docs/hard-cases.md, suite repetition 6). The safe
+  // preset as it was then: the scene's r_b and no time_check, under which this trial meets
+  // the cut-off.
   TrialConfig config;
   config.experiment = Experiment::kDynamic;
   config.samples = 4500;
   config.seed = 6621945103490291378ULL;
-  config.plannerParams = {{"preset", "safe"}, {"reopen_guard_moving", "fail"}};
+  const ParamOverrides before = {
+      {"preset", "safe"}, {"blocking_radius_rule", "scene"}, {"time_check", "off"}};
+  config.plannerParams = before;
+  config.plannerParams["reopen_guard_moving"] = "fail";
   const TrialRecord failing = testing::runBuiltin("narrow_passage", "rt_fmt", config).record;
   EXPECT_EQ(failing.status, TrialStatus::kPlannerFailed);
   EXPECT_THAT(failing.failureReason, HasSubstr("reopen cycle"));
-  config.plannerParams = {{"preset", "safe"}};
+  config.plannerParams = before;
   const TrialRecord waiting = testing::runBuiltin("narrow_passage", "rt_fmt", config).record;
   EXPECT_EQ(waiting.status, TrialStatus::kReachedGoal);
 }

@@ -1,0 +1,138 @@
+// RT-FMT's time_check (docs/rt-fmt.md, "Time check"): a predictable truck crossing the robot's
+// way is waited for instead of driven around, an oncoming one in a corridor is let past from a
+// side bay, and only obstacles that move steadily are predicted.
+#include <algorithm>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "rt_fmt/rt_fmt.hpp"
+#include "rtplan/environments/scenario_io.hpp"
+#include "rtplan/framework/trial.hpp"
+#include "test_support.hpp"
+
+namespace rtplan {
+namespace {
+
+using ::testing::IsEmpty;
+
+/// An open 40 m x 20 m arena crossed west to east; `obstacles` is the scenario's
+/// dynamic_obstacles array and `walls` its boxes.
+Scenario arena(const std::string& walls, const std::string& obstacles) {
+  return environments::parseScenario(R"({
+    "format": "rtplan-scenario/1", "name": "time_check_arena",
+    "bounds": {"x": [-20, 20], "y": [-10, 10]},
+    "start": [-17, 0], "goal": [17, 0],
+    "robot": {"radius": 0.5, "speed": 2.0}, "goal_tolerance": 0.5,
+    "blocking_radius": 2.0, "sensing_range": 30.0,
+    "obstacles": {"boxes": [)" + walls + R"(]},
+    "dynamic_obstacles": [)" + obstacles +
+                                         R"(]})",
+                                     "time_check_arena");
+}
+
+struct TimedRun {
+  TrialRecord record;
+  std::uint64_t waits = 0;
+  std::uint64_t refuges = 0;
+  std::size_t mostPredictable = 0;
+};
+
+TimedRun run(const Scenario& scenario, Experiment experiment, const ParamOverrides& params) {
+  TrialConfig config;
+  config.experiment = experiment;
+  config.samples = 3000;
+  config.seed = 3;
+  config.timeLimitS = 120.0;
+  config.plannerParams = params;
+  TimedRun out;
+  out.record = testing::runTicked(
+                   scenario, testing::builtins().planners.get("rt_fmt"), config,
+                   [&](const Planner& planner, std::int64_t tick) {
+                     ASSERT_THAT(planner.checkInvariants(), IsEmpty()) << "tick " << tick;
+                     const auto& p = dynamic_cast<const planners::RtFmt&>(planner);
+                     out.waits = p.timeCheckWaits();
+                     out.refuges = p.refugeMoves();
+                     out.mostPredictable = std::max(out.mostPredictable, p.predictableSensed());
+                   })
+                   .record;
+  return out;
+}
+
+// A 2 x 4 m truck drives north across the robot's way at x = 0, at 2 m/s, reaching y = 0
+// when the robot (2 m/s from x = -17) would: it has to wait for the truck or go around it.
+const char* const kCrossingTruck = R"({"name": "truck", "shape": {"type": "box", "size": [2, 4]},
+    "start": [0, -17], "collides_with_static": false,
+    "motion": {"model": "straight_line", "speed": 2.0, "direction": [0, 1]}})";
+
+TEST(RtFmtTimeCheck, WaitsForACrossingTruckInsteadOfDrivingAroundIt) {
+  const Scenario scene = arena("", kCrossingTruck);
+  const TimedRun calm = run(scene, Experiment::kMoveAtOnce, {{"preset", "safe"}});
+  const TimedRun safe = run(scene, Experiment::kDynamic, {{"preset", "safe"}});
+  ASSERT_EQ(calm.record.status, TrialStatus::kReachedGoal);
+  ASSERT_EQ(safe.record.status, TrialStatus::kReachedGoal);
+  EXPECT_GT(safe.waits, 0U);
+  EXPECT_EQ(safe.mostPredictable, 1U);
+  ASSERT_TRUE(safe.record.minClearance.has_value());
+  EXPECT_GT(*safe.record.minClearance, 0.0);
+  // Waiting costs time, not distance: the way is the one driven without the truck.
+  EXPECT_LT(safe.record.executedCost, 1.02 * calm.record.executedCost);
+  EXPECT_GT(*safe.record.arrivalTimeS, *calm.record.arrivalTimeS + 0.5);
+
+  const TimedRun off =
+      run(scene, Experiment::kDynamic, {{"preset", "safe"}, {"time_check", "off"}});
+  EXPECT_EQ(off.waits, 0U);
+}
+
+TEST(RtFmtTimeCheck, LetsAnOncomingTruckPassFromASideBay) {
+  // A corridor 3 m wide along y = 0 with a bay at x in [-3, 3] reaching y = -6, and a truck
+  // 1.6 m wide coming west at 1.5 m/s: too wide to pass beside, so the robot must wait in the
+  // bay (the refuge) until the truck is by.
+  const std::string walls = R"(
+      {"name": "north", "min": [-20, 1.5], "max": [20, 10]},
+      {"name": "south west", "min": [-20, -10], "max": [-3, -1.5]},
+      {"name": "south east", "min": [3, -10], "max": [20, -1.5]},
+      {"name": "bay floor", "min": [-3, -10], "max": [3, -6]})";
+  const Scenario scene = arena(walls, R"({"name": "truck", "shape": {"type": "box",
+      "size": [4, 1.6]}, "start": [19, 0], "collides_with_static": false,
+      "motion": {"model": "straight_line", "speed": 1.5, "direction": [-1, 0]}})");
+  const TimedRun safe = run(scene, Experiment::kDynamic, {{"preset", "safe"}});
+  EXPECT_EQ(safe.record.status, TrialStatus::kReachedGoal) << safe.record.failureReason;
+  EXPECT_GT(safe.refuges, 0U);
+  ASSERT_TRUE(safe.record.minClearance.has_value());
+  EXPECT_GT(*safe.record.minClearance, 0.0);
+  EXPECT_FALSE(safe.record.collision.has_value());
+}
+
+TEST(RtFmtTimeCheck, PredictsOnlyObstaclesThatMoveSteadily) {
+  // The maze's random walkers keep turning: none of them is ever predictable, so time_check
+  // leaves a maze trial exactly as it is without it.
+  TrialConfig config;
+  config.experiment = Experiment::kDynamic;
+  config.samples = 1500;
+  config.seed = 5;
+  config.plannerParams = {{"preset", "safe"}};
+  std::size_t predictable = 0;
+  const auto rtFmt = testing::builtins().planners.get("rt_fmt");
+  const TrialRecord on =
+      testing::runTicked(testing::scenario("maze"), rtFmt, config,
+                         [&](const Planner& planner, std::int64_t) {
+                           predictable = std::max(
+                               predictable,
+                               dynamic_cast<const planners::RtFmt&>(planner).predictableSensed());
+                         })
+          .record;
+  EXPECT_EQ(predictable, 0U);
+  config.plannerParams["time_check"] = "off";
+  const TrialRecord off = testing::runBuiltin("maze", "rt_fmt", config).record;
+  EXPECT_EQ(on.executedCost, off.executedCost);
+  EXPECT_EQ(on.ticks, off.ticks);
+  // predictable_after=0 trusts every prediction, and the walkers' then change the trial.
+  config.plannerParams = {{"preset", "safe"}, {"predictable_after", "0"}};
+  const TrialRecord trusting = testing::runBuiltin("maze", "rt_fmt", config).record;
+  EXPECT_NE(trusting.ticks, on.ticks);
+}
+
+}  // namespace
+}  // namespace rtplan
