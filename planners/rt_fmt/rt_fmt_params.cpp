@@ -40,7 +40,7 @@ ParamSchema RtFmtParams::schema() {
                      "r_b is blocking_radius for every obstacle (scene, as the code and the "
                      "paper) or, per obstacle, the robot's radius + the obstacle's circumradius "
                      "+ blocking_margin (obstacle; safe)")
-      .addReal("blocking_margin", 0.4, 0.0, 1e3,
+      .addReal("blocking_margin", 0.5, 0.0, 1e3,
                "clearance [m] beyond contact that blocking_radius_rule=obstacle adds")
       .addEnumOrAuto("predictive_blocking", kPredictiveBlockingNames,
                      "also block along the obstacle's velocity over prediction_horizon_s (on; "

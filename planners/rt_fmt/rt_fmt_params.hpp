@@ -134,7 +134,7 @@ struct RtFmtParams {
   RootBlocking rootBlocking = RootBlocking::kBlocked;
   BlockingShape blockingShape = BlockingShape::kCenter;
   BlockingRadiusRule blockingRadiusRule = BlockingRadiusRule::kScene;
-  double blockingMargin = 0.4;  ///< [m] beyond contact, with blocking_radius_rule=obstacle
+  double blockingMargin = 0.5;  ///< [m] beyond contact, with blocking_radius_rule=obstacle
   PredictiveBlocking predictiveBlocking = PredictiveBlocking::kOff;
   double predictionHorizonS = 0.5;  ///< H of predictive blocking [s]
   EdgeGuard edgeGuard = EdgeGuard::kOff;
