@@ -173,6 +173,8 @@ class RtFmt final : public Planner, public TreeObservable {
   /// Whether sensed obstacle i has moved steadily for predictable_after contexts.
   bool predictable(std::size_t obstacle) const;
   bool predictableMoverSensed() const;
+  /// r_b for sensed obstacle i (blocking_radius_rule).
+  double blockingRadiusOf(std::size_t obstacle) const;
   /// The centres sensed obstacle i blocks around (rt_fmt_blocking.hpp).
   void blockingCentresOf(std::size_t obstacle, std::vector<Vec2>& centres) const;
   /// Whether the robot keeps its clearance from every sensed obstacle, moving on at its

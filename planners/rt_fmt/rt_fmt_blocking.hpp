@@ -44,21 +44,12 @@ inline double segmentDistanceToFootprint(const Vec2& a, const Vec2& b, const Vec
   return std::max(0.0, distanceToSegment(centre, a, b) - std::get<DiscShape>(shape).radius);
 }
 
-/// r_b for this obstacle: the parameter (blocking_radius_rule=scene), or the distance at which
-/// the robot's disc touches the obstacle's circumscribed disc plus blocking_margin (obstacle).
-inline double blockingRadiusOf(const ObstacleShape& shape, const RtFmtParams& params,
-                               double robotRadius) {
-  return params.blockingRadiusRule == BlockingRadiusRule::kObstacle
-             ? robotRadius + circumradius(shape) + params.blockingMargin
-             : params.blockingRadius;
-}
-
 /// The centres the obstacle blocks around: where it is, and when `extrapolate` (predictive
 /// blocking) its predicted positions centre + velocity * t, t = H k / m for k = 1..m, spaced
 /// at most r_b / 2 apart (so the blocked discs overlap into a sweep) and at most
 /// kMaxPredictionSteps of them.
 inline void blockingCentres(const ObstacleObservation& obstacle, const RtFmtParams& params,
-                            double robotRadius, bool extrapolate, std::vector<Vec2>& centres) {
+                            double rb, bool extrapolate, std::vector<Vec2>& centres) {
   centres.clear();
   centres.push_back(obstacle.center);
   if (!extrapolate) {
@@ -68,9 +59,8 @@ inline void blockingCentres(const ObstacleObservation& obstacle, const RtFmtPara
   if (!(travel > 0.0)) {
     return;
   }
-  const int steps = static_cast<int>(std::min<double>(
-      kMaxPredictionSteps,
-      std::ceil(travel / (0.5 * blockingRadiusOf(obstacle.shape, params, robotRadius)))));
+  const int steps =
+      static_cast<int>(std::min<double>(kMaxPredictionSteps, std::ceil(travel / (0.5 * rb))));
   for (int k = 1; k <= steps; ++k) {
     const double t = params.predictionHorizonS * k / steps;
     centres.push_back(obstacle.center + obstacle.velocity * t);
@@ -79,15 +69,13 @@ inline void blockingCentres(const ObstacleObservation& obstacle, const RtFmtPara
 
 /// The grid query radius about a blocking centre: r_b, plus the circumradius for footprints.
 inline double blockingQueryRadius(const ObstacleShape& shape, const RtFmtParams& params,
-                                  double robotRadius) {
-  const double rb = blockingRadiusOf(shape, params, robotRadius);
+                                  double rb) {
   return params.blockingShape == BlockingShape::kFootprint ? rb + circumradius(shape) : rb;
 }
 
-/// Whether the obstacle's shape at `centre` obstructs the point p.
+/// Whether the obstacle's shape at `centre` obstructs the point p, for this obstacle's r_b.
 inline bool obstructs(const Vec2& p, const Vec2& centre, const ObstacleShape& shape,
-                      const RtFmtParams& params, double robotRadius) {
-  const double rb = blockingRadiusOf(shape, params, robotRadius);
+                      const RtFmtParams& params, double rb) {
   if (params.blockingShape == BlockingShape::kFootprint) {
     return distanceToFootprint(p, centre, shape) < rb;
   }

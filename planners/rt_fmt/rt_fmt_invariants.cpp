@@ -106,7 +106,7 @@ std::vector<std::string> RtFmt::checkInvariants() const {
       blockingCentresOf(k, centres);
       for (const Vec2& c : centres) {
         within = within || obstructs(position_[i], c, sensedObstacles_[k].shape, params_,
-                                     problem_.robotRadius);
+                                     blockingRadiusOf(k));
       }
     }
     if (within != (obstructed_[i] != 0)) {

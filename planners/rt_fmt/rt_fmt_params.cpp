@@ -42,6 +42,8 @@ ParamSchema RtFmtParams::schema() {
                      "+ blocking_margin (obstacle; safe)")
       .addReal("blocking_margin", 0.5, 0.0, 1e3,
                "clearance [m] beyond contact that blocking_radius_rule=obstacle adds")
+      .addReal("erratic_margin", 0.6, 0.0, 1e3,
+               "the clearance instead for an obstacle that time_check cannot predict [m]")
       .addEnumOrAuto("predictive_blocking", kPredictiveBlockingNames,
                      "also block along the obstacle's velocity over prediction_horizon_s (on; "
                      "safe) or not (off, as the code and the paper)")
@@ -73,7 +75,7 @@ ParamSchema RtFmtParams::schema() {
                      "check the plan in time against the sensed obstacles' motion and wait or "
                      "go to a refuge on a conflict (on) or not (off, as the code and the "
                      "paper)")
-      .addReal("time_check_horizon_s", 6.0, 0.1, 60.0,
+      .addReal("time_check_horizon_s", 8.0, 0.1, 60.0,
                "how far ahead [s] time_check follows the robot and the obstacles")
       .addReal("time_check_stand_s", 15.0, 0.0, 600.0,
                "a wait of time_check (at the root or a refuge) must stay clear this long [s]")
@@ -139,6 +141,7 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
       pickSafe("blocking_radius_rule", kBlockingRadiusRuleNames, BlockingRadiusRule::kScene,
                BlockingRadiusRule::kScene, BlockingRadiusRule::kObstacle);
   p.blockingMargin = set.real("blocking_margin");
+  p.erraticMargin = set.real("erratic_margin");
   p.predictiveBlocking =
       pickSafe("predictive_blocking", kPredictiveBlockingNames, PredictiveBlocking::kOff,
                PredictiveBlocking::kOff, PredictiveBlocking::kOn);

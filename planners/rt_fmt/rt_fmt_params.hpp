@@ -135,6 +135,8 @@ struct RtFmtParams {
   BlockingShape blockingShape = BlockingShape::kCenter;
   BlockingRadiusRule blockingRadiusRule = BlockingRadiusRule::kScene;
   double blockingMargin = 0.5;  ///< [m] beyond contact, with blocking_radius_rule=obstacle
+  /// The margin instead for an obstacle that time_check does not predict [m].
+  double erraticMargin = 0.6;
   PredictiveBlocking predictiveBlocking = PredictiveBlocking::kOff;
   double predictionHorizonS = 0.5;  ///< H of predictive blocking [s]
   EdgeGuard edgeGuard = EdgeGuard::kOff;
@@ -152,7 +154,7 @@ struct RtFmtParams {
   std::int64_t detourPatienceTicks = 0;
   double detourTolerance = 0.05;
   TimeCheck timeCheck = TimeCheck::kOff;
-  double timeCheckHorizonS = 6.0;  ///< how far ahead the time check looks [s]
+  double timeCheckHorizonS = 8.0;  ///< how far ahead the time check looks [s]
   double timeCheckMargin = 0.25;   ///< clearance beyond the robot's radius it keeps [m]
   /// A wait (at the root or a refuge) must stay clear this long [s]: an obstacle that would
   /// reach a waiting robot later than the horizon still rules the wait out.

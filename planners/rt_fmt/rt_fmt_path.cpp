@@ -223,7 +223,7 @@ std::int32_t RtFmt::evasionStep(bool fromPredictable) const {
     threatened = std::any_of(centres.begin(), centres.end(), [&](const Vec2& c) {
       return params_.evasionDistance > 0.0
                  ? distanceToFootprint(here, c, o.shape) < params_.evasionDistance
-                 : obstructs(here, c, o.shape, params_, problem_.robotRadius);
+                 : obstructs(here, c, o.shape, params_, blockingRadiusOf(i));
     });
   }
   if (!threatened) {

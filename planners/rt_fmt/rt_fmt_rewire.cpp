@@ -50,7 +50,8 @@ void RtFmt::updateContext(const PlannerContext& context) {
     // blocking_shape=footprint queries r_b plus the circumradius and keeps the nodes within
     // r_b of the footprint; center keeps every node of the r_b query (the code's rule).
     const ObstacleObservation& obstacle = sensedObstacles_[i];
-    const double queryRadius = blockingQueryRadius(obstacle.shape, params_, problem_.robotRadius);
+    const double rb = blockingRadiusOf(i);
+    const double queryRadius = blockingQueryRadius(obstacle.shape, params_, rb);
     blockingCentresOf(i, blockingCentres_);
     for (const Vec2& centre : blockingCentres_) {
       blockingHits_.clear();
@@ -60,8 +61,7 @@ void RtFmt::updateContext(const PlannerContext& context) {
           continue;  // root_blocking=exempt
         }
         if (inTree_[x] != 0 && sensedStamp_[x] != sensedEpoch_ &&
-            (byCentre ||
-             obstructs(position_[x], centre, obstacle.shape, params_, problem_.robotRadius))) {
+            (byCentre || obstructs(position_[x], centre, obstacle.shape, params_, rb))) {
           sensedStamp_[x] = sensedEpoch_;
           obstructedNow_.push_back(x);
           if (obstructed_[x] == 0) {

@@ -56,8 +56,22 @@ bool RtFmt::predictable(std::size_t obstacle) const {
   return params_.predictableAfter == 0 || tracks_[obstacle].runLength >= params_.predictableAfter;
 }
 
+double RtFmt::blockingRadiusOf(std::size_t obstacle) const {
+  // blocking_radius_rule=obstacle: contact distance plus a margin, the wider erratic_margin
+  // for an obstacle time_check cannot predict. Nodes outside r_b can still be joined by an
+  // edge (at most r_n long) that passes closer to the centre, by up to its half-length across:
+  // r_b = sqrt(clear^2 + (r_n / 2)^2) keeps every such edge at least `clear` from it.
+  if (params_.blockingRadiusRule == BlockingRadiusRule::kScene) {
+    return params_.blockingRadius;
+  }
+  const bool erratic = params_.timeCheck == TimeCheck::kOn && !predictable(obstacle);
+  const double clear = problem_.robotRadius + circumradius(sensedObstacles_[obstacle].shape) +
+                       (erratic ? params_.erraticMargin : params_.blockingMargin);
+  return std::hypot(clear, 0.5 * radius_);
+}
+
 void RtFmt::blockingCentresOf(std::size_t obstacle, std::vector<Vec2>& centres) const {
-  blockingCentres(sensedObstacles_[obstacle], params_, problem_.robotRadius,
+  blockingCentres(sensedObstacles_[obstacle], params_, blockingRadiusOf(obstacle),
                   params_.predictiveBlocking == PredictiveBlocking::kOn, centres);
 }
 

@@ -107,7 +107,7 @@ TEST(RtFmtTimeCheck, LetsAnOncomingTruckPassFromASideBay) {
 
 TEST(RtFmtTimeCheck, PredictsOnlyObstaclesThatMoveSteadily) {
   // The maze's random walkers keep turning: none of them is ever predictable, so time_check
-  // leaves a maze trial exactly as it is without it.
+  // never changes a plan there.
   TrialConfig config;
   config.experiment = Experiment::kDynamic;
   config.samples = 1500;
@@ -124,7 +124,11 @@ TEST(RtFmtTimeCheck, PredictsOnlyObstaclesThatMoveSteadily) {
                          })
           .record;
   EXPECT_EQ(predictable, 0U);
+  // Without time_check every obstacle gets blocking_margin; with it, an unpredictable one
+  // gets erratic_margin. Given the same margin, the trials are the same.
   config.plannerParams["time_check"] = "off";
+  config.plannerParams["blocking_margin"] = "0.6";
+  ASSERT_EQ(planners::RtFmtParams{}.erraticMargin, 0.6);
   const TrialRecord off = testing::runBuiltin("maze", "rt_fmt", config).record;
   EXPECT_EQ(on.executedCost, off.executedCost);
   EXPECT_EQ(on.ticks, off.ticks);
