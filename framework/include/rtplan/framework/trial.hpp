@@ -167,8 +167,9 @@ struct TrialResult {
 /// and the sample budget (benchmarks and tests that drive a planner by hand use it too).
 PlanningProblem planningProblem(const Scenario& scenario, std::size_t samples);
 
-/// The parameter defaults a scene suggests to every planner that declares the key: today
-/// `blocking_radius` = the scene's r_b (ParamSet::resolve applies them under the overrides).
+/// The parameter defaults a scene suggests to every planner that declares the key:
+/// `blocking_radius` = the scene's r_b and `robot_speed` = its robot's speed (ParamSet::resolve
+/// applies them under the overrides).
 ParamOverrides sceneParameterDefaults(const Scenario& scenario);
 
 /// The planner's validated parameters for a trial on `scenario`: schema defaults, the
