@@ -161,19 +161,17 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
   const PlannerEntry& planner = registries.planners.get(options.planner);
   const Scenario scenario = environments::resolveScenario(registries.environments, options.scenario,
                                                           parseSets(options.scenarioSets));
-  TrialConfig config;
+  TickSettings ticks;
+  ticks.dt = options.dt;
+  ticks.iterationsPerTick = options.iterationsPerTick;
+  ticks.timeLimitS = options.timeLimitS;
+  ticks.tickBudgetUs = options.tickBudgetUs;
+  ticks.tickClock = parseTickClock(options.tickClock).value();  // CLI11 checked the name
+  ticks.wallClockCapS = options.wallClockCapS;
+  TrialConfig config = trialConfigWith(ticks);
   config.experiment = parseExperiment(options.experiment);
   config.samples = options.samples;
   config.seed = options.seed;
-  config.dt = options.dt;
-  config.iterationsPerTick = options.iterationsPerTick;
-  config.timeLimitS = options.timeLimitS;
-  config.wallClockCapS = options.wallClockCapS;
-  config.tickClock = parseTickClock(options.tickClock).value();  // CLI11 checked the name
-  if (options.tickBudgetUs > 0.0) {
-    config.budgetMode = BudgetMode::kWallClock;
-    config.tickBudgetUs = options.tickBudgetUs;
-  }
   config.plannerParams = parseSets(options.plannerSets);
 
   // The replay observes the trial after every tick; without --replay nothing watches it.
@@ -283,7 +281,7 @@ void experiment(const Registries& registries, const std::string& suitePath,
   experiments::Suite suite = experiments::loadSuiteFile(suitePath, registries);
   if (!tickClock.empty()) {
     // Before the sweep: the records' fingerprints carry it, so a resume notices a change.
-    suite.tickClock = parseTickClock(tickClock).value();  // CLI11 checked the name
+    suite.trial.tickClock = parseTickClock(tickClock).value();  // CLI11 checked the name
   }
   experiments::RunOptions options;
   options.reportScript = reportScript;

@@ -82,7 +82,7 @@ Json trialFingerprint(const Suite& suite, const Registries& registries, const Tr
       params[key] = value;
     }
   }
-  const bool wallClock = suite.tickBudgetUs > 0.0;
+  const bool wallClock = suite.trial.tickBudgetUs > 0.0;
   Json fingerprint{
       {"rtplan", RTPLAN_VERSION_STRING},
       {"planner", fmt::format("{} ({} {})", planner.name, planner.provenance.origin,
@@ -92,13 +92,13 @@ Json trialFingerprint(const Suite& suite, const Registries& registries, const Tr
       {"experiment", spec.experiment},
       {"samples", spec.samples},
       {"seed", spec.seed},
-      {"dt", suite.dt},
-      {"n_e", suite.iterationsPerTick},
-      {"time_limit_s", suite.timeLimitS},
+      {"dt", suite.trial.dt},
+      {"n_e", suite.trial.iterationsPerTick},
+      {"time_limit_s", suite.trial.timeLimitS},
       {"budget_mode", wallClock ? "wall_clock" : "iterations"},
-      {"tick_budget_us", wallClock ? suite.tickBudgetUs : 0.0},
-      {"wall_clock_cap_s", suite.wallClockCapS},
-      {"tick_clock", toString(suite.tickClock)},
+      {"tick_budget_us", wallClock ? suite.trial.tickBudgetUs : 0.0},
+      {"wall_clock_cap_s", suite.trial.wallClockCapS},
+      {"tick_clock", toString(suite.trial.tickClock)},
   };
   return fingerprint;
 }

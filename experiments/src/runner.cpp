@@ -64,19 +64,10 @@ metrics::SuiteTrial runOne(const Suite& suite, const Registries& registries,
 }
 
 TrialConfig trialConfigOf(const Suite& suite, const TrialSpec& spec) {
-  TrialConfig config;
+  TrialConfig config = trialConfigWith(suite.trial);
   config.experiment = parseExperiment(spec.experiment);
   config.samples = spec.samples;
   config.seed = spec.seed;
-  config.dt = suite.dt;
-  config.iterationsPerTick = suite.iterationsPerTick;
-  config.timeLimitS = suite.timeLimitS;
-  config.wallClockCapS = suite.wallClockCapS;
-  config.tickClock = suite.tickClock;
-  if (suite.tickBudgetUs > 0.0) {
-    config.budgetMode = BudgetMode::kWallClock;
-    config.tickBudgetUs = suite.tickBudgetUs;
-  }
   config.plannerParams = spec.config->params;
   return config;
 }

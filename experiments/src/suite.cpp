@@ -424,13 +424,14 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
     const Json& t = doc["trial"];
     in.keys(t, "/trial",
             {"dt", "n_e", "time_limit_s", "tick_budget_us", "wall_clock_cap_s", "tick_clock"});
-    if (t.contains("dt")) suite.dt = in.number(t["dt"], "/trial/dt", 1e-4, 1.0);
-    if (t.contains("n_e")) suite.iterationsPerTick = in.integer(t["n_e"], "/trial/n_e", 1, 1000000);
+    if (t.contains("dt")) suite.trial.dt = in.number(t["dt"], "/trial/dt", 1e-4, 1.0);
+    if (t.contains("n_e"))
+      suite.trial.iterationsPerTick = in.integer(t["n_e"], "/trial/n_e", 1, 1000000);
     if (t.contains("time_limit_s")) {
-      suite.timeLimitS = in.number(t["time_limit_s"], "/trial/time_limit_s", 1e-3, 1e6);
+      suite.trial.timeLimitS = in.number(t["time_limit_s"], "/trial/time_limit_s", 1e-3, 1e6);
     }
     if (t.contains("tick_budget_us")) {
-      suite.tickBudgetUs = in.number(t["tick_budget_us"], "/trial/tick_budget_us", 0.0, 1e7);
+      suite.trial.tickBudgetUs = in.number(t["tick_budget_us"], "/trial/tick_budget_us", 0.0, 1e7);
     }
     if (t.contains("tick_clock")) {
       const std::string name = in.string(t["tick_clock"], "/trial/tick_clock");
@@ -439,12 +440,13 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
         in.fail("/trial/tick_clock",
                 fmt::format("expected \"thread_cpu\" or \"monotonic\", found \"{}\"", name));
       }
-      suite.tickClock = *clock;
+      suite.trial.tickClock = *clock;
     }
     if (t.contains("wall_clock_cap_s")) {
-      suite.wallClockCapS = in.number(t["wall_clock_cap_s"], "/trial/wall_clock_cap_s", 0.0, 1e7);
+      suite.trial.wallClockCapS =
+          in.number(t["wall_clock_cap_s"], "/trial/wall_clock_cap_s", 0.0, 1e7);
     }
-    const double ticks = std::ceil(suite.timeLimitS / suite.dt);
+    const double ticks = std::ceil(suite.trial.timeLimitS / suite.trial.dt);
     if (ticks > static_cast<double>(kMaxTicks)) {
       in.fail("/trial/time_limit_s",
               fmt::format("time_limit_s / dt = {} ticks per trial, more than the limit of {}",

@@ -100,6 +100,20 @@ PlanningProblem planningProblem(const Scenario& scenario, std::size_t samples) {
   return problem;
 }
 
+TrialConfig trialConfigWith(const TickSettings& settings) {
+  TrialConfig config;
+  config.dt = settings.dt;
+  config.iterationsPerTick = settings.iterationsPerTick;
+  config.timeLimitS = settings.timeLimitS;
+  config.wallClockCapS = settings.wallClockCapS;
+  config.tickClock = settings.tickClock;
+  if (settings.tickBudgetUs > 0.0) {
+    config.budgetMode = BudgetMode::kWallClock;
+    config.tickBudgetUs = settings.tickBudgetUs;
+  }
+  return config;
+}
+
 ParamOverrides sceneParameterDefaults(const Scenario& scenario) {
   // fmt's "{}" is the shortest text that reads back to the same double.
   return {{"blocking_radius", fmt::format("{}", scenario.blockingRadius)},

@@ -150,8 +150,8 @@ TEST(Runner, TheTickClockIsASuiteSettingAndPartOfTheFingerprint) {
   text.replace(text.find(R"("time_limit_s": 60)"), 18,
                R"("time_limit_s": 60, "tick_clock": "monotonic")");
   const Suite monotonic = parseSuite(text, "small.json", testing::builtins());
-  EXPECT_EQ(monotonic.tickClock, TickClock::kMonotonic);
-  EXPECT_EQ(smallSuite().tickClock, TickClock::kThreadCpu);
+  EXPECT_EQ(monotonic.trial.tickClock, TickClock::kMonotonic);
+  EXPECT_EQ(smallSuite().trial.tickClock, TickClock::kThreadCpu);
   const fs::path dir = freshDir("tick_clock");
   runSuite(monotonic, testing::builtins(), dir.string(), quietOptions(2));
   const std::vector<StoredTrial> trials = readTrials((dir / "trials.jsonl").string());

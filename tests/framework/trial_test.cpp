@@ -80,6 +80,26 @@ Scenario openRoom() {
   return s;
 }
 
+TEST(Trial, TickSettingsBuildTheTrialConfigAndATickBudgetSelectsWallClockMode) {
+  TickSettings ticks;
+  ticks.dt = 0.01;
+  ticks.iterationsPerTick = 7;
+  ticks.timeLimitS = 12.5;
+  ticks.tickClock = TickClock::kMonotonic;
+  ticks.wallClockCapS = 3.0;
+  const TrialConfig iterations = trialConfigWith(ticks);
+  EXPECT_EQ(iterations.dt, 0.01);
+  EXPECT_EQ(iterations.iterationsPerTick, 7);
+  EXPECT_EQ(iterations.timeLimitS, 12.5);
+  EXPECT_EQ(iterations.tickClock, TickClock::kMonotonic);
+  EXPECT_EQ(iterations.wallClockCapS, 3.0);
+  EXPECT_EQ(iterations.budgetMode, BudgetMode::kIterations);
+  ticks.tickBudgetUs = 250.0;
+  const TrialConfig wall = trialConfigWith(ticks);
+  EXPECT_EQ(wall.budgetMode, BudgetMode::kWallClock);
+  EXPECT_EQ(wall.tickBudgetUs, 250.0);
+}
+
 TEST(Trial, IterationBudgetIsExactlyNePerTick) {
   auto log = std::make_shared<ScriptedPlanner::Log>();
   TrialConfig config;

@@ -50,14 +50,7 @@ struct Suite {
   std::vector<std::size_t> samples;
   int repetitions = 1;
   std::vector<PlannerConfig> planners;
-  double dt = 0.02;
-  std::int64_t iterationsPerTick = 32;
-  double timeLimitS = 300.0;
-  double tickBudgetUs = 0.0;                    ///< > 0: real-time (wall-clock) mode
-  TickClock tickClock = TickClock::kThreadCpu;  ///< of the records' CPU-time fields
-  /// > 0: a trial still running after this much wall-clock time ends as `timeout`. The wall
-  /// clock then decides where such a trial stops, so its record is not reproducible.
-  double wallClockCapS = 0.0;
+  TickSettings trial;  ///< the suite's "trial" object
   /// Claim sets checked in summary.json (experiments/claims.hpp); none unless named.
   std::vector<std::string> claimSets;
   /// The plugin libraries the suite names ("plugins"), resolved against its folder.

@@ -64,6 +64,24 @@ struct TrialConfig {
   std::function<double()> wallClock;
 };
 
+/// How the trials of a sweep tick and end: a suite's "trial" object, or `rtplan run`'s
+/// options. Both build their TrialConfig from it with trialConfigWith, so the rule that a tick
+/// budget selects the wall-clock mode lives in one place.
+struct TickSettings {
+  double dt = 0.02;                     ///< tick length [s]
+  std::int64_t iterationsPerTick = 32;  ///< N_e
+  double timeLimitS = 300.0;
+  double tickBudgetUs = 0.0;  ///< > 0: real time, a wall-clock budget per tick instead of N_e
+  TickClock tickClock = TickClock::kThreadCpu;  ///< of the records' CPU-time fields
+  /// > 0: a trial still running after this much wall-clock time ends as `timeout`; the wall
+  /// clock then decides where it stops, so its record is not reproducible.
+  double wallClockCapS = 0.0;
+};
+
+/// A TrialConfig that ticks by `settings`; the experiment, task and parameters are the
+/// caller's to set.
+TrialConfig trialConfigWith(const TickSettings& settings);
+
 /// One leg of a goal sequence: from the previous goal (or the start) to the next. Times are
 /// measured from the leg's start, which is the end of the dwell at the previous goal.
 struct LegRecord {
