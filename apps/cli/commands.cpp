@@ -204,6 +204,19 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
       }
     }
   }
+  if (!options.tickTracePath.empty()) {
+    // One row per tick: which ticks were slow, for a plot or a spreadsheet.
+    std::string csv = "tick,time_s,cpu_us\n";
+    for (std::size_t i = 0; i < result.tickCpuUs.size(); ++i) {
+      csv += fmt::format("{},{:.6g},{:.3f}\n", i + 1, static_cast<double>(i + 1) * config.dt,
+                         result.tickCpuUs[i]);
+    }
+    try {
+      writeFileAtomically(options.tickTracePath, csv);
+    } catch (const ConfigError& e) {
+      throw ConfigError(fmt::format("--tick-trace: {}", e.what()));
+    }
+  }
   const TrialRecord& r = result.record;
   if (options.json) {
     out << toJson(r).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';

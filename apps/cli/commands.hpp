@@ -26,8 +26,9 @@ struct RunOptions {
   double wallClockCapS = 0.0;  ///< > 0: end the trial as timeout after this wall-clock time
   bool json = false;
   std::string svgPath;
-  std::string replayPath;  ///< --replay: the trial's replay page (docs/replay.md)
-  std::string pngPath;     ///< --png: the same drawing as a bitmap
+  std::string replayPath;     ///< --replay: the trial's replay page (docs/replay.md)
+  std::string pngPath;        ///< --png: the same drawing as a bitmap
+  std::string tickTracePath;  ///< --tick-trace: each tick's CPU time, as CSV
 };
 
 struct CompareOptions {

@@ -181,6 +181,8 @@ int main(int argc, char** argv) {
                      "write the trial's replay, one self-contained HTML page (docs/replay.md)");
   runCmd->add_option("--png", run.pngPath,
                      "draw the trial to this PNG file too (the SVG rendered by librsvg)");
+  runCmd->add_option("--tick-trace", run.tickTracePath,
+                     "write each tick's planner CPU time to this CSV file (tick,time_s,cpu_us)");
 
   CompareOptions compare;
   auto* compareCmd =

@@ -358,6 +358,7 @@ TrialResult TrialSimulation::result() const {
       wallSpan > 0.0 ? std::clamp((threadCpuSeconds() - shareStartCpuS_) / wallSpan, 0.0, 1.0)
                      : 1.0;
   result.finalTree = planner_->tree();
+  result.tickCpuUs = tickCpuUs_;
   return result;
 }
 

@@ -71,6 +71,26 @@ else
   echo "FAIL: --replay changed the record or wrote no self-contained page"
   failures=$((failures + 1))
 fi
+expect_error "--tick-trace: /nonexistent/dir/t.csv: cannot write" run --scenario wall \
+  --planner rt_fmt --samples 300 --tick-trace /nonexistent/dir/t.csv
+# --tick-trace writes one row per tick, whose maximum is the record's tick_cpu_max_us.
+"$rtplan" run --scenario maze --planner rt_fmt --samples 500 --seed 3 --experiment 3 --json \
+  --time-limit 5 --tick-trace "$tmp/ticks.csv" >"$tmp/traced.json"
+if python3 - "$tmp/traced.json" "$tmp/ticks.csv" <<'PY'
+import csv, json, sys
+record = json.load(open(sys.argv[1]))
+rows = list(csv.DictReader(open(sys.argv[2])))
+assert rows and list(rows[0]) == ["tick", "time_s", "cpu_us"], rows[:1]
+assert [int(r["tick"]) for r in rows] == list(range(1, record["ticks"] + 1))
+assert abs(float(rows[-1]["time_s"]) - record["ticks"] * record["dt"]) < 1e-9
+assert abs(max(float(r["cpu_us"]) for r in rows) - record["tick_cpu_max_us"]) < 1e-3
+PY
+then
+  passed=$((passed + 1))
+else
+  echo "FAIL: --tick-trace wrote no row per tick, or rows that disagree with the record"
+  failures=$((failures + 1))
+fi
 # Whole outputs, not pipes into grep -q: grep stops reading at the first match, and with
 # pipefail rtplan's failed write to the closed pipe (a long list) would fail the check.
 if grep -q "fmt_star" <<<"$("$rtplan" list)" && grep -q "gamma_s" <<<"$("$rtplan" describe fmt_star)"; then

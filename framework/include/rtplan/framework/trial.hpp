@@ -179,6 +179,9 @@ struct TrialResult {
   std::vector<Vec2> executedPath;  ///< the robot's positions, one per tick with motion
   TreeSnapshot finalTree;
   std::vector<std::vector<Vec2>> obstacleTracks;
+  /// Each tick's planner CPU time [µs] on the record's tick clock, in tick order: what the
+  /// record's tick_cpu percentiles summarise (rtplan run --tick-trace writes it).
+  std::vector<double> tickCpuUs;
 };
 
 /// The problem a trial sets a planner up with: the scenario's world, task and robot radius,
