@@ -60,7 +60,7 @@ RtRrtStar::RtRrtStar(const PlanningProblem& problem, const RtRrtStarParams& para
   goalRegion_ = params.goalRegion > 0.0 ? params.goalRegion : robotRadius_;
   // Initialise T with x_a as the root (Algorithm 1). The goal is known before the tree exists,
   // as in [F], so the initial goal is reached only by a node landing within r_g of it.
-  reserveNodes(problem.samples + 2);
+  reserveNodes(std::min<std::size_t>(problem.samples + 2, kReservedNodesCap));
   root_ = addNode(problem.start, kNone);
   restartRootRewiring();
 }
@@ -118,7 +118,8 @@ RtRrtStar::Id RtRrtStar::addNode(const Vec2& x, Id parent) {
 void RtRrtStar::reserveNodes(std::size_t n) {
   // The tree holds at most the sample budget's nodes plus the goals': room claimed once, so
   // that adding a node never copies the per-node arrays nor maps fresh pages in a tick
-  // (planner_kit/reserve.hpp).
+  // (planner_kit/reserve.hpp). Capped at kReservedNodesCap: a budget of millions of attempts
+  // would otherwise touch gigabytes that a trial's time limit never lets the tree fill.
   using planner_kit::reserveTouched;
   index_->reserve(n);
   reserveTouched(position_, n);

@@ -13,6 +13,7 @@
 // the 2 m grid with its 3x3-window truncation). Every difference is also its own parameter;
 // docs/rt-rrt-star.md has the table.
 
+#include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -77,6 +78,8 @@ class RtRrtStar final : public Planner, public TreeObservable {
   void planPathForKSteps();
   std::vector<Id> treePath(Id to) const;
   void reserveNodes(std::size_t n);
+  /// Most nodes reserved up front (about 34 MB of per-node arrays); a larger tree grows.
+  static constexpr std::size_t kReservedNodesCap = std::size_t{1} << 18;
 
   Id addNode(const Vec2& x, Id parent);
   void reparent(Id node, Id newParent);
