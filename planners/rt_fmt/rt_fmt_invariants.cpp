@@ -104,9 +104,9 @@ std::vector<std::string> RtFmt::checkInvariants() const {
     std::vector<Vec2> centres;
     for (std::size_t k = 0; k < sensedObstacles_.size(); ++k) {
       blockingCentresOf(k, centres);
+      const double rb = blockingRadiusOf(k);
       for (const Vec2& c : centres) {
-        within = within || obstructs(position_[i], c, sensedObstacles_[k].shape, params_,
-                                     blockingRadiusOf(k));
+        within = within || obstructs(position_[i], c, sensedObstacles_[k].shape, params_, rb);
       }
     }
     if (within != (obstructed_[i] != 0)) {

@@ -124,7 +124,7 @@ void RtFmt::generatePath() {
   // way to a refuge. Evasion then answers only for the obstacles the check does not follow,
   // unless the check found no answer.
   bool evadeAll = true;
-  if (params_.timeCheck == TimeCheck::kOn && !sensedObstacles_.empty()) {
+  if (timeChecked && !sensedObstacles_.empty()) {
     const TimeCheckResult result = applyTimeCheck();
     if (result == TimeCheckResult::kChanged) {
       reachesGoal = false;

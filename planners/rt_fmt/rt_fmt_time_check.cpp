@@ -1,4 +1,4 @@
-// time_check (ours, docs/rt-fmt.md "Time check"): before the robot follows a plan, follow it
+// time_check (ours, docs/rt-fmt-safe.md "Time check"): before the robot follows a plan, follow it
 // in time. The robot drives the path at robot_speed; every sensed obstacle moves on at its
 // observed velocity. Blocking asks where an obstacle is (or, with prediction, may soon be);
 // this asks whether it will be there when the robot is, so that the robot waits for a truck
@@ -94,8 +94,8 @@ bool RtFmt::predictableMoverSensed() const {
 
 bool RtFmt::legClear(const Vec2& a, const Vec2& b, double t0, double t1) const {
   // Only the predictable obstacles: the prediction of one that keeps turning says little
-  // (measured: following the maze's random walkers too costs 1-3 % more executed cost), and
-  // blocking, the edge guard and evasion look after it.
+  // (measured: trusting the maze's random walkers, predictable_after=0, costs +54.9 % over
+  // Experiment 2 instead of +8.2 %), and blocking, the edge guard and evasion look after it.
   const double keep = problem_.robotRadius + params_.timeCheckMargin;
   for (std::size_t i = 0; i < sensedObstacles_.size(); ++i) {
     const ObstacleObservation& o = sensedObstacles_[i];
