@@ -80,9 +80,11 @@ TEST(RtFmtTimeCheck, WaitsForACrossingTruckInsteadOfDrivingAroundIt) {
   EXPECT_LT(safe.record.executedCost, 1.02 * calm.record.executedCost);
   EXPECT_GT(*safe.record.arrivalTimeS, *calm.record.arrivalTimeS + 0.5);
 
+  // Without the time check the same trial drives around the truck (42.2 m against 33.8 m).
   const TimedRun off =
       run(scene, Experiment::kDynamic, {{"preset", "safe"}, {"time_check", "off"}});
   EXPECT_EQ(off.waits, 0U);
+  EXPECT_GT(off.record.executedCost, 1.1 * calm.record.executedCost);
 }
 
 TEST(RtFmtTimeCheck, LetsAnOncomingTruckPassFromASideBay) {
@@ -112,7 +114,9 @@ TEST(RtFmtTimeCheck, PredictsOnlyObstaclesThatMoveSteadily) {
   config.experiment = Experiment::kDynamic;
   config.samples = 1500;
   config.seed = 5;
-  config.plannerParams = {{"preset", "safe"}};
+  // Without time_check every obstacle gets blocking_margin; with it, an unpredictable one
+  // gets erratic_margin. Given the same margin, the trials must be the same.
+  config.plannerParams = {{"preset", "safe"}, {"erratic_margin", "0.6"}};
   std::size_t predictable = 0;
   const auto rtFmt = testing::builtins().planners.get("rt_fmt");
   const TrialRecord on =
@@ -124,11 +128,7 @@ TEST(RtFmtTimeCheck, PredictsOnlyObstaclesThatMoveSteadily) {
                          })
           .record;
   EXPECT_EQ(predictable, 0U);
-  // Without time_check every obstacle gets blocking_margin; with it, an unpredictable one
-  // gets erratic_margin. Given the same margin, the trials are the same.
-  config.plannerParams["time_check"] = "off";
-  config.plannerParams["blocking_margin"] = "0.6";
-  ASSERT_EQ(planners::RtFmtParams{}.erraticMargin, 0.6);
+  config.plannerParams = {{"preset", "safe"}, {"time_check", "off"}, {"blocking_margin", "0.6"}};
   const TrialRecord off = testing::runBuiltin("maze", "rt_fmt", config).record;
   EXPECT_EQ(on.executedCost, off.executedCost);
   EXPECT_EQ(on.ticks, off.ticks);
