@@ -10,6 +10,7 @@
 #include <mutex>
 #include <ostream>
 #include <set>
+#include <system_error>
 #include <thread>
 
 #include <fmt/format.h>
@@ -348,7 +349,8 @@ std::size_t mergeShards(const std::vector<std::string>& shardDirs, const std::st
   const DirectoryLock folderLock(outDir, "merge --out");
   for (const std::string& dir : shardDirs) {
     const std::string path = (fs::path(dir) / "trials.jsonl").string();
-    if (!fs::exists(path)) {
+    std::error_code unreadable;
+    if (!fs::exists(path, unreadable)) {
       throw ConfigError(fmt::format("merge: '{}' has no trials.jsonl", dir));
     }
     // Inputs are only read: a torn last record (an interrupted shard) is skipped, and said so.

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <system_error>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -345,7 +346,8 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
     if (!registries.environments.contains(name) &&
         !environments::splitScenarioName(registries.environments, name)) {
       const std::filesystem::path path = std::filesystem::path(baseDir) / name;
-      if (!std::filesystem::exists(path)) {
+      std::error_code unreadable;  // a name too long for a path is not a file either
+      if (!std::filesystem::exists(path, unreadable)) {
         in.fail(pointer, fmt::format("'{}' is neither a registered scenario ({}) nor a file", name,
                                      fmt::join(registries.environments.names(), ", ")));
       }

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <system_error>
 #include <utility>
 
 #include <fcntl.h>
@@ -208,7 +209,8 @@ void writeFileAtomically(const std::string& path, std::string_view content) {
 }
 
 AppendFile::AppendFile(const std::string& path) : path_(path) {
-  const bool existed = std::filesystem::exists(path);
+  std::error_code unreadable;  // too long a name: open() below reports it
+  const bool existed = std::filesystem::exists(path, unreadable);
   fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) {
     failWith(path, "cannot write", errno);

@@ -82,6 +82,13 @@ TEST(Suite, BadSuitesNameTheFieldAndTheProblem) {
       "experiments": [1], "samples": [100], "repetitions": 1, )" +
                          fmtPlanner + "}"),
               HasSubstr("/scenarios/0: 'nowhere' is neither a registered scenario"));
+  // A name too long for a file system path is an error too, not a filesystem_error (found by
+  // the suite fuzzer; fuzz/regressions/suite/long-scenario-name.json).
+  const std::string tooLong(5000, 'a');
+  EXPECT_THAT(suiteError(R"({"format": "rtplan-suite/1", "name": "x", "scenarios": [")" + tooLong +
+                         R"("], "experiments": [1], "samples": [100], "repetitions": 1, )" +
+                         fmtPlanner + "}"),
+              HasSubstr("is neither a registered scenario"));
   EXPECT_THAT(suiteError(R"({"format": "rtplan-suite/1", "name": "x", "scenarios": ["wall"],
       "experiments": [4], "samples": [100], "repetitions": 1, )" +
                          fmtPlanner + "}"),
