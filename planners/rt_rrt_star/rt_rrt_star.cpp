@@ -135,6 +135,12 @@ void RtRrtStar::reserveNodes(std::size_t n) {
   reserveTouched(nearFirst_, n);
   reserveTouched(nearCount_, n);
   reserveTouched(nearEpoch_, n);
+  // The first block of X_near lists holds about two balls of k_max per node: the kept lists
+  // of a steady-state tree of this size (later blocks, if any, are claimed when needed).
+  nearBlocks_.emplace_back();
+  reserveTouched(nearBlocks_.back(),
+                 std::max(kNearBlock,
+                          std::min(n * 2 * static_cast<std::size_t>(params_.kMax), kNearArenaCap)));
 }
 
 double RtRrtStar::rootCost() const { return blocked_[root_] ? kInf : 0.0; }

@@ -171,6 +171,7 @@ class RtRrtStar final : public Planner, public TreeObservable {
   // fixed-capacity blocks that are reused and never reallocated (no tick pays for copying a
   // grown arena); nearEpoch_[x] == nearCacheEpoch_ marks a valid list.
   static constexpr std::size_t kNearBlock = 4096;
+  static constexpr std::size_t kNearArenaCap = std::size_t{1} << 20;  // entries of block 0
   std::vector<std::vector<Near>> nearBlocks_;
   std::size_t nearBlocksUsed_ = 0;  // blocks [0, used) hold lists of the current epoch
   std::vector<const Near*> nearFirst_;

@@ -63,5 +63,43 @@ TEST(ReserveTouched, FillingTheRoomMapsNoFreshPages) {
   EXPECT_LT(touchedFaults, kPages / 20);
 }
 
+// A type whose default constructor writes nothing, as Eigen's fixed-size vectors: resizing a
+// vector of them touches no page, so reserveTouched must write the pages itself.
+struct Uninitialised {
+  Uninitialised() {}  // NOLINT(modernize-use-equals-default): = default would zero-initialise
+  explicit Uninitialised(double value) : x(value), y(value) {}
+  double x;
+  double y;
+};
+
+TEST(ReserveTouched, TouchesThePagesOfATypeThatItsConstructorLeavesUninitialised) {
+  constexpr std::size_t kCount = std::size_t{1} << 19;
+  constexpr long kPages = static_cast<long>(kCount * sizeof(Uninitialised) / 4096);
+  std::vector<Uninitialised> plain;
+  plain.reserve(kCount);
+  plain.resize(kCount);  // maps (almost) nothing: the constructor writes nothing
+  plain.clear();
+  long before = minorFaults();
+  for (std::size_t i = 0; i < kCount; ++i) {
+    plain.emplace_back(1.0);
+  }
+  const long plainFaults = minorFaults() - before;
+  if (plainFaults < kPages / 2) {
+    GTEST_SKIP() << "only " << plainFaults << " faults for " << kPages
+                 << " pages: the kernel maps this region in huge pages, nothing to measure";
+  }
+
+  std::vector<Uninitialised> touched = {Uninitialised(3.0)};
+  planner_kit::reserveTouched(touched, kCount);
+  ASSERT_EQ(touched.size(), 1U);
+  EXPECT_EQ(touched[0].x, 3.0);
+  before = minorFaults();
+  for (std::size_t i = 1; i < kCount; ++i) {
+    touched.emplace_back(1.0);
+  }
+  const long touchedFaults = minorFaults() - before;
+  EXPECT_LT(touchedFaults, kPages / 20);
+}
+
 }  // namespace
 }  // namespace rtplan

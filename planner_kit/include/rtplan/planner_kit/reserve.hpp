@@ -21,7 +21,17 @@ void reserveTouched(std::vector<T>& v, std::size_t n) {
   }
   const std::size_t kept = v.size();
   v.reserve(n);
-  v.resize(n);  // value-initialises, so every page of the new room is written once
+  v.resize(n);
+  // Value-initialisation writes nothing for a type whose default constructor leaves it
+  // uninitialised (Eigen's vectors), so one byte of every page is written explicitly, with
+  // the value it holds: the objects are unchanged, and an unsigned char may be read even
+  // when indeterminate.
+  constexpr std::size_t kPage = 4096;
+  auto* bytes = reinterpret_cast<volatile unsigned char*>(v.data() + kept);
+  const std::size_t length = (n - kept) * sizeof(T);
+  for (std::size_t i = 0; i < length; i += kPage) {
+    bytes[i] = bytes[i];
+  }
   v.resize(kept);
 }
 
