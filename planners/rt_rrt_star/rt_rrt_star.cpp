@@ -129,6 +129,7 @@ void RtRrtStar::reserveNodes(std::size_t n) {
   reserveTouched(children_, n);
   reserveTouched(cost_, n);
   reserveTouched(nodeStamp_, n);
+  staleStack_.reserve(kLocalStaleLimit + 64);
   reserveTouched(blocked_, n);
   reserveTouched(qsEpoch_, n);
   reserveTouched(deadEpoch_, n);
@@ -184,9 +185,30 @@ void RtRrtStar::reparent(Id node, Id newParent) {
     nodeStamp_[node] = costStamp_;
     ++counters_.nodeUpdates;
   } else {
-    invalidateCosts();  // the subtree's costs changed: recomputed lazily
+    staleRoots_.assign(1, node);
+    staleSubtrees(staleRoots_);  // the subtree's costs changed: recomputed lazily
   }
   reviveAncestors(newParent);
+}
+
+void RtRrtStar::staleSubtrees(const std::vector<Id>& nodes) {
+  // A cached cost is right as long as no node on its root path changed (its parent, edge or
+  // blocked flag): the lazy walk recomputes it from the same sums in the same order. So only
+  // the subtrees below the changed nodes need to go stale. They are walked when small; a
+  // large one (a change near the root) makes every cost stale instead, in O(1).
+  std::vector<Id>& stack = staleStack_;
+  stack.assign(nodes.begin(), nodes.end());
+  std::size_t visited = 0;
+  while (!stack.empty()) {
+    if (++visited > kLocalStaleLimit) {
+      invalidateCosts();
+      return;
+    }
+    const Id x = stack.back();
+    stack.pop_back();
+    nodeStamp_[x] = 0;  // never equal to costStamp_, which starts at 1
+    stack.insert(stack.end(), children_[x].begin(), children_[x].end());
+  }
 }
 
 void RtRrtStar::reviveAncestors(Id node) {

@@ -89,6 +89,10 @@ class RtRrtStar final : public Planner, public TreeObservable {
   double walkCost(Id node);
   double rootCost() const;
   void invalidateCosts() { ++costStamp_; }
+  /// Makes the costs below each of `nodes` (the nodes included) stale: their root paths
+  /// changed. A bounded walk; beyond kLocalStaleLimit nodes every cost goes stale at once.
+  void staleSubtrees(const std::vector<Id>& nodes);
+  static constexpr std::size_t kLocalStaleLimit = 256;
   bool collisionFree(const Vec2& a, const Vec2& b);
   void tryConnectGoal(Id node, bool anyDistance);
   void blockNodes(const std::vector<ObstacleObservation>& obstacles);
@@ -137,6 +141,8 @@ class RtRrtStar final : public Planner, public TreeObservable {
   // Lazy costs-to-reach: cost_[x] is valid when costStamp_[x] == costStamp_.
   std::vector<double> cost_;
   std::vector<std::uint64_t> nodeStamp_;
+  std::vector<Id> staleStack_;  // staleSubtrees' scratch
+  std::vector<Id> staleRoots_;
   std::uint64_t costStamp_ = 1;
   std::vector<Id> chain_;
 

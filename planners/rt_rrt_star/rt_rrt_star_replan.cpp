@@ -81,6 +81,11 @@ void RtRrtStar::blockNodes(const std::vector<ObstacleObservation>& obstacles) {
   for (Id x : newlyBlocked) {
     cheapest = std::min(cheapest, cost(x));
   }
+  // The costs that change are those below a node whose flag changes (the root's: all).
+  std::vector<Id>& changed = staleRoots_;
+  changed.clear();
+  std::set_symmetric_difference(next.begin(), next.end(), blockedList_.begin(), blockedList_.end(),
+                                std::back_inserter(changed));
   for (Id x : blockedList_) {
     blocked_[x] = 0;
   }
@@ -88,7 +93,11 @@ void RtRrtStar::blockNodes(const std::vector<ObstacleObservation>& obstacles) {
     blocked_[x] = 1;
   }
   blockedList_.swap(next);
-  invalidateCosts();
+  if (std::binary_search(changed.begin(), changed.end(), root_)) {
+    invalidateCosts();
+  } else {
+    staleSubtrees(changed);
+  }
   if (cheapest < circleCost_) {
     restartRootRewiring();
   }
