@@ -112,9 +112,8 @@ void loadPlugins(rtplan::PluginLoader& loader, const std::vector<std::string>& p
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+/// The command line itself: parse, then run the chosen command. main() catches what escapes.
+int runCommandLine(int argc, char** argv) {
   using rtplan::cli::CompareOptions;
   using rtplan::cli::RunOptions;
 
@@ -297,4 +296,20 @@ int main(int argc, char** argv) {
     return fail("cannot write the standard output");
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // The commands' own errors are caught in runCommandLine. This catches what is thrown outside
+  // that handler, which would otherwise end in std::terminate (an abort, not one line and exit
+  // 2): building the command line (CLI11's ConstructionError, std::bad_alloc) and anything other
+  // than a ParseError thrown inside parse (the --version text is built there).
+  try {
+    return runCommandLine(argc, argv);
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  } catch (...) {
+    return fail("unknown internal error");
+  }
 }

@@ -24,6 +24,7 @@ namespace rtplan::conformance {
 
 std::vector<PlannerCase> casesFor(const std::vector<PlannerEntry>& entries) {
   std::vector<PlannerCase> cases;
+  cases.reserve(entries.size());
   for (const PlannerEntry& entry : entries) {
     cases.push_back({entry.name, entry, {}, entry.capabilities});
   }

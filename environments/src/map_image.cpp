@@ -33,8 +33,7 @@ void checkSize(const std::string& path, long long width, long long height) {
 /// of a line wherever whitespace may be.
 class PgmTokens {
  public:
-  PgmTokens(const std::string& bytes, const std::string& path)
-      : bytes_(bytes), path_(path), pos_(2) {}
+  PgmTokens(const std::string& bytes, const std::string& path) : bytes_(bytes), path_(path) {}
 
   /// The next number; `what` names it in messages ("width", "maxval", "pixel" with its index
   /// when `index` >= 0; formatted only on failure, as P2 bodies have millions of numbers).
@@ -97,7 +96,7 @@ class PgmTokens {
 
   const std::string& bytes_;
   const std::string& path_;
-  std::size_t pos_;
+  std::size_t pos_ = 2;  // after the magic number ("P2" or "P5")
 };
 
 /// A value 0..maxval stretched to 0..255 (rounded), as an 8-bit reader sees it.

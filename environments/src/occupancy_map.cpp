@@ -84,11 +84,11 @@ MapMode parseMode(const YamlFields& in, const YAML::Node& node) {
 Vec2 turn(const Vec2& v, int q) {
   switch (q) {
     case 1:
-      return Vec2(-v.y(), v.x());
+      return {-v.y(), v.x()};
     case 2:
-      return Vec2(-v.x(), -v.y());
+      return {-v.x(), -v.y()};
     case 3:
-      return Vec2(v.y(), -v.x());
+      return {v.y(), -v.x()};
     default:
       return v;
   }
@@ -240,8 +240,8 @@ std::vector<Box> mergeObstacleCells(const OccupancyGrid& grid, bool unknownIsObs
   const auto w = static_cast<std::size_t>(grid.width);
   std::vector<char> open(grid.cells.size(), 0);  // an obstacle cell not yet in a box
   for (std::size_t i = 0; i < grid.cells.size(); ++i) {
-    open[i] = grid.cells[i] == CellState::kOccupied ||
-              (unknownIsObstacle && grid.cells[i] == CellState::kUnknown);
+    open[i] = static_cast<char>(grid.cells[i] == CellState::kOccupied ||
+                                (unknownIsObstacle && grid.cells[i] == CellState::kUnknown));
   }
   const auto isOpen = [&](int c, int r) {
     return open[static_cast<std::size_t>(r) * w + static_cast<std::size_t>(c)] != 0;

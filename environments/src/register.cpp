@@ -46,8 +46,9 @@ Scenario withWalkRate(Scenario scenario, double rateHz) {
 void registerScene(EnvironmentRegistry& registry, const std::string& name,
                    std::shared_ptr<const Scenario> scenario, const std::string& summary) {
   if (!hasRandomWalk(*scenario)) {
-    registry.add(EnvironmentEntry{name, summary, ParamSchema{},
-                                  [scenario](const ParamSet&) { return *scenario; }, Provenance{}});
+    registry.add(EnvironmentEntry{
+        name, summary, ParamSchema{},
+        [scenario = std::move(scenario)](const ParamSet&) { return *scenario; }, Provenance{}});
     return;
   }
   ParamSchema schema;
@@ -56,7 +57,7 @@ void registerScene(EnvironmentRegistry& registry, const std::string& name,
                  "default). The authors' Unity runs updated them once per frame, several "
                  "hundred times a second");
   registry.add(EnvironmentEntry{name, summary, std::move(schema),
-                                [scenario](const ParamSet& params) {
+                                [scenario = std::move(scenario)](const ParamSet& params) {
                                   const double rate = params.real("walk_rate_hz");
                                   return rate > 0.0 ? withWalkRate(*scenario, rate) : *scenario;
                                 },

@@ -76,7 +76,7 @@ Box parseBounds(const FieldReader& in, const Json& value, const std::string& pat
 /// size at a large coordinate does not), or it could not be written out and read back.
 Box representableBox(const FieldReader& in, const Vec2& center, const Vec2& size,
                      const std::string& path) {
-  const Box box = Box::fromCenter(center, size);
+  Box box = Box::fromCenter(center, size);
   if (!(box.min.x() < box.max.x() && box.min.y() < box.max.y())) {
     in.fail(path, fmt::format("a box of size [{}, {}] at [{}, {}] is too small to represent",
                               size.x(), size.y(), center.x(), center.y()));
@@ -97,7 +97,7 @@ Box parseBox(const FieldReader& in, const Json& value, const std::string& path) 
   const bool corners = value.contains("min") || value.contains("max");
   const bool centered = value.contains("center") || value.contains("size");
   if (corners == centered) {
-    in.fail(path, "give either \"min\" and \"max\" or \"center\" and \"size\"");
+    in.fail(path, R"(give either "min" and "max" or "center" and "size")");
   }
   if (centered) {
     const Vec2 center = in.point(in.required(value, path, "center"), childPath(path, "center"));
@@ -173,10 +173,10 @@ StaticObstacles parseObstacles(const FieldReader& in, const Json& value, const s
           ys.size() <= kMaxStaticObstacles / xs.size() ? xs.size() * ys.size() : SIZE_MAX;
       requireRoom(in, itemPath, out.boxes.size() + out.circles.size(), cells, kMaxStaticObstacles,
                   "static obstacles (grid cells count one each)");
-      for (std::size_t j = 0; j < ys.size(); ++j) {
-        for (std::size_t i = 0; i < xs.size(); ++i) {
-          out.boxes.push_back(representableBox(in, Vec2(xs[i], ys[j]), size, itemPath));
-          out.boxLabels.push_back(fmt::format("{} cell ({}, {})", gridLabel, xs[i], ys[j]));
+      for (const double y : ys) {
+        for (const double x : xs) {
+          out.boxes.push_back(representableBox(in, Vec2(x, y), size, itemPath));
+          out.boxLabels.push_back(fmt::format("{} cell ({}, {})", gridLabel, x, y));
         }
       }
     }
@@ -245,7 +245,7 @@ ObstacleShape parseShape(const FieldReader& in, const Json& value, const std::st
 
 /// A non-zero direction vector.
 Vec2 parseDirection(const FieldReader& in, const Json& value, const std::string& path) {
-  const Vec2 direction = in.point(value, path);
+  Vec2 direction = in.point(value, path);
   if (!(direction.norm() > 0.0)) {
     in.fail(path, "must be non-zero");
   }

@@ -275,6 +275,7 @@ std::vector<std::string> rtFmtPaperCaveats() {
       "0.02 s of simulated time with N_e = 32 iterations, so simulated planning time counts "
       "iterations: RT-RRT*'s Exp 1 planning time is k / N_e ticks by definition. The compute "
       "claim is therefore judged on planning CPU time (exp1_planning_cpu).",
+      // NOLINTNEXTLINE(bugprone-suspicious-missing-comma): one caveat, a literal split over lines
       "Obstacles. The maze spheres' random walk advanced once per rendered frame (frame-rate "
       "dependent) and the mine trucks' start rows came from the generator shared with the "
       "planners; here every obstacle has its own seeded stream, advances once per tick, and "

@@ -247,6 +247,7 @@ RunStats runSuite(const Suite& suite, const Registries& registries, const std::s
   const std::vector<Scenario>& scenarios =
       ownScenarios.empty() ? suite.loadedScenarios : ownScenarios;
   std::vector<std::string> hashes;
+  hashes.reserve(scenarios.size());
   for (const Scenario& scenario : scenarios) {
     hashes.push_back(scenarioHash(scenario));
   }

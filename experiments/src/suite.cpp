@@ -440,7 +440,7 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
       const std::optional<TickClock> clock = parseTickClock(name);
       if (!clock) {
         in.fail("/trial/tick_clock",
-                fmt::format("expected \"thread_cpu\" or \"monotonic\", found \"{}\"", name));
+                fmt::format(R"(expected "thread_cpu" or "monotonic", found "{}")", name));
       }
       suite.trial.tickClock = *clock;
     }

@@ -72,6 +72,7 @@ void writeReports(const std::string& outDir, const std::vector<StoredTrial>& tri
   // Every output in the canonical order, so that none depends on the order in which the
   // trials finished (--jobs).
   std::vector<metrics::SuiteTrial> typed;
+  typed.reserve(trials.size());
   for (const StoredTrial& stored : trials) {
     typed.push_back(stored.trial);
   }

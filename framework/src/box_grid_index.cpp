@@ -32,7 +32,7 @@ BoxGridIndex::BoxGridIndex(const std::vector<Box>& boxes) : boxCount_(boxes.size
   }
   const Vec2 extent = max_ - min_;
   const double longest = std::max(extent.x(), extent.y());
-  const double n = static_cast<double>(boxes.size());
+  const auto n = static_cast<double>(boxes.size());
   // About kCellsPerBox cells per box over the extent; a long thin extent gets one row.
   double cellSize = std::sqrt(extent.x() * extent.y() / (n * kCellsPerBox));
   cellSize = std::max(

@@ -92,7 +92,7 @@ off_t fileSize(int fd, const std::string& path) {
 
 /// The offset just after the last '\n' before `end`, or 0 when there is none.
 off_t afterLastNewline(int fd, off_t end, const std::string& path) {
-  constexpr off_t kBlock = 64 * 1024;
+  constexpr off_t kBlock = off_t{64} * 1024;
   char buffer[kBlock];
   while (end > 0) {
     const off_t start = end > kBlock ? end - kBlock : 0;

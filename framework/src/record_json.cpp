@@ -162,7 +162,7 @@ TrialRecord fromJson(const json& object, std::string_view source) {
   r.tickClock = in.optionalString("tick_clock", "thread_cpu");
   if (!parseTickClock(r.tickClock)) {
     in.fail("tick_clock",
-            fmt::format("expected \"thread_cpu\" or \"monotonic\", found \"{}\"", r.tickClock));
+            fmt::format(R"(expected "thread_cpu" or "monotonic", found "{}")", r.tickClock));
   }
   r.threadCpuShare = object.contains("thread_cpu_share") ? in.number("thread_cpu_share") : 1.0;
   r.minClearance = in.numberOrNull("min_clearance");

@@ -48,7 +48,10 @@ class RecordReader {
 
   std::string optionalString(std::string_view field, std::string fallback) const {
     const json* v = find(field);
-    return v == nullptr ? fallback : stringValue(field, *v);
+    if (v == nullptr) {
+      return fallback;  // moved, not copied (a ternary would copy it)
+    }
+    return stringValue(field, *v);
   }
 
   double number(std::string_view field) const { return numberValue(field, required(field)); }

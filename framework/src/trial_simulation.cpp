@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -15,10 +16,10 @@
 namespace rtplan {
 
 TrialSimulation::TrialSimulation(const Scenario& scenario, const PlannerEntry& planner,
-                                 const TrialConfig& config)
+                                 TrialConfig config)
     : scenario_(scenario),
       plannerEntry_(planner),
-      config_(config),
+      config_(std::move(config)),
       goals_(goalSequence(scenario)),
       robot_(scenario.start),
       minClearance_(std::numeric_limits<double>::infinity()) {

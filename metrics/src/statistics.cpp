@@ -33,7 +33,7 @@ Interval wilson(std::size_t successes, std::size_t n, double z) {
   if (n == 0) {
     return {0.0, 1.0};
   }
-  const double nd = static_cast<double>(n);
+  const auto nd = static_cast<double>(n);
   const double p = static_cast<double>(successes) / nd;
   const double z2 = z * z;
   const double denominator = 1.0 + z2 / nd;
@@ -125,13 +125,13 @@ WilcoxonResult wilcoxonSignedRank(const std::vector<double>& a, const std::vecto
     for (std::size_t k = start; k < end; ++k) {
       (nonZero[order[k]] > 0.0 ? r.wPlus : r.wMinus) += rank;
     }
-    const double t = static_cast<double>(end - start);
+    const auto t = static_cast<double>(end - start);
     tieTerm += t * t * t - t;
     start = end;
   }
   r.statistic = std::min(r.wPlus, r.wMinus);
 
-  const double n = static_cast<double>(r.nPairs);
+  const auto n = static_cast<double>(r.nPairs);
   const double expected = n * (n + 1.0) / 4.0;
   // Always > 0 for n >= 1: it equals sum(rank^2) / 4.
   const double variance = n * (n + 1.0) * (2.0 * n + 1.0) / 24.0 - tieTerm / 48.0;

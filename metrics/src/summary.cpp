@@ -128,7 +128,7 @@ json legSummaries(const Group& g) {
   for (const SuiteTrial& t : g.trials) {
     legs = std::max(legs, t.error ? 0 : t.record.legs.size());
   }
-  const auto describe = [](std::vector<double> values) {
+  const auto describe = [](const std::vector<double>& values) {
     if (values.empty()) {
       return json{{"n", 0}, {"mean", nullptr}, {"median", nullptr}};
     }

@@ -72,11 +72,11 @@ std::string renderTrialSvg(const Scenario& scenario, const TrialResult& result) 
   }
   out += "</g>\n";
   for (const auto& track : result.obstacleTracks) {
-    polyline(out, c, track, "stroke=\"#f0a030\" stroke-width=\"1.5\"");
+    polyline(out, c, track, R"(stroke="#f0a030" stroke-width="1.5")");
   }
-  polyline(out, c, result.plannedPath, "stroke=\"#2060d0\" stroke-width=\"2.5\"");
+  polyline(out, c, result.plannedPath, R"(stroke="#2060d0" stroke-width="2.5")");
   polyline(out, c, result.executedPath,
-           "stroke=\"#d02020\" stroke-width=\"1.5\" stroke-dasharray=\"4 2\"");
+           R"(stroke="#d02020" stroke-width="1.5" stroke-dasharray="4 2")");
   const double r = scenario.robot.radius * scale;
   out += fmt::format(
       "<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"#2a2\"/>\n"

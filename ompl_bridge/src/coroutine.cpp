@@ -60,6 +60,7 @@ bool Coroutine::inside() const {
 }
 
 void Coroutine::trampoline(unsigned int high, unsigned int low) {
+  // NOLINTNEXTLINE(performance-no-int-to-ptr): makecontext passes ints only (see the constructor)
   auto* self = reinterpret_cast<Coroutine*>((std::uintptr_t{high} << 32U) | std::uintptr_t{low});
 #ifdef RTPLAN_ASAN_FIBERS
   __sanitizer_finish_switch_fiber(nullptr, &self->impl_->callerBottom, &self->impl_->callerSize);

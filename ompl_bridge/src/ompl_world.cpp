@@ -151,7 +151,7 @@ ob::SpaceInformationPtr makeSpaceInformation(const Box& bounds, std::uint32_t se
   auto space = std::make_shared<SeededPlane>(bounds, seed);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(si, checks));
-  si->setMotionValidator(std::make_shared<SceneMotionValidator>(si, checks));
+  si->setMotionValidator(std::make_shared<SceneMotionValidator>(si, std::move(checks)));
   si->setup();
   return si;
 }

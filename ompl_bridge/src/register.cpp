@@ -25,7 +25,7 @@ PlannerEntry plannerEntry(const OmplPlannerSpec& spec) {
   e.schema = omplSchema(spec);
   const OmplPlannerSpec* specPtr = &spec;  // the table is static: the pointer stays valid
   e.factory = [specPtr](const PlanningProblem& problem, const ParamSet& params, Rng rng) {
-    return std::make_unique<OmplPlanner>(problem, *specPtr, params, std::move(rng));
+    return std::make_unique<OmplPlanner>(problem, *specPtr, params, rng);
   };
   return e;
 }

@@ -44,7 +44,7 @@ PlannerEntry FmtStar::entry() {
   e.capabilities.boundedIteration = true;  // one cached query and at most one check
   e.schema = FmtStarParams::schema();
   e.factory = [](const PlanningProblem& problem, const ParamSet& set, Rng rng) {
-    return std::make_unique<FmtStar>(problem, FmtStarParams::fromParamSet(set), std::move(rng));
+    return std::make_unique<FmtStar>(problem, FmtStarParams::fromParamSet(set), rng);
   };
   return e;
 }

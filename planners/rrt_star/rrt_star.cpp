@@ -42,7 +42,7 @@ PlannerEntry RrtStar::entry() {
   e.capabilities.boundedIteration = false;
   e.schema = RrtStarParams::schema();
   e.factory = [](const PlanningProblem& problem, const ParamSet& set, Rng rng) {
-    return std::make_unique<RrtStar>(problem, RrtStarParams::fromParamSet(set), std::move(rng));
+    return std::make_unique<RrtStar>(problem, RrtStarParams::fromParamSet(set), rng);
   };
   return e;
 }
@@ -51,7 +51,7 @@ RrtStar::RrtStar(const PlanningProblem& problem, const RrtStarParams& params, Rn
     : BatchPlanner(problem.robotRadius),
       problem_(problem),
       params_(params),
-      rng_(std::move(rng)),
+      rng_(rng),
       index_(makeKdTreeIndex()) {
   const Box& bounds = problem.world->bounds();
   range_ = params.range > 0.0 ? params.range : 0.2 * bounds.size().norm();
@@ -81,7 +81,7 @@ RrtStar::Id RrtStar::addNode(const Vec2& x, Id parent, double cost) {
 }
 
 void RrtStar::nearSet(const Vec2& x, std::vector<NeighborIndex::Neighbor>& out) const {
-  const double n = static_cast<double>(positions_.size() + 1);
+  const auto n = static_cast<double>(positions_.size() + 1);
   if (params_.useKNearest) {
     const auto k = static_cast<std::size_t>(std::ceil(kRrt_ * std::log(n)));
     index_->nearestK(x, k, out);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -29,7 +30,7 @@ PlannerEntry RtFmt::entry() {
   e.capabilities.boundedIteration = false;
   e.schema = RtFmtParams::schema();
   e.factory = [](const PlanningProblem& problem, const ParamSet& set, Rng rng) {
-    return std::make_unique<RtFmt>(problem, RtFmtParams::fromParamSet(set), std::move(rng));
+    return std::make_unique<RtFmt>(problem, RtFmtParams::fromParamSet(set), rng);
   };
   return e;
 }
@@ -44,8 +45,8 @@ RtFmt::RtFmt(const PlanningProblem& problem, const RtFmtParams& params, Rng rng)
   setUp(std::move(samples.points), samples.trials, samples.complete);
 }
 
-RtFmt::RtFmt(const PlanningProblem& problem, const RtFmtParams& params, std::vector<Vec2> samples)
-    : problem_(problem), params_(params), index_(makeKdTreeIndex()) {
+RtFmt::RtFmt(PlanningProblem problem, const RtFmtParams& params, std::vector<Vec2> samples)
+    : problem_(std::move(problem)), params_(params), index_(makeKdTreeIndex()) {
   const auto n = static_cast<std::uint64_t>(samples.size());
   setUp(std::move(samples), n, true);
 }

@@ -36,7 +36,7 @@ class RtFmt final : public Planner, public TreeObservable {
 
   RtFmt(const PlanningProblem& problem, const RtFmtParams& params, Rng rng);
   /// With a given sample set instead of SampleFree(n) (tests build traps this way).
-  RtFmt(const PlanningProblem& problem, const RtFmtParams& params, std::vector<Vec2> samples);
+  RtFmt(PlanningProblem problem, const RtFmtParams& params, std::vector<Vec2> samples);
 
   void updateContext(const PlannerContext& context) override;
   IterationResult iterate() override;

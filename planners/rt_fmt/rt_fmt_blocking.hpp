@@ -63,7 +63,7 @@ inline void blockingCentres(const ObstacleObservation& obstacle, const RtFmtPara
       static_cast<int>(std::min<double>(kMaxPredictionSteps, std::ceil(travel / (0.5 * rb))));
   for (int k = 1; k <= steps; ++k) {
     const double t = params.predictionHorizonS * k / steps;
-    centres.push_back(obstacle.center + obstacle.velocity * t);
+    centres.emplace_back(obstacle.center + obstacle.velocity * t);
   }
 }
 

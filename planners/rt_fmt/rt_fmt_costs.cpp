@@ -18,7 +18,7 @@ double RtFmt::computeCost(Id x) const {
   // Up to the first ancestor whose cost is current (or past the root) ...
   std::vector<Id>& chain = chainScratch_;
   chain.clear();
-  std::int32_t a = static_cast<std::int32_t>(x);
+  auto a = static_cast<std::int32_t>(x);
   while (a != kNone && costStamp_[static_cast<Id>(a)] != costEpoch_ &&
          chain.size() <= nodeCount()) {
     chain.push_back(static_cast<Id>(a));

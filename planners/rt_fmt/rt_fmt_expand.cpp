@@ -83,8 +83,7 @@ void RtFmt::connect(Id x, Id parent) {
   ++treeSize_;
   noteChange();
   // A new leaf below them makes the ancestors worth a new greedy descent (rt-fmt.md 3.12).
-  for (std::int32_t a = static_cast<std::int32_t>(parent); a != kNone;
-       a = parent_[static_cast<Id>(a)]) {
+  for (auto a = static_cast<std::int32_t>(parent); a != kNone; a = parent_[static_cast<Id>(a)]) {
     checkedPath_[static_cast<Id>(a)] = 0;
   }
 }

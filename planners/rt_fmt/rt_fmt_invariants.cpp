@@ -13,6 +13,8 @@ namespace rtplan::planners {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Bit for bit on purpose (a cached cost must be the eager sum exactly): -0.0 is not 0.0.
+// NOLINTNEXTLINE(bugprone-suspicious-memory-comparison): doubles have no padding bits
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 }  // namespace
 
@@ -35,7 +37,7 @@ std::vector<std::string> RtFmt::checkInvariants() const {
     ++inTree;
     // No cycles: the root is reached within |T| steps.
     chain.clear();
-    std::int32_t a = static_cast<std::int32_t>(i);
+    auto a = static_cast<std::int32_t>(i);
     bool obstructedAncestor = false;
     while (a != kNone && chain.size() <= nodeCount()) {
       obstructedAncestor = obstructedAncestor || obstructed_[static_cast<Id>(a)] != 0;

@@ -13,8 +13,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::vector<RtFmt::Id> RtFmt::pathToRoot(Id node) const {
   std::vector<Id> path;
-  for (std::int32_t n = static_cast<std::int32_t>(node); n != kNone;
-       n = parent_[static_cast<Id>(n)]) {
+  for (auto n = static_cast<std::int32_t>(node); n != kNone; n = parent_[static_cast<Id>(n)]) {
     path.push_back(static_cast<Id>(n));
     if (path.size() > nodeCount()) {
       break;  // a cycle; checkInvariants reports it
@@ -53,7 +52,7 @@ std::vector<RtFmt::Id> RtFmt::greedyDescent() {
 
 std::vector<RtFmt::Id> RtFmt::argminCostToGo() const {
   // Eq. (4): a scan of the whole tree, once per tick (the paper's definition).
-  std::int32_t best = static_cast<std::int32_t>(root_);
+  auto best = static_cast<std::int32_t>(root_);
   double bestScore = kInf;
   for (Id i = 0; i < nodeCount(); ++i) {
     if (inTree_[i] == 0) {

@@ -159,8 +159,7 @@ void RtFmt::rewireFromObstacles() {
 }
 
 bool RtFmt::isDescendant(Id candidate, Id ancestor) const {
-  for (std::int32_t a = static_cast<std::int32_t>(candidate); a != kNone;
-       a = parent_[static_cast<Id>(a)]) {
+  for (auto a = static_cast<std::int32_t>(candidate); a != kNone; a = parent_[static_cast<Id>(a)]) {
     if (static_cast<Id>(a) == ancestor) {
       return true;
     }

@@ -35,13 +35,13 @@ PlannerEntry RtRrtStar::entry() {
   e.capabilities.boundedIteration = false;
   e.schema = RtRrtStarParams::schema();
   e.factory = [](const PlanningProblem& problem, const ParamSet& set, Rng rng) {
-    return std::make_unique<RtRrtStar>(problem, RtRrtStarParams::fromParamSet(set), std::move(rng));
+    return std::make_unique<RtRrtStar>(problem, RtRrtStarParams::fromParamSet(set), rng);
   };
   return e;
 }
 
 RtRrtStar::RtRrtStar(const PlanningProblem& problem, const RtRrtStarParams& params, Rng rng)
-    : problem_(problem), params_(params), rng_(std::move(rng)), goal_(problem.goal) {
+    : problem_(problem), params_(params), rng_(rng), goal_(problem.goal) {
   if (params.spatialIndex == RtRrtIndex::kGrid) {
     index_ = std::make_unique<GridTreeIndex>(problem.world->bounds(), params.gridCellSize);
   } else {
@@ -74,7 +74,7 @@ PlannerCounters RtRrtStar::counters() const {
 double RtRrtStar::searchBall() const {
   // Eq. (2): k_max : n = mu(B_eps) : mu(X) in 2-D, floored (a small ball stops rewiring from
   // spreading). mu(X) is the bounding-box area, as in [A] and [F].
-  const double n = static_cast<double>(position_.size());
+  const auto n = static_cast<double>(position_.size());
   return std::max(std::sqrt(static_cast<double>(params_.kMax) * area_ / (kPi * n)),
                   searchBallFloor_);
 }
@@ -310,7 +310,7 @@ Vec2 RtRrtStar::sample(bool& goalLine) {
   if (goalNode_ != kNone && u < params_.goalBias + params_.ellipseProbability) {
     const double cBest = cost(goalNode_);
     if (!std::isinf(cBest) && cBest > robotRadius_) {
-      const Vec2 x = sampleEllipse(cBest);
+      Vec2 x = sampleEllipse(cBest);
       if (bounds.contains(x)) {
         return x;
       }

@@ -243,7 +243,8 @@ std::optional<TreeIndex::Id> GridTreeIndex::closest(const Vec2& q) const {
       }
     }
   };
-  const auto perCell = static_cast<std::size_t>(subdivisions_ * subdivisions_);
+  const auto perCell =
+      static_cast<std::size_t>(subdivisions_) * static_cast<std::size_t>(subdivisions_);
   // The query's own sub-cell first (q's cell is the window's first), for a tight bound.
   const std::int32_t own = scratchCells_.front();
   const SubRange home = subRange(own, q.x(), q.y(), 0.0);

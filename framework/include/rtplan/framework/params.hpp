@@ -93,8 +93,11 @@ class ParamSchema {
   template <typename E, std::size_t N>
   ParamSchema& addEnum(std::string key, const EnumTable<E, N>& table, E defaultValue,
                        std::string doc) {
-    return addChoice(std::move(key), std::string(enumName(table, defaultValue)), enumChoices(table),
-                     std::move(doc));
+    // Named values keep the addChoice call independent of E and N: in a dependent call
+    // clang-tidy 14 does not see the moves and asks for const references.
+    std::string defaultName(enumName(table, defaultValue));
+    std::vector<std::string> choices = enumChoices(table);
+    return addChoice(std::move(key), std::move(defaultName), std::move(choices), std::move(doc));
   }
   /// As addEnum, with the extra choice `auto` as the default: the value a preset says.
   template <typename E, std::size_t N>

@@ -46,4 +46,4 @@ static_assert(std::is_standard_layout_v<PluginInfo> && std::is_trivial_v<PluginI
 #define RTPLAN_PLUGIN(name, version, registerFunction)                                         \
   extern "C" __attribute__((visibility("default")))                                            \
   const ::rtplan::PluginInfo rtplan_plugin_info = {::rtplan::kPluginAbiVersion, name, version, \
-                                                   RTPLAN_VERSION_STRING, &registerFunction}
+                                                   RTPLAN_VERSION_STRING, &(registerFunction)}

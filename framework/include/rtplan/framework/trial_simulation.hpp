@@ -30,7 +30,7 @@ class TrialSimulation {
  public:
   /// Validates the configuration and sets the planner up (its set-up CPU time is recorded).
   /// Throws ConfigError for bad configuration.
-  TrialSimulation(const Scenario& scenario, const PlannerEntry& planner, const TrialConfig& config);
+  TrialSimulation(const Scenario& scenario, const PlannerEntry& planner, TrialConfig config);
   ~TrialSimulation();
   TrialSimulation(const TrialSimulation&) = delete;
   TrialSimulation& operator=(const TrialSimulation&) = delete;
