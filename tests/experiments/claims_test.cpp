@@ -121,6 +121,7 @@ TEST(RtFmtPaperClaims, FailWhenTheDataContradictThem) {
 
 TEST(RtFmtPaperClaims, OtherScenesOfThePapersPlannersGetClaims) {
   std::vector<SuiteTrial> trials;
+  trials.reserve(6);
   for (int rep = 0; rep < 6; ++rep) {
     trials.push_back(syntheticTrial("wall", 1, "rt_fmt", 500, rep, "reached_goal", 30, 1, 9));
   }

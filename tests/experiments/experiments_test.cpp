@@ -33,7 +33,7 @@ const char* kSmallSuite = R"({
 Suite smallSuite() { return parseSuite(kSmallSuite, "small.json", testing::builtins()); }
 
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("rtplan_test_" + name);
+  fs::path dir = fs::temp_directory_path() / ("rtplan_test_" + name);
   fs::remove_all(dir);
   return dir;
 }

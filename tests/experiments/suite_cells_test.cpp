@@ -51,6 +51,7 @@ std::string parseError(const std::string& scenarios) {
 
 std::vector<std::string> keysOf(const std::vector<TrialSpec>& matrix) {
   std::vector<std::string> keys;
+  keys.reserve(matrix.size());
   for (const TrialSpec& spec : matrix) {
     keys.push_back(spec.key);
   }
@@ -209,7 +210,7 @@ TEST(SuiteCells, ThePaperSuiteRunsItsWalkRateVariantsInExp3Only) {
 // ---- the runner on a restricted matrix -----------------------------------------------------
 
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("rtplan_cells_" + name);
+  fs::path dir = fs::temp_directory_path() / ("rtplan_cells_" + name);
   fs::remove_all(dir);
   return dir;
 }

@@ -59,6 +59,7 @@ TEST(CellOrderedPoints, RadiusQueriesMatchBruteForceInAscendingCellOrder) {
       }
       std::sort(originals.begin(), originals.end());
       std::vector<CellOrderedPoints::Id> expectedIds;
+      expectedIds.reserve(expected.size());
       for (const auto& n : expected) {
         expectedIds.push_back(n.id);
       }
@@ -71,8 +72,10 @@ TEST(CellOrderedPoints, HalfRadiusCellsScanAboutTwiceTheBallsPoints) {
   // Uniform points, cells of r/2: the rows of cells a query visits cover about 2 x the disc
   // (the work bound the FMT* neighbour store relies on), far below a whole-set scan.
   Rng rng(3);
+  constexpr int kPoints = 20000;
   std::vector<Vec2> points;
-  for (int i = 0; i < 20000; ++i) {
+  points.reserve(kPoints);
+  for (int i = 0; i < kPoints; ++i) {
     points.emplace_back(rng.uniform(0, 100), rng.uniform(0, 100));
   }
   const double radius = 2.0;

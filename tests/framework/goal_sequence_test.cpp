@@ -42,7 +42,7 @@ class StraightLinePlanner final : public testing::FakePlanner {
   std::int64_t workLeft_;
 };
 
-PlannerEntry straightLine(bool supportsGoalChange, std::shared_ptr<int> builds) {
+PlannerEntry straightLine(bool supportsGoalChange, const std::shared_ptr<int>& builds) {
   PlannerEntry entry;
   entry.name = "straight";
   entry.summary = "test double";
@@ -86,7 +86,7 @@ TEST(GoalSequence, EveryGoalIsServedInTurnWithItsDwell) {
   }
   EXPECT_EQ(r.legs[0].goal, Vec2(8, 0));
   EXPECT_EQ(r.legs[2].goal, Vec2(-8, 8));
-  EXPECT_EQ(r.iterations, 3U * 64U + static_cast<std::uint64_t>(r.ticks - 6));
+  EXPECT_EQ(r.iterations, std::uint64_t{3} * 64 + static_cast<std::uint64_t>(r.ticks - 6));
   // The second leg starts after the 1 s dwell at the first goal: 50 ticks standing still.
   EXPECT_NEAR(r.legs[1].startS, r.legs[0].startS + *r.legs[0].arrivalTimeS + 1.0, 1e-9);
   EXPECT_NEAR(r.legs[2].startS, r.legs[1].startS + *r.legs[1].arrivalTimeS, 1e-9);
@@ -111,7 +111,7 @@ TEST(GoalSequence, APlannerWithoutGoalChangesIsSetUpAfreshFromTheRobot) {
   EXPECT_FALSE(r.legs[2].treeKept);
   // Iterations of the replaced planners still count in the record: 64 of work per leg in
   // its first two ticks, then one idle call in each of the other ticks.
-  EXPECT_EQ(r.iterations, 3U * 64U + static_cast<std::uint64_t>(r.ticks - 6));
+  EXPECT_EQ(r.iterations, std::uint64_t{3} * 64 + static_cast<std::uint64_t>(r.ticks - 6));
 }
 
 TEST(GoalSequence, ExperimentOneWaitsForEachLegsPath) {

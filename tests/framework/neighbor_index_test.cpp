@@ -12,6 +12,7 @@ namespace {
 
 std::vector<double> distances(const std::vector<NeighborIndex::Neighbor>& neighbors) {
   std::vector<double> out;
+  out.reserve(neighbors.size());
   for (const auto& n : neighbors) {
     out.push_back(n.distance);
   }
@@ -21,6 +22,7 @@ std::vector<double> distances(const std::vector<NeighborIndex::Neighbor>& neighb
 
 std::vector<Vec2> randomPoints(Rng& rng, int n) {
   std::vector<Vec2> points;
+  points.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     points.emplace_back(rng.uniform(0, 10), rng.uniform(0, 10));
   }

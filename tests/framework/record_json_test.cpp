@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -244,12 +245,13 @@ TEST(RecordJson, LegAndCollisionFieldsAreReadAndTypeChecked) {
   for (const std::string part : {"/legs/1", "/collision"}) {
     const json object = good.at(json::json_pointer(part));
     for (const auto& [key, value] : object.items()) {
+      const std::string field = fmt::format("{}/{}", part, key);
       json bad = good;
-      bad[json::json_pointer(part + "/" + key)] = value.is_string() ? json(42) : json("text");
-      EXPECT_THAT(readError(bad), HasSubstr("trials.jsonl:9: " + part + "/" + key + ": expected"))
-          << part << "/" << key;
+      bad[json::json_pointer(field)] = value.is_string() ? json(42) : json("text");
+      EXPECT_THAT(readError(bad), HasSubstr(fmt::format("trials.jsonl:9: {}: expected", field)))
+          << field;
       bad[json::json_pointer(part)].erase(key);
-      EXPECT_EQ(readError(bad), "trials.jsonl:9: " + part + "/" + key + ": missing");
+      EXPECT_EQ(readError(bad), fmt::format("trials.jsonl:9: {}: missing", field));
     }
   }
   json unknownClass = good;

@@ -27,9 +27,12 @@ class ScriptedPlanner final : public testing::FakePlanner {
     std::int64_t planCalls = 0;
   };
 
-  ScriptedPlanner(const PlanningProblem& problem, std::int64_t workIterations, bool fail,
+  ScriptedPlanner(PlanningProblem problem, std::int64_t workIterations, bool fail,
                   std::shared_ptr<Log> log)
-      : problem_(problem), workLeft_(workIterations), fail_(fail), log_(std::move(log)) {}
+      : problem_(std::move(problem)),
+        workLeft_(workIterations),
+        fail_(fail),
+        log_(std::move(log)) {}
 
   void updateContext(const PlannerContext& context) override {
     log_->iterationsPerTick.push_back(0);
@@ -57,7 +60,7 @@ class ScriptedPlanner final : public testing::FakePlanner {
 };
 
 PlannerEntry scriptedEntry(std::int64_t work, bool fail,
-                           std::shared_ptr<ScriptedPlanner::Log> log) {
+                           const std::shared_ptr<ScriptedPlanner::Log>& log) {
   PlannerEntry entry;
   entry.name = "scripted";
   entry.summary = "test double";
@@ -172,7 +175,7 @@ TEST(Trial, WallClockBudgetReadsTheClockLogarithmicallyOften) {
   config.budgetMode = BudgetMode::kWallClock;
   config.tickBudgetUs = 1000.5;
   config.wallClock = iterationClock(log, readings);
-  TrialSimulation simulation(openRoom(), scriptedEntry(3 * 1001, false, log), config);
+  TrialSimulation simulation(openRoom(), scriptedEntry(std::int64_t{3} * 1001, false, log), config);
   for (int t = 0; t < 3; ++t) {
     simulation.step();
   }

@@ -17,7 +17,7 @@ namespace {
 class LinearWorld {
  public:
   LinearWorld(Box bounds, std::vector<Box> boxes, std::vector<Circle> circles)
-      : bounds_(bounds), boxes_(std::move(boxes)), circles_(std::move(circles)) {}
+      : bounds_(std::move(bounds)), boxes_(std::move(boxes)), circles_(std::move(circles)) {}
 
   double clearance(const Vec2& p) const {
     double best = std::numeric_limits<double>::infinity();
@@ -92,10 +92,10 @@ RandomWorld randomWorld(Rng& rng, int count, bool gridAligned) {
   RandomWorld w;
   for (int i = 0; i < count; ++i) {
     if (gridAligned) {
-      const double x = static_cast<double>(rng.uniformInt(-50, 49));
-      const double y = static_cast<double>(rng.uniformInt(-50, 49));
-      const double wide = static_cast<double>(rng.uniformInt(1, 6));
-      const double tall = static_cast<double>(rng.uniformInt(1, 3));
+      const auto x = static_cast<double>(rng.uniformInt(-50, 49));
+      const auto y = static_cast<double>(rng.uniformInt(-50, 49));
+      const auto wide = static_cast<double>(rng.uniformInt(1, 6));
+      const auto tall = static_cast<double>(rng.uniformInt(1, 3));
       w.boxes.push_back(Box{Vec2(x, y), Vec2(x + wide, y + tall)});
     } else {
       const Vec2 c(rng.uniform(-50, 50), rng.uniform(-50, 50));

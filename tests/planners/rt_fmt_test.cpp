@@ -85,7 +85,7 @@ TEST(RtFmt, RewiringRoutesAroundABlockedNode) {
   planUntilGlobalPath(planner, context);
   // Block a node in the middle of a wide corridor: the tree routes around it in Q_o steps.
   const std::vector<Vec2> path = planner.currentPlan().waypoints;
-  const Vec2 obstacle = path[path.size() / 2];
+  const Vec2& obstacle = path[path.size() / 2];
   context.obstacles = {ObstacleObservation{obstacle, Vec2::Zero(), DiscShape{}}};
   for (int tick = 0; tick < 200; ++tick) {
     planner.updateContext(context);
@@ -309,11 +309,14 @@ TEST(RtFmt, RootHandBackGlobalPathOnlyKeepsLocalPathsFromHandingTheRootBack) {
 TEST(RtFmtNodeGrid, FindsExactlyThePointsStrictlyWithinTheRadius) {
   // The oracle: a brute-force scan with the shared index's test (squared distance < r^2).
   Rng rng(7);
+  constexpr int kPoints = 3000;
   std::vector<Vec2> points;
-  for (int i = 0; i < 3000; ++i) {
+  points.reserve(kPoints + 2);  // and the two points added below
+  for (int i = 0; i < kPoints; ++i) {
     points.emplace_back(rng.uniform(-5.0, 25.0), rng.uniform(0.0, 10.0));
   }
-  points.push_back(points[10] + Vec2(0.5, 0.0));  // exactly on the boundary of a query below
+  const Vec2 onBoundary = points[10] + Vec2(0.5, 0.0);  // exactly on a query's boundary below
+  points.push_back(onBoundary);
   planners::NodeGrid grid;
   grid.build(points, 0.7);
   grid.add(static_cast<std::uint32_t>(points.size()), Vec2(3.0, 3.0));  // a later goal

@@ -35,7 +35,7 @@ TrialConfig trialConfig(Experiment experiment, std::size_t samples, std::uint64_
 
 /// A planner built as runTrial would build it, for driving it tick by tick.
 std::unique_ptr<RtRrtStar> makePlanner(const Scenario& scenario, std::size_t samples,
-                                       ParamOverrides overrides, std::uint64_t seed = 1) {
+                                       const ParamOverrides& overrides, std::uint64_t seed = 1) {
   const PlanningProblem problem = planningProblem(scenario, samples);
   const PlannerEntry entry = RtRrtStar::entry();
   const ParamSet params = resolvePlannerParams(entry, scenario, overrides);
@@ -368,7 +368,7 @@ TEST(RtRrtStar, FailsWhenTheBudgetIsSpentWithoutAPath) {
 
 TEST(RtRrtStar, ParametersOverrideThePreset) {
   const PlannerEntry entry = RtRrtStar::entry();
-  const auto resolved = [&entry](ParamOverrides overrides) {
+  const auto resolved = [&entry](const ParamOverrides& overrides) {
     return planners::RtRrtStarParams::fromParamSet(
         ParamSet::resolve(entry.schema, overrides, "rt_rrt_star"));
   };

@@ -16,7 +16,7 @@ namespace {
 
 class StraightLine final : public Planner {
  public:
-  explicit StraightLine(const PlanningProblem& problem) : problem_(problem) {}
+  explicit StraightLine(PlanningProblem problem) : problem_(std::move(problem)) {}
 
   void updateContext(const PlannerContext& /*context*/) override {}  // static worlds only
 

@@ -170,7 +170,7 @@ std::map<std::string, Json> readPinned() {
 /// `actual`; fields that only `actual` has are new and are not compared.
 void expectPinnedFieldsEqual(const Json& pinned, const Json& actual, const std::string& path) {
   for (const auto& [key, want] : pinned.items()) {
-    const std::string field = path + "/" + key;
+    const std::string field = fmt::format("{}/{}", path, key);
     ASSERT_TRUE(actual.contains(key)) << field << ": the record lost this field";
     if (want.is_object() && actual.at(key).is_object()) {
       expectPinnedFieldsEqual(want, actual.at(key), field);

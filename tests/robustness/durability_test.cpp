@@ -28,7 +28,7 @@ using ::testing::HasSubstr;
 using Json = nlohmann::json;
 
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("rtplan_robustness_" + name);
+  fs::path dir = fs::temp_directory_path() / ("rtplan_robustness_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
