@@ -9,7 +9,9 @@
 // whose goal is in the tree) is replaced by the next seed's.
 // Counters: tick_p50_us, tick_p99_us, tick_max_us over the measured ticks, and
 // node_updates_per_tick_max, the most cost-bookkeeping work (PlannerCounters::nodeUpdates) in
-// one measured tick: a count that does not depend on the machine's load.
+// one measured tick: a count that does not depend on the machine's load. handover_us,
+// context_us, iterations_us and path_us: the mean time of each planner call of a measured
+// tick (TrialSimulation::setPhaseTiming, monotonic clock), where a tick's time goes.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -23,6 +25,7 @@
 #include "rtplan/environments/scenario_io.hpp"
 #include "rtplan/framework/trial.hpp"
 #include "rtplan/framework/trial_simulation.hpp"
+#include "tick_phases.hpp"
 
 namespace rtplan {
 namespace {
@@ -44,8 +47,10 @@ void tickBench(benchmark::State& state, const PlannerEntry& entry, const Scenari
   config.experiment = Experiment::kDynamic;
   config.samples = samples;
   auto simulation = std::make_unique<TrialSimulation>(scenario, entry, config);
+  simulation->setPhaseTiming(true);
   std::vector<double> tickUs;
   std::uint64_t maxUpdates = 0;
+  bench::PhaseTotals phases;
   for (auto _ : state) {
     for (;;) {  // run ticks until one of the wanted phase has been measured
       const bool expansionOver =
@@ -53,6 +58,7 @@ void tickBench(benchmark::State& state, const PlannerEntry& entry, const Scenari
       if (simulation->finished() || expansionOver) {
         ++config.seed;
         simulation = std::make_unique<TrialSimulation>(scenario, entry, config);
+        simulation->setPhaseTiming(true);
       }
       const bool steady = reachesGoal(simulation->planner().currentPlan().status);
       const std::uint64_t updatesBefore = simulation->planner().counters().nodeUpdates;
@@ -63,6 +69,7 @@ void tickBench(benchmark::State& state, const PlannerEntry& entry, const Scenari
         tickUs.push_back(seconds * 1e6);
         maxUpdates =
             std::max(maxUpdates, simulation->planner().counters().nodeUpdates - updatesBefore);
+        phases.add(simulation->lastTickPhases());
         break;
       }
     }
@@ -71,6 +78,7 @@ void tickBench(benchmark::State& state, const PlannerEntry& entry, const Scenari
   state.counters["tick_p99_us"] = percentile(tickUs, 0.99);
   state.counters["tick_max_us"] = percentile(tickUs, 1.0);
   state.counters["node_updates_per_tick_max"] = static_cast<double>(maxUpdates);
+  phases.report(state, "");
   state.counters["tree_nodes"] = static_cast<double>(simulation->planner().treeSize());
   state.counters["trials"] = static_cast<double>(config.seed);
 }

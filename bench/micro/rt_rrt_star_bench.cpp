@@ -8,7 +8,8 @@
 //   rt_rrt_star_steady_tick: the steady state only: the tree grown with the robot at the start,
 //     then ticks of Experiment 3 driven by hand (the same calls as TrialSimulation) while the
 //     robot follows the plans.
-// Tick counters: p50/p99/max thread CPU per tick [us] over all the ticks run.
+// Tick counters: p50/p99/max thread CPU per tick [us] over all the ticks run; rt_rrt_star_tick
+// also the mean time of each planner call per tick (tick_phases.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -35,6 +36,7 @@
 #include "rtplan/framework/stats.hpp"
 #include "rtplan/framework/trial.hpp"
 #include "rtplan/framework/trial_simulation.hpp"
+#include "tick_phases.hpp"
 
 namespace rtplan {
 namespace {
@@ -99,21 +101,26 @@ void tickBench(benchmark::State& state, const Scenario& scenario, const std::str
   config.plannerParams = {{"preset", preset}};
   const PlannerEntry entry = planners::RtRrtStar::entry();
   auto simulation = std::make_unique<TrialSimulation>(scenario, entry, config);
+  simulation->setPhaseTiming(true);
   std::size_t ticksWithoutGoalPath = 0;
   std::vector<double> expansionUs;
   std::vector<double> steadyUs;
+  bench::PhaseTotals expansionPhases;
+  bench::PhaseTotals steadyPhases;
   for (auto _ : state) {
     if (simulation->finished()) {
       state.PauseTiming();
       ++config.seed;
       simulation = std::make_unique<TrialSimulation>(scenario, entry, config);
+      simulation->setPhaseTiming(true);
       state.ResumeTiming();
     }
     simulation->step();
     state.PauseTiming();
     const auto& planner = dynamic_cast<const planners::RtRrtStar&>(simulation->planner());
-    (planner.attempts() >= samples ? steadyUs : expansionUs)
-        .push_back(1e6 * simulation->lastTickCpuS());
+    const bool steady = planner.attempts() >= samples;
+    (steady ? steadyUs : expansionUs).push_back(1e6 * simulation->lastTickCpuS());
+    (steady ? steadyPhases : expansionPhases).add(simulation->lastTickPhases());
     ticksWithoutGoalPath += reachesGoal(planner.currentPlan().status) ? 0U : 1U;
     state.ResumeTiming();
   }
@@ -121,6 +128,8 @@ void tickBench(benchmark::State& state, const Scenario& scenario, const std::str
   state.counters["tree_nodes"] = static_cast<double>(simulation->planner().treeSize());
   tickCounters(state, "expansion_", std::move(expansionUs));
   tickCounters(state, "steady_", std::move(steadyUs));
+  expansionPhases.report(state, "expansion_");
+  steadyPhases.report(state, "steady_");
 }
 
 /// Steady-state ticks of Experiment 3: the tree grown first (robot at the start), then the

@@ -123,11 +123,21 @@ bool TrialSimulation::step() {
   // to here, see below), UpdateContext, the iterations, GeneratePath. The planner sees the same
   // calls in the same order as with the hand-over at the end of its own tick.
   const double planStart = clockSeconds();
+  double lapStart = phaseTiming_ ? wallSeconds() : 0.0;
+  const auto lap = [&](double& phase) {  // setPhaseTiming: the call just made, timed
+    if (phaseTiming_) {
+      const double now = wallSeconds();
+      phase = now - lapStart;
+      lapStart = now;
+    }
+  };
   if (handOverPending_) {
     planner_->handOverRoot(robot_);
     handOverPending_ = false;
   }
+  lap(phases_.handOverS);
   planner_->updateContext(context);
+  lap(phases_.contextS);
   if (config_.budgetMode == BudgetMode::kIterations) {
     for (std::int64_t i = 0; i < config_.iterationsPerTick; ++i) {
       if (planner_->iterate() == IterationResult::kIdle) {
@@ -137,7 +147,9 @@ bool TrialSimulation::step() {
   } else {
     iterateUntilDeadline();
   }
+  lap(phases_.iterationsS);
   planner_->generatePath();  // GeneratePath runs exactly once per tick
+  lap(phases_.pathS);
   const Plan& plan = planner_->currentPlan();
   const double tickCpu = clockSeconds() - planStart;
 

@@ -210,6 +210,32 @@ TEST(Trial, SteppingTheSimulationGivesTheSameTrialAsRunTrial) {
   EXPECT_EQ(stepped.executedPath.size(), whole.executedPath.size());
 }
 
+TEST(Trial, PhaseTimingSplitsEachTickAndChangesNoRecord) {
+  auto log = std::make_shared<ScriptedPlanner::Log>();
+  TrialConfig config;
+  config.experiment = Experiment::kMoveAtOnce;
+  TrialSimulation timed(openRoom(), scriptedEntry(40, false, log), config);
+  timed.setPhaseTiming(true);
+  TrialSimulation untimed(openRoom(), scriptedEntry(40, false, log), config);
+  double iterationsS = 0.0;  // over the trial: 40 iterations a tick take some time
+  while (timed.step()) {
+    untimed.step();
+    const TickPhases& p = timed.lastTickPhases();
+    iterationsS += p.iterationsS;
+    EXPECT_GE(p.handOverS, 0.0);
+    EXPECT_GE(p.contextS, 0.0);
+    EXPECT_GE(p.iterationsS, 0.0);
+    EXPECT_GE(p.pathS, 0.0);
+    const TickPhases& none = untimed.lastTickPhases();
+    EXPECT_EQ(none.handOverS + none.contextS + none.iterationsS + none.pathS, 0.0);
+  }
+  EXPECT_GT(iterationsS, 0.0);
+  untimed.step();
+  EXPECT_TRUE(untimed.finished());
+  EXPECT_EQ(withoutCpuFields(toJson(timed.result().record)),
+            withoutCpuFields(toJson(untimed.result().record)));
+}
+
 TEST(Trial, ExperimentOneWaitsForTheGlobalPathAndExperimentTwoDoesNot) {
   auto log = std::make_shared<ScriptedPlanner::Log>();
   TrialConfig config;

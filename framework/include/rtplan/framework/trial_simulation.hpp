@@ -26,6 +26,15 @@ namespace rtplan {
 /// dwell time there (standing still, the planner still planning); a planner that declares
 /// supportsGoalChange is told the new goal in its context and keeps its tree, any other is
 /// set up afresh from the robot's position (docs/design.md, "Goal sequences").
+/// The planner's share of one tick split by call, on the monotonic clock [s]; see
+/// TrialSimulation::setPhaseTiming.
+struct TickPhases {
+  double handOverS = 0.0;    ///< the previous tick's root hand-over
+  double contextS = 0.0;     ///< updateContext
+  double iterationsS = 0.0;  ///< the iterations (N_e, or the wall-clock budget)
+  double pathS = 0.0;        ///< generatePath
+};
+
 class TrialSimulation {
  public:
   /// Validates the configuration and sets the planner up (its set-up CPU time is recorded).
@@ -50,6 +59,12 @@ class TrialSimulation {
   /// tick: after step() returns, the hand-over to the robot's new position is pending until
   /// the next step(); a step() that ends the trial performs it at once).
   double lastTickCpuS() const { return lastTickCpuS_; }
+  /// Times each planner call of a tick (lastTickPhases). Off by default: it reads the monotonic
+  /// clock four more times per tick (about 25 ns each) inside the measured share, so records
+  /// are made without it; the tick benchmarks turn it on to show where a tick's time goes.
+  void setPhaseTiming(bool on) { phaseTiming_ = on; }
+  /// The last tick's planner calls, timed; all zero unless setPhaseTiming(true).
+  const TickPhases& lastTickPhases() const { return phases_; }
   /// The record so far; complete once finished() (the summary fields are filled by result()).
   const TrialRecord& record() const { return result_.record; }
 
@@ -92,6 +107,8 @@ class TrialSimulation {
   std::vector<double> tickCpuUs_;
   bool finished_ = false;
   bool handOverPending_ = false;
+  bool phaseTiming_ = false;
+  TickPhases phases_;
 };
 
 }  // namespace rtplan
