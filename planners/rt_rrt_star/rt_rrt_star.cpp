@@ -195,17 +195,22 @@ void RtRrtStar::staleSubtrees(const std::vector<Id>& nodes) {
   // A cached cost is right as long as no node on its root path changed (its parent, edge or
   // blocked flag): the lazy walk recomputes it from the same sums in the same order. So only
   // the subtrees below the changed nodes need to go stale. They are walked when small; a
-  // large one (a change near the root) makes every cost stale instead, in O(1).
+  // large one (a change near the root) makes every cost stale instead, in O(1). A node that
+  // is stale already has no current descendant (a cost is made current with its whole root
+  // path), so the walk does not enter it; the root is the exception, its cost is never cached.
   std::vector<Id>& stack = staleStack_;
   stack.assign(nodes.begin(), nodes.end());
   std::size_t visited = 0;
   while (!stack.empty()) {
+    const Id x = stack.back();
+    stack.pop_back();
+    if (x != root_ && nodeStamp_[x] != costStamp_) {
+      continue;
+    }
     if (++visited > kLocalStaleLimit) {
       invalidateCosts();
       return;
     }
-    const Id x = stack.back();
-    stack.pop_back();
     nodeStamp_[x] = 0;  // never equal to costStamp_, which starts at 1
     stack.insert(stack.end(), children_[x].begin(), children_[x].end());
   }

@@ -81,7 +81,8 @@ void RtRrtStar::blockNodes(const std::vector<ObstacleObservation>& obstacles) {
   for (Id x : newlyBlocked) {
     cheapest = std::min(cheapest, cost(x));
   }
-  // The costs that change are those below a node whose flag changes (the root's: all).
+  // The costs that change are those below a node whose flag changes (below the root: all of
+  // them, and the walk falls back to staling every cost).
   std::vector<Id>& changed = staleRoots_;
   changed.clear();
   std::set_symmetric_difference(next.begin(), next.end(), blockedList_.begin(), blockedList_.end(),
@@ -93,11 +94,7 @@ void RtRrtStar::blockNodes(const std::vector<ObstacleObservation>& obstacles) {
     blocked_[x] = 1;
   }
   blockedList_.swap(next);
-  if (std::binary_search(changed.begin(), changed.end(), root_)) {
-    invalidateCosts();
-  } else {
-    staleSubtrees(changed);
-  }
+  staleSubtrees(changed);
   if (cheapest < circleCost_) {
     restartRootRewiring();
   }

@@ -262,6 +262,34 @@ TEST(RtRrtStar, RewiringRoutesAroundABlockedRegion) {
   EXPECT_THAT(planner->checkInvariants(), IsEmpty());
 }
 
+TEST(RtRrtStar, ABlockedRootBlocksTheWholeTreeAndItsFreeingFreesIt) {
+  // exempt_root=false: the root's flag decides every cost in the tree, although the root's
+  // own cost is never cached; the cache must notice both changes. A small tree, so that the
+  // cache is updated subtree by subtree rather than all at once.
+  const Scenario maze = testing::scenario("maze");
+  for (const std::string preset : {"paper", "rtfmt_baseline"}) {
+    auto planner = makePlanner(maze, 100, {{"preset", preset}, {"exempt_root", "false"}});
+    FakeRobot robot{maze.start};
+    robot.speed = 0.0;  // keep the root at the start
+    for (int t = 0; t < 60; ++t) {
+      tick(*planner, robot, maze.goal);
+    }
+    const Vec2 root = planner->tree().positions[planner->root()];
+    tick(*planner, robot, maze.goal, {discAt(root)});
+    ASSERT_TRUE(planner->isBlocked(planner->root())) << preset;
+    for (std::size_t i = 0; i < planner->treeSize(); ++i) {
+      ASSERT_TRUE(std::isinf(planner->costOf(i))) << preset << ", node " << i;
+    }
+    EXPECT_THAT(planner->checkInvariants(), IsEmpty()) << preset;
+    tick(*planner, robot, maze.goal);
+    ASSERT_FALSE(planner->isBlocked(planner->root())) << preset;
+    for (std::size_t i = 0; i < planner->treeSize(); ++i) {
+      ASSERT_TRUE(std::isfinite(planner->costOf(i))) << preset << ", node " << i;
+    }
+    EXPECT_THAT(planner->checkInvariants(), IsEmpty()) << preset;
+  }
+}
+
 TEST(RtRrtStar, TheRootIsNeverBlocked) {
   const Scenario maze = testing::scenario("maze");
   auto planner = makePlanner(maze, 1500, {{"preset", "paper"}});
