@@ -1,6 +1,7 @@
 #include "rtplan/planner_kit/reserve.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -13,6 +14,22 @@ long minorFaults() {
   rusage usage{};
   getrusage(RUSAGE_THREAD, &usage);
   return usage.ru_minflt;
+}
+
+/// The minor faults while `v` is filled with `value` up to `count` elements.
+template <class T>
+long faultsFilling(std::vector<T>& v, std::size_t count, const T& value) {
+  const long before = minorFaults();
+  while (v.size() < count) {
+    v.push_back(value);
+  }
+  return minorFaults() - before;
+}
+
+/// Why a test of first-touch faults has nothing to measure (huge pages map the region at once).
+std::string hugePages(long faults, long pages) {
+  return "only " + std::to_string(faults) + " faults for " + std::to_string(pages) +
+         " pages: the kernel maps this region in huge pages, nothing to measure";
 }
 
 TEST(ReserveTouched, KeepsTheContentsAndNeverReallocatesUpToTheReservedCount) {
@@ -43,24 +60,14 @@ TEST(ReserveTouched, FillingTheRoomMapsNoFreshPages) {
   constexpr long kPages = static_cast<long>(kCount * sizeof(double) / 4096);
   std::vector<double> plain;
   plain.reserve(kCount);
-  long before = minorFaults();
-  for (std::size_t i = 0; i < kCount; ++i) {
-    plain.push_back(1.0);
-  }
-  const long plainFaults = minorFaults() - before;
+  const long plainFaults = faultsFilling(plain, kCount, 1.0);
   if (plainFaults < kPages / 2) {
-    GTEST_SKIP() << "only " << plainFaults << " faults for " << kPages
-                 << " pages: the kernel maps this region in huge pages, nothing to measure";
+    GTEST_SKIP() << hugePages(plainFaults, kPages);
   }
 
   std::vector<double> touched;
   planner_kit::reserveTouched(touched, kCount);
-  before = minorFaults();
-  for (std::size_t i = 0; i < kCount; ++i) {
-    touched.push_back(1.0);
-  }
-  const long touchedFaults = minorFaults() - before;
-  EXPECT_LT(touchedFaults, kPages / 20);
+  EXPECT_LT(faultsFilling(touched, kCount, 1.0), kPages / 20);
 }
 
 // A type whose default constructor writes nothing, as Eigen's fixed-size vectors: resizing a
@@ -79,26 +86,16 @@ TEST(ReserveTouched, TouchesThePagesOfATypeThatItsConstructorLeavesUninitialised
   plain.reserve(kCount);
   plain.resize(kCount);  // maps (almost) nothing: the constructor writes nothing
   plain.clear();
-  long before = minorFaults();
-  for (std::size_t i = 0; i < kCount; ++i) {
-    plain.emplace_back(1.0);
-  }
-  const long plainFaults = minorFaults() - before;
+  const long plainFaults = faultsFilling(plain, kCount, Uninitialised(1.0));
   if (plainFaults < kPages / 2) {
-    GTEST_SKIP() << "only " << plainFaults << " faults for " << kPages
-                 << " pages: the kernel maps this region in huge pages, nothing to measure";
+    GTEST_SKIP() << hugePages(plainFaults, kPages);
   }
 
   std::vector<Uninitialised> touched = {Uninitialised(3.0)};
   planner_kit::reserveTouched(touched, kCount);
   ASSERT_EQ(touched.size(), 1U);
   EXPECT_EQ(touched[0].x, 3.0);
-  before = minorFaults();
-  for (std::size_t i = 1; i < kCount; ++i) {
-    touched.emplace_back(1.0);
-  }
-  const long touchedFaults = minorFaults() - before;
-  EXPECT_LT(touchedFaults, kPages / 20);
+  EXPECT_LT(faultsFilling(touched, kCount, Uninitialised(1.0)), kPages / 20);
 }
 
 }  // namespace
