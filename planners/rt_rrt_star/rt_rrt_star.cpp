@@ -135,7 +135,7 @@ void RtRrtStar::reserveNodes(std::size_t n) {
   reserveTouched(nearFirst_, n);
   reserveTouched(nearCount_, n);
   reserveTouched(nearEpoch_, n);
-  staleStack_.reserve(kLocalStaleLimit + 64);  // the walk's limit, plus one node's children
+  staleStack_.reserve(kLocalStaleLimit + 64);  // grows once if a change is larger
   // The first block of X_near lists holds about two balls of k_max per node: the kept lists
   // of a steady-state tree of this size (later blocks, if any, are claimed when needed).
   nearBlocks_.emplace_back();
