@@ -302,6 +302,7 @@ class RtFmt final : public Planner, public TreeObservable {
     Vec2 center;
     Vec2 runVelocity;            ///< the velocity its steady run began with
     std::int64_t runLength = 0;  ///< contexts in that run
+    Vec2 meanVelocity;           ///< exponential mean over mobility_contexts contexts
   };
   std::vector<ObstacleTrack> tracks_;  ///< parallel to sensedObstacles_
   std::vector<ObstacleTrack> nextTracks_;

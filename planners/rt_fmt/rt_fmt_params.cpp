@@ -42,8 +42,14 @@ ParamSchema RtFmtParams::schema() {
                      "+ blocking_margin (obstacle; safe)")
       .addReal("blocking_margin", 0.5, 0.0, 1e3,
                "clearance [m] beyond contact that blocking_radius_rule=obstacle adds")
-      .addReal("erratic_margin", 0.6, 0.0, 1e3,
+      .addReal("erratic_margin", 0.2, 0.0, 1e3,
                "the clearance instead for an obstacle that time_check cannot predict [m]")
+      .addReal("erratic_reach_s", 0.3, 0.0, 60.0,
+               "an unpredicted obstacle's clearance grows by its mean speed (over "
+               "mobility_contexts) times this [s]: a walker that keeps its heading gets more "
+               "room than one that jitters in place")
+      .addInt("mobility_contexts", 25, 1, 1000000,
+              "contexts over which an obstacle's mean velocity is averaged (erratic_reach_s)")
       .addEnumOrAuto("predictive_blocking", kPredictiveBlockingNames,
                      "also block along the obstacle's velocity over prediction_horizon_s (on; "
                      "safe) or not (off, as the code and the paper)")
@@ -142,6 +148,8 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
                BlockingRadiusRule::kScene, BlockingRadiusRule::kObstacle);
   p.blockingMargin = set.real("blocking_margin");
   p.erraticMargin = set.real("erratic_margin");
+  p.erraticReachS = set.real("erratic_reach_s");
+  p.mobilityContexts = set.integer("mobility_contexts");
   p.predictiveBlocking =
       pickSafe("predictive_blocking", kPredictiveBlockingNames, PredictiveBlocking::kOff,
                PredictiveBlocking::kOff, PredictiveBlocking::kOn);

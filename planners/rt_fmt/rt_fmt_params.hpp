@@ -136,7 +136,11 @@ struct RtFmtParams {
   BlockingRadiusRule blockingRadiusRule = BlockingRadiusRule::kScene;
   double blockingMargin = 0.5;  ///< [m] beyond contact, with blocking_radius_rule=obstacle
   /// The margin instead for an obstacle that time_check does not predict [m].
-  double erraticMargin = 0.6;
+  double erraticMargin = 0.2;
+  /// The erratic clearance grows by this [s] times the obstacle's mean speed, its velocity
+  /// averaged over mobility_contexts contexts (an exponential mean).
+  double erraticReachS = 0.3;
+  std::int64_t mobilityContexts = 25;
   PredictiveBlocking predictiveBlocking = PredictiveBlocking::kOff;
   double predictionHorizonS = 0.5;  ///< H of predictive blocking [s]
   EdgeGuard edgeGuard = EdgeGuard::kOff;

@@ -27,6 +27,7 @@ void RtFmt::trackObstacles(const std::vector<ObstacleObservation>& observed) {
   // so deterministic). A track's steady run goes on while its velocity stays within
   // predictable_tolerance of the velocity the run began with.
   nextTracks_.clear();
+  const double weight = 1.0 / static_cast<double>(params_.mobilityContexts);
   trackTaken_.assign(tracks_.size(), 0);
   for (const ObstacleObservation& o : observed) {
     std::size_t best = tracks_.size();
@@ -38,10 +39,11 @@ void RtFmt::trackObstacles(const std::vector<ObstacleObservation>& observed) {
         best = j;
       }
     }
-    ObstacleTrack track{o.center, o.velocity, 1};
+    ObstacleTrack track{o.center, o.velocity, 1, o.velocity};
     if (best < tracks_.size()) {
       trackTaken_[best] = 1;
       const ObstacleTrack& before = tracks_[best];
+      track.meanVelocity = before.meanVelocity + (o.velocity - before.meanVelocity) * weight;
       if ((o.velocity - before.runVelocity).norm() <= params_.predictableTolerance) {
         track.runVelocity = before.runVelocity;
         track.runLength = before.runLength + 1;
@@ -65,8 +67,11 @@ double RtFmt::blockingRadiusOf(std::size_t obstacle) const {
     return params_.blockingRadius;
   }
   const bool erratic = params_.timeCheck == TimeCheck::kOn && !predictable(obstacle);
-  const double clear = problem_.robotRadius + circumradius(sensedObstacles_[obstacle].shape) +
-                       (erratic ? params_.erraticMargin : params_.blockingMargin);
+  const double margin = erratic ? params_.erraticMargin +
+                                      params_.erraticReachS * tracks_[obstacle].meanVelocity.norm()
+                                : params_.blockingMargin;
+  const double clear =
+      problem_.robotRadius + circumradius(sensedObstacles_[obstacle].shape) + margin;
   return std::hypot(clear, 0.5 * radius_);
 }
 

@@ -96,6 +96,33 @@ TEST(RtFmtPredictiveBlocking, BlocksTheObstaclesPredictedTrackButNotBehindIt) {
   }
 }
 
+TEST(RtFmtErraticReach, AWalkerThatKeepsItsHeadingGetsMoreRoomThanOneThatJitters) {
+  // Two unpredicted walkers at the same place, 100 contexts each: one keeps its velocity, the
+  // other reverses it every context. With erratic_reach_s = 1 s the steady one's mean speed
+  // (1 m/s) widens its clearance by 1 m, the jittering one's (about 0.02 m/s) by almost
+  // nothing; a node at the clearance of a 0.7 m margin is obstructed by the first only.
+  for (const bool steady : {true, false}) {
+    planners::RtFmtParams params;
+    params.blockingRadiusRule = planners::BlockingRadiusRule::kObstacle;
+    params.timeCheck = planners::TimeCheck::kOn;
+    params.predictableAfter = 1000000;  // neither becomes predictable
+    params.erraticMargin = 0.2;
+    params.erraticReachS = 1.0;
+    params.mobilityContexts = 25;
+    PlannedMaze m(params);
+    ASSERT_GE(m.path.size(), 4U);
+    const Vec2 node = m.path[m.path.size() / 2];
+    const double clear = m.maze.robot.radius + 0.5 + 0.7;
+    const Vec2 centre = node + Vec2(0.0, std::hypot(clear, 0.5 * m.planner->radius()));
+    for (int k = 0; k < 100; ++k) {
+      const double sign = steady || k % 2 == 0 ? 1.0 : -1.0;
+      m.sense(ObstacleObservation{centre, Vec2(sign, 0.0), DiscShape{0.5}});
+    }
+    EXPECT_THAT(m.planner->checkInvariants(), IsEmpty());
+    EXPECT_EQ(m.planner->obstructedNear(node), steady) << (steady ? "steady" : "jittering");
+  }
+}
+
 TEST(RtFmtSafePreset, KeepsThePlannerInvariantsOverAMazeExperiment3Trial) {
   TrialConfig config;
   config.experiment = Experiment::kDynamic;

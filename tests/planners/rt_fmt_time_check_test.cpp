@@ -115,8 +115,9 @@ TEST(RtFmtTimeCheck, PredictsOnlyObstaclesThatMoveSteadily) {
   config.samples = 1500;
   config.seed = 5;
   // Without time_check every obstacle gets blocking_margin; with it, an unpredictable one
-  // gets erratic_margin. Given the same margin, the trials must be the same.
-  config.plannerParams = {{"preset", "safe"}, {"erratic_margin", "0.6"}};
+  // gets erratic_margin (and no reach term here). Given the same margin, the trials must be
+  // the same.
+  config.plannerParams = {{"preset", "safe"}, {"erratic_margin", "0.6"}, {"erratic_reach_s", "0"}};
   std::size_t predictable = 0;
   const auto rtFmt = testing::builtins().planners.get("rt_fmt");
   const TrialRecord on =
