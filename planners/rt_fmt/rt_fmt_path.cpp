@@ -184,7 +184,11 @@ bool RtFmt::waitForDetour(std::int64_t patienceTicks, double tolerance) {
 }
 
 bool RtFmt::firstEdgeIsUnsafe() const {
-  return segmentIsUnsafe(position_[path_[0]], position_[path_[1]]);
+  // The robot takes the root over within its radius of it and then drives straight from where
+  // it is to the next node, cutting the corner; that segment can pass closer to an obstacle
+  // than the tree's edge does, so both are checked.
+  const Vec2& next = position_[path_[1]];
+  return segmentIsUnsafe(position_[path_[0]], next) || segmentIsUnsafe(robot_, next);
 }
 
 bool RtFmt::segmentIsUnsafe(const Vec2& a, const Vec2& b) const {

@@ -123,6 +123,30 @@ TEST(RtFmtErraticReach, AWalkerThatKeepsItsHeadingGetsMoreRoomThanOneThatJitters
   }
 }
 
+TEST(RtFmtEdgeGuard, ChecksTheSegmentFromTheRobotAsWellAsTheTreesEdge) {
+  // The robot stands 0.6 m beside the root (not yet close enough to take it over) and a disc
+  // sits 0.9 m from the middle of the first edge, on the robot's side: the edge clears the
+  // disc's footprint by more than the robot's radius (0.6 > 0.5 m), the segment from the
+  // robot to the next node does not (about 0.3 m), so the guard keeps the robot at the root.
+  planners::RtFmtParams params;
+  params.edgeGuard = planners::EdgeGuard::kOn;
+  params.blockingRadius = 0.01;  // no node is blocked: only the guard acts
+  PlannedMaze m(params);
+  ASSERT_GE(m.path.size(), 3U);
+  const Vec2 root = m.path[0];
+  const Vec2 next = m.path[1];
+  const Vec2 side = Vec2(-(next - root).y(), (next - root).x()).normalized();
+  const Vec2 disc = 0.5 * (root + next) + 0.9 * side;
+  m.sense(ObstacleObservation{disc, Vec2::Zero(), DiscShape{0.3}});
+  EXPECT_GE(testing::generate(*m.planner).waypoints.size(), 2U);  // the robot at the root
+  const std::uint64_t stops = m.planner->edgeGuardStops();
+  m.planner->handOverRoot(root + 0.6 * side);
+  m.sense(ObstacleObservation{disc, Vec2::Zero(), DiscShape{0.3}});
+  EXPECT_EQ(testing::generate(*m.planner).waypoints.size(), 1U);
+  EXPECT_EQ(m.planner->edgeGuardStops(), stops + 1);
+  EXPECT_THAT(m.planner->checkInvariants(), IsEmpty());
+}
+
 TEST(RtFmtSafePreset, KeepsThePlannerInvariantsOverAMazeExperiment3Trial) {
   TrialConfig config;
   config.experiment = Experiment::kDynamic;
