@@ -20,8 +20,10 @@ class NodeGrid {
   using Id = std::uint32_t;
 
   /// Points get the ids 0..n-1. The cell size is at least cellSize and large enough that the
-  /// grid has no more than about 4 cells per point.
-  void build(const std::vector<Vec2>& points, double cellSize) {
+  /// grid has no more than about 4 cells per point. Within a cell the ids are in the order
+  /// of `fillOrder` (a permutation of 0..n-1), or ascending without it.
+  void build(const std::vector<Vec2>& points, double cellSize,
+             const std::vector<Id>* fillOrder = nullptr) {
     extra_.clear();
     if (points.empty()) {
       return;
@@ -50,7 +52,8 @@ class NodeGrid {
     ids_.resize(points.size());
     positions_.resize(points.size());
     std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < points.size(); ++i) {
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const std::size_t i = fillOrder != nullptr ? (*fillOrder)[k] : k;
       const std::uint32_t slot = fill[cellOf[i]]++;
       ids_[slot] = static_cast<Id>(i);
       positions_[slot] = points[i];

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "rtplan/planner_kit/morton_order.hpp"
 #include "rtplan/planner_kit/sampling.hpp"
 #include "rtplan/planner_kit/small_sort.hpp"
 
@@ -62,12 +63,32 @@ void RtFmt::setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete
   radius_ = params_.radiusOverride > 0.0
                 ? params_.radiusOverride
                 : prmStarRadius(n, freeMeasure_, params_.gammaS, params_.radiusLog);
-  // Node ids as in the authors' code: samples in draw order, then the root, then the goal.
+  // The authors' ids are the samples in draw order, then the root, then the goal. Here the
+  // samples are renumbered along a Morton curve, so that nodes near in space are near in
+  // memory; drawId_ keeps the authors' ids for every order that decides a result.
+  std::vector<Id> order(n);
+  for (Id i = 0; i < n; ++i) {
+    order[i] = i;
+  }
+  planner_kit::sortAlongMortonCurve(samples, order);
+  std::vector<Vec2> renumbered;
+  renumbered.reserve(n + 2);
+  for (Id draw : order) {
+    renumbered.push_back(samples[draw]);
+  }
+  samples = std::move(renumbered);
   samples.push_back(problem_.start);
   samples.push_back(problem_.goal);
+  order.push_back(static_cast<Id>(n));
+  order.push_back(static_cast<Id>(n + 1));
+  drawId_ = order;
+  nodeOfDraw_.assign(order.size(), 0);
+  for (Id x = 0; x < order.size(); ++x) {
+    nodeOfDraw_[order[x]] = x;
+  }
   index_->build(samples);
   blockingGrid_.build(samples, params_.blockingRadius / 2.0);
-  nearGrid_.build(samples, radius_ / 2.0);
+  nearGrid_.build(samples, radius_ / 2.0, &nodeOfDraw_);  // cells in draw order: see near()
   for (const Vec2& p : samples) {
     addNode(p);
   }
@@ -107,12 +128,16 @@ RtFmt::Id RtFmt::addNode(const Vec2& position) {
 RtFmt::Id RtFmt::addGoalNode(const Vec2& goal) {
   const Id id = index_->add(goal);
   addNode(goal);
+  drawId_.push_back(id);  // a later goal keeps its id in both numberings
+  nodeOfDraw_.push_back(id);
   blockingGrid_.add(id, goal);
   nearGrid_.add(id, goal);
   // Nodes that already cached their neighbour list learn about the new node, as the authors'
   // setGoal copies the goal into those lists (rt-fmt.md 3.5).
   std::vector<NeighborIndex::Neighbor> found;
   index_->withinRadius(goal, radius_, found);
+  std::sort(found.begin(), found.end(),
+            [&](const auto& a, const auto& b) { return drawBefore(a.id, b.id); });
   for (const auto& neighbor : found) {
     const Id other = neighbor.id;
     if (other == id) {
@@ -134,13 +159,21 @@ RtFmt::Id RtFmt::addGoalNode(const Vec2& goal) {
 const std::vector<RtFmt::Id>& RtFmt::near(Id x) {
   if (neighborsKnown_[x] == 0) {
     // The same set as the shared index's withinRadius (the same strict squared-distance
-    // test), in the same order: by id.
+    // test), in the authors' order: by draw id.
     ++counters_.neighborQueries;
     nearScratch_.clear();
     nearGrid_.appendWithin(position_[x], radius_, nearScratch_);
     nearScratch_.erase(std::remove(nearScratch_.begin(), nearScratch_.end(), x),
                        nearScratch_.end());
-    planner_kit::insertionSort(nearScratch_.begin(), nearScratch_.end());  // ascending runs
+    // Sorted as draw ids, then mapped back: the grid lists each cell in draw order, so the
+    // draw ids come in ascending runs.
+    for (Id& y : nearScratch_) {
+      y = drawId_[y];
+    }
+    planner_kit::insertionSort(nearScratch_.begin(), nearScratch_.end());
+    for (Id& y : nearScratch_) {
+      y = nodeOfDraw_[y];
+    }
     near_[x].assign(nearScratch_.begin(), nearScratch_.end());  // one allocation per list
     nearFree_[x].assign(nearScratch_.size(), EdgeFlag::kUnknown);
     neighborsKnown_[x] = 1;
@@ -214,9 +247,13 @@ bool RtFmt::obstructedNear(const Vec2& p) const {
 
 void RtFmt::observeTree(std::vector<ObservedNode>& out) const {
   // The flags only: cost(i) may fill the lazy cost cache, which observing must not touch.
-  for (Id i = 0; i < nodeCount(); ++i) {
+  // Nodes and parents in the authors' ids and order.
+  for (const Id i : nodeOfDraw_) {
     if (inTree_[i] != 0) {
-      out.push_back({static_cast<std::uint32_t>(i), position_[i], parent_[i], blocked_[i] != 0});
+      const std::int32_t p = parent_[i];
+      out.push_back({drawId_[i], position_[i],
+                     p == kNone ? kNone : static_cast<std::int32_t>(drawId_[static_cast<Id>(p)]),
+                     blocked_[i] != 0});
     }
   }
 }
@@ -224,14 +261,14 @@ void RtFmt::observeTree(std::vector<ObservedNode>& out) const {
 TreeSnapshot RtFmt::tree() const {
   TreeSnapshot snapshot;
   std::vector<std::int32_t> remap(nodeCount(), TreeSnapshot::kNoParent);
-  for (Id i = 0; i < nodeCount(); ++i) {
+  for (const Id i : nodeOfDraw_) {  // in the authors' order
     if (inTree_[i] != 0) {
       remap[i] = static_cast<std::int32_t>(snapshot.positions.size());
       snapshot.positions.push_back(position_[i]);
       snapshot.costs.push_back(cost(i));
     }
   }
-  for (Id i = 0; i < nodeCount(); ++i) {
+  for (const Id i : nodeOfDraw_) {
     if (inTree_[i] != 0) {
       snapshot.parents.push_back(parent_[i] == kNone ? TreeSnapshot::kNoParent
                                                      : remap[static_cast<std::size_t>(parent_[i])]);

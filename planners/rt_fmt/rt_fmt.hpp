@@ -202,6 +202,13 @@ class RtFmt final : public Planner, public TreeObservable {
   // Node data, one array per field (the hot loops read positions, states and costs of
   // neighbours; the rest stays out of their cache lines).
   std::vector<Vec2> position_;
+  /// Node ids are the samples in a space-filling (Morton) order, for memory locality, then
+  /// the root, the goal and later goals. drawId_[x] is x's id in the authors' numbering (draw
+  /// order), which every order that decides a result uses, and which the views report;
+  /// nodeOfDraw_ is its inverse.
+  std::vector<Id> drawId_;
+  std::vector<Id> nodeOfDraw_;
+  bool drawBefore(Id a, Id b) const { return drawId_[a] < drawId_[b]; }
   std::vector<State> state_;
   std::vector<std::int32_t> parent_;
   std::vector<std::vector<Id>> children_;

@@ -59,7 +59,9 @@ std::vector<RtFmt::Id> RtFmt::argminCostToGo() const {
       continue;
     }
     const double score = cost(i) + (position_[i] - goalPosition_).norm();
-    if (score < bestScore) {
+    // The first minimum in draw order, as the authors' scan finds it.
+    if (score < bestScore ||
+        (score == bestScore && std::isfinite(score) && drawBefore(i, static_cast<Id>(best)))) {
       bestScore = score;
       best = static_cast<std::int32_t>(i);
     }

@@ -82,7 +82,8 @@ void RtFmt::updateContext(const PlannerContext& context) {
   if (newlyObstructed_.empty() && freed_.empty()) {
     return;
   }
-  std::sort(newlyObstructed_.begin(), newlyObstructed_.end());
+  std::sort(newlyObstructed_.begin(), newlyObstructed_.end(),
+            [&](Id a, Id b) { return drawBefore(a, b); });  // the authors' blocking order
   noteChange();
   expansionSuspended_ = false;
   for (Id x : newlyObstructed_) {

@@ -177,8 +177,8 @@ std::int32_t RtFmt::findRefuge() {
   if (atRoot >= horizon || !legClear(robot_, position_[root_], 0.0, atRoot)) {
     return kNone;
   }
-  const auto later = [](const RefugeItem& a, const RefugeItem& b) {
-    return a.time != b.time ? a.time > b.time : a.node > b.node;  // a min-heap, ties by id
+  const auto later = [&](const RefugeItem& a, const RefugeItem& b) {
+    return a.time != b.time ? a.time > b.time : drawBefore(b.node, a.node);  // ties by draw id
   };
   refugeHeap_.assign(1, RefugeItem{atRoot, root_});
   for (std::int64_t visited = 0; !refugeHeap_.empty() && visited < params_.refugeSearchNodes;
