@@ -87,7 +87,7 @@ void RtFmt::setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete
     nodeOfDraw_[order[x]] = x;
   }
   index_->build(samples);
-  blockingGrid_.build(samples, params_.blockingRadius / 2.0);
+  blockingGrid_.build(samples, params_.blockingRadius / 2.0, &nodeOfDraw_);  // the same scan order
   nearGrid_.build(samples, radius_ / 2.0, &nodeOfDraw_);  // cells in draw order: see near()
   for (const Vec2& p : samples) {
     addNode(p);
