@@ -9,7 +9,10 @@
 // whose goal is in the tree) is replaced by the next seed's.
 // Counters: tick_p50_us, tick_p99_us, tick_max_us over the measured ticks, and
 // node_updates_per_tick_max, the most cost-bookkeeping work (PlannerCounters::nodeUpdates) in
-// one measured tick: a count that does not depend on the machine's load. handover_us,
+// one measured tick: a count that does not depend on the machine's load, but on which ticks
+// were measured; Google Benchmark runs for a fixed time, so a faster build measures more
+// ticks and reaches later seeds (compare builds with a short --benchmark_min_time, which
+// covers the first seed only). handover_us,
 // context_us, iterations_us and path_us: the mean time of each planner call of a measured
 // tick (TrialSimulation::setPhaseTiming, monotonic clock), where a tick's time goes.
 #include <algorithm>
