@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
 #include <utility>
 
 #include <fmt/format.h>
@@ -66,25 +67,22 @@ void RtFmt::setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete
   // The authors' ids are the samples in draw order, then the root, then the goal. Here the
   // samples are renumbered along a Morton curve, so that nodes near in space are near in
   // memory; drawId_ keeps the authors' ids for every order that decides a result.
-  std::vector<Id> order(n);
-  for (Id i = 0; i < n; ++i) {
-    order[i] = i;
-  }
-  planner_kit::sortAlongMortonCurve(samples, order);
+  drawId_.resize(n);
+  std::iota(drawId_.begin(), drawId_.end(), Id{0});
+  planner_kit::sortAlongMortonCurve(samples, drawId_);
   std::vector<Vec2> renumbered;
   renumbered.reserve(n + 2);
-  for (Id draw : order) {
+  for (const Id draw : drawId_) {
     renumbered.push_back(samples[draw]);
   }
   samples = std::move(renumbered);
   samples.push_back(problem_.start);
   samples.push_back(problem_.goal);
-  order.push_back(static_cast<Id>(n));
-  order.push_back(static_cast<Id>(n + 1));
-  drawId_ = order;
-  nodeOfDraw_.assign(order.size(), 0);
-  for (Id x = 0; x < order.size(); ++x) {
-    nodeOfDraw_[order[x]] = x;
+  drawId_.push_back(static_cast<Id>(n));  // the root and the goal keep their ids
+  drawId_.push_back(static_cast<Id>(n + 1));
+  nodeOfDraw_.resize(drawId_.size());
+  for (Id x = 0; x < drawId_.size(); ++x) {
+    nodeOfDraw_[drawId_[x]] = x;
   }
   index_->build(samples);
   blockingGrid_.build(samples, params_.blockingRadius / 2.0, &nodeOfDraw_);  // the same scan order

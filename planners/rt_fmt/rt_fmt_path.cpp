@@ -51,17 +51,16 @@ std::vector<RtFmt::Id> RtFmt::greedyDescent() {
 }
 
 std::vector<RtFmt::Id> RtFmt::argminCostToGo() const {
-  // Eq. (4): a scan of the whole tree, once per tick (the paper's definition).
+  // Eq. (4): a scan of the whole tree, once per tick (the paper's definition), in the
+  // authors' order, so that a tie goes to the same node.
   auto best = static_cast<std::int32_t>(root_);
   double bestScore = kInf;
-  for (Id i = 0; i < nodeCount(); ++i) {
+  for (const Id i : nodeOfDraw_) {
     if (inTree_[i] == 0) {
       continue;
     }
     const double score = cost(i) + (position_[i] - goalPosition_).norm();
-    // The first minimum in draw order, as the authors' scan finds it.
-    if (score < bestScore ||
-        (score == bestScore && std::isfinite(score) && drawBefore(i, static_cast<Id>(best)))) {
+    if (score < bestScore) {
       bestScore = score;
       best = static_cast<std::int32_t>(i);
     }
