@@ -10,7 +10,7 @@ set(RTPLAN_SANITIZERS "" CACHE STRING "Comma-separated -fsanitize= list, e.g. ad
 # The binary interface between rtplan and its runtime plugins (planner contract v2; ABI 3 since
 # StaticWorld grew a free area and a box index, which changed its size); the
 # bump rules are in docs/packaging.md. The plugin loader refuses any other number.
-set(RTPLAN_PLUGIN_ABI_VERSION 3)
+set(RTPLAN_PLUGIN_ABI_VERSION 4)
 # The built-in scenes (scenarios/<name>.json): compiled into rtplan_environments and
 # installed under share/rtplan/scenarios/.
 set(RTPLAN_BUILTIN_SCENARIOS maze mine wall dynamic narrow_passage crossing crowd)

@@ -156,7 +156,7 @@ class ManualDriver {
     const Plan& plan = planner_->currentPlan();
     if (move) {
       if (!plan.waypoints.empty()) {
-        robot_ = steerRobot(robot_, plan.waypoints.front(), scenario_.robot, 0.02, *scenario_.world)
+        robot_ = steerRobot(robot_, *plan.driveBegin(), scenario_.robot, 0.02, *scenario_.world)
                      .position;
       }
       planner_->handOverRoot(robot_);
@@ -304,6 +304,7 @@ TEST_P(PlannerContract, RealTimePlannersKeepTheRootAtTheRobotBatchPlannersMoveWh
       const Plan& plan = simulation.planner().currentPlan();
       const TreeSnapshot tree = simulation.planner().tree();
       ASSERT_FALSE(plan.waypoints.empty()) << "tick " << simulation.ticks();
+      ASSERT_LT(plan.steerTo, plan.waypoints.size()) << "tick " << simulation.ticks();
       ASSERT_GE(tree.root, 0);
       const Vec2& root = tree.positions[static_cast<std::size_t>(tree.root)];
       const bool atFirst = plan.waypoints.front().isApprox(root);

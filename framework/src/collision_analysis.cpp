@@ -15,16 +15,16 @@ double segmentClearance(const Vec2& a, const Vec2& b, const DynamicObstacle& obs
   return distanceSegmentToBox(a, b, box);
 }
 
-/// Whether the path the robot follows (from where it stood through the plan's waypoints)
+/// Whether the path the robot follows (from where it stood through the waypoints it drives)
 /// comes within the robot's radius of the obstacle.
 bool pathMeetsObstacle(const Vec2& robot, const Plan& plan, double robotRadius,
                        const DynamicObstacle& obstacle) {
   Vec2 from = robot;
-  for (const Vec2& to : plan.waypoints) {
-    if (segmentClearance(from, to, obstacle) <= robotRadius) {
+  for (const Vec2* to = plan.driveBegin(); to != plan.driveEnd(); ++to) {
+    if (segmentClearance(from, *to, obstacle) <= robotRadius) {
       return true;
     }
-    from = to;
+    from = *to;
   }
   return false;
 }

@@ -179,7 +179,7 @@ bool TrialSimulation::step() {
   const Vec2 robotBefore = robot_;
   if (mayMove && !dwelling && !plan.waypoints.empty()) {
     const RobotStep step =
-        steerRobot(robot_, plan.waypoints.front(), scenario_.robot, config_.dt, world);
+        steerRobot(robot_, *plan.driveBegin(), scenario_.robot, config_.dt, world);
     const double moved = (step.position - robot_).norm();
     record.staticContacts += step.blocked ? 1 : 0;
     if (moved > 0.0) {

@@ -105,21 +105,22 @@ void ReplayRecorder::observe(const TrialSimulation& simulation) {
   }
   frames_["obstacles"].push_back(std::move(positions));
   frames_["sensed"].push_back(std::move(sensed));
-  frames_["path"].push_back(pathFrame(plan.waypoints));
+  frames_["path"].push_back(pathFrame(plan.driveBegin(), plan.driveEnd()));
   Json events = Json::object();
   observeTree(planner, events);
   frames_["tree"].push_back(std::move(events));
   robotBefore_ = simulation.robot();
 }
 
-Json ReplayRecorder::pathFrame(const std::vector<Vec2>& waypoints) {
-  // 0: as the tick before; k > 0: the tick before's without its first k waypoints (the root
-  // moved on); else the whole path.
+Json ReplayRecorder::pathFrame(const Vec2* begin, const Vec2* end) {
+  // The waypoints the robot drives through (from Plan::steerTo). 0: as the tick before;
+  // k > 0: the tick before's without its first k waypoints (the root moved on); else the
+  // whole path.
   std::vector<std::int64_t> path;
-  path.reserve(2 * waypoints.size());
-  for (const Vec2& w : waypoints) {
-    path.push_back(fixed(w.x()));
-    path.push_back(fixed(w.y()));
+  path.reserve(2 * static_cast<std::size_t>(end - begin));
+  for (const Vec2* w = begin; w != end; ++w) {
+    path.push_back(fixed(w->x()));
+    path.push_back(fixed(w->y()));
   }
   Json frame;
   if (path.size() <= previousPath_.size() &&

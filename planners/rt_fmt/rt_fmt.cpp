@@ -228,6 +228,7 @@ std::vector<std::pair<std::string, std::string>> RtFmt::resolvedSettings() const
       {"edge_guard", std::string(enumName(kEdgeGuardNames, p.edgeGuard))},
       {"evasion", std::string(enumName(kEvasionNames, p.evasion))},
       {"time_check", std::string(enumName(kTimeCheckNames, p.timeCheck))},
+      {"shortcut", std::string(enumName(kShortcutNames, p.shortcut))},
       {"r_n", fmt::format("{:.6g}", radius_)},
       {"free_measure_m2", fmt::format("{:.6g}", freeMeasure_)},
   };

@@ -149,6 +149,9 @@ class RtFmt final : public Planner, public TreeObservable {
   std::vector<Id> pathToRoot(Id node) const;
   /// edge_guard: path_[0] -> path_[1] within the robot's radius of a sensed footprint.
   bool firstEdgeIsUnsafe() const;
+  std::size_t shortcutTarget();
+  bool shortcutClear(const Vec2& to);
+  const std::vector<Vec2>& shortcutRoute(std::size_t target);
   bool waitForDetour(std::int64_t patienceTicks, double tolerance);
   /// edge_guard: the segment [a, b] passes within the robot's radius of a sensed footprint.
   bool segmentIsUnsafe(const Vec2& a, const Vec2& b) const;
@@ -280,6 +283,8 @@ class RtFmt final : public Planner, public TreeObservable {
   // Context and path.
   std::vector<ObstacleObservation> sensedObstacles_;  ///< the last context's obstacles
   std::vector<Vec2> blockingCentres_;  ///< scratch: one obstacle's current and predicted centres
+  std::vector<Vec2> shortcutCentres_;  ///< scratch: the same for shortcut=on
+  std::vector<std::size_t> shortcutCandidates_;  ///< scratch: path indices a shortcut reaches
   std::vector<Id> obstructedList_;
   std::vector<Id> obstructedNow_;
   std::vector<Id> newlyObstructed_;

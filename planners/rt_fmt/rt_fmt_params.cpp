@@ -83,7 +83,7 @@ ParamSchema RtFmtParams::schema() {
                      "paper)")
       .addReal("time_check_horizon_s", 8.0, 0.1, 60.0,
                "how far ahead [s] time_check follows the robot and the obstacles")
-      .addReal("time_check_stand_s", 15.0, 0.0, 600.0,
+      .addReal("time_check_stand_s", 30.0, 0.0, 600.0,
                "a wait of time_check (at the root or a refuge) must stay clear this long [s]")
       .addReal("time_check_margin", 0.25, 0.0, 100.0,
                "clearance [m] beyond the robot's radius that time_check keeps from a "
@@ -98,6 +98,12 @@ ParamSchema RtFmtParams::schema() {
       .addReal("time_check_tolerance", 0.02, 0.0, 100.0,
                "relative increase of the projected executed cost that time_check's waiting "
                "counts as a detour (as detour_tolerance)")
+      .addEnumOrAuto("shortcut", kShortcutNames,
+                     "the robot drives to the root (off, as the code and the paper) or straight "
+                     "to the farthest of the next shortcut_nodes path nodes it reaches clear of "
+                     "the walls and r_b from every sensed obstacle (on; safe)")
+      .addInt("shortcut_nodes", 8, 1, 1000,
+              "how many path nodes ahead of the root a shortcut may reach (bounded work)")
       .addInt("predictable_after", 25, 0, 1000000,
               "time_check trusts an obstacle's constant-velocity prediction once its observed "
               "velocity stayed within predictable_tolerance for this many contexts; 0 = always")
@@ -173,6 +179,8 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
   p.refugeSearchNodes = set.integer("refuge_search_nodes");
   p.timeCheckPatienceTicks = set.integer("time_check_patience_ticks");
   p.timeCheckTolerance = set.real("time_check_tolerance");
+  p.shortcut = pickSafe("shortcut", kShortcutNames, Shortcut::kOff, Shortcut::kOff, Shortcut::kOn);
+  p.shortcutNodes = set.integer("shortcut_nodes");
   p.predictableAfter = set.integer("predictable_after");
   p.predictableTolerance = set.real("predictable_tolerance");
   p.maxTrialsPerSample = set.integer("max_trials_per_sample");

@@ -112,6 +112,13 @@ inline constexpr EnumTable<ReopenGuardMoving, 2> kReopenGuardMovingNames{
 enum class TimeCheck { kOff, kOn };
 inline constexpr EnumTable<TimeCheck, 2> kTimeCheckNames{
     {{TimeCheck::kOff, "off"}, {TimeCheck::kOn, "on"}}};
+/// Whether the robot may cut across the plan (docs/rt-fmt-safe.md, "Shortcuts"): it drives
+/// straight to the farthest of the next shortcut_nodes path nodes that it reaches clear of the
+/// walls and at least r_b from every sensed obstacle (off: to the root, as the code and the
+/// paper; on: safe), and the root moves on to the path node nearest to it.
+enum class Shortcut { kOff, kOn };
+inline constexpr EnumTable<Shortcut, 2> kShortcutNames{
+    {{Shortcut::kOff, "off"}, {Shortcut::kOn, "on"}}};
 /// Which text the `auto` switches follow; `safe` is ours (docs/rt-fmt.md, "Safe preset").
 enum class RtFmtPreset { kReferenceCode, kPaper, kSafe };
 inline constexpr EnumTable<RtFmtPreset, 3> kRtFmtPresetNames{
@@ -162,7 +169,7 @@ struct RtFmtParams {
   double timeCheckMargin = 0.25;   ///< clearance beyond the robot's radius it keeps [m]
   /// A wait (at the root or a refuge) must stay clear this long [s]: an obstacle that would
   /// reach a waiting robot later than the horizon still rules the wait out.
-  double timeCheckStandS = 15.0;
+  double timeCheckStandS = 30.0;
   /// The robot's top speed, which the time check assumes it drives at [m/s]; default: the
   /// scene's robot speed.
   double robotSpeed = 1.0;
@@ -171,6 +178,8 @@ struct RtFmtParams {
   /// predictable moving obstacle to become unnecessary (detour waiting, detour_tolerance).
   std::int64_t timeCheckPatienceTicks = 1000;
   double timeCheckTolerance = 0.02;  ///< its detour_tolerance
+  Shortcut shortcut = Shortcut::kOff;
+  std::int64_t shortcutNodes = 8;  ///< how many path nodes ahead a shortcut may reach
   /// An obstacle is predictable once its observed velocity has stayed within
   /// predictable_tolerance [m/s] of one value for this many consecutive contexts.
   std::int64_t predictableAfter = 25;

@@ -151,12 +151,72 @@ void RtFmt::generatePath() {
   plan_.status = reachesGoal ? PlanStatus::kSolved : PlanStatus::kLocalPath;
   plan_.waypoints.clear();
   plan_.cost = 0.0;
+  plan_.steerTo = params_.shortcut == Shortcut::kOn ? shortcutTarget() : 0;
   for (std::size_t i = 0; i < path_.size(); ++i) {
     plan_.waypoints.push_back(position_[path_[i]]);
     if (i > 0) {
       plan_.cost += edge(path_[i - 1], path_[i]);
     }
   }
+}
+
+std::size_t RtFmt::shortcutTarget() {
+  // shortcut=on: the farthest of the next shortcut_nodes path nodes, none of them blocked,
+  // that the robot reaches in a straight line clear of the walls and of every sensed
+  // obstacle's blocking discs; 0 (the root) if none. A node within the robot's radius is not
+  // a target: the robot stops that close to the point it steers to. Every candidate is
+  // tested, not only up to the first that fails: past a wall's end the next nodes may lie
+  // behind the corner while a farther one is in plain view.
+  shortcutCandidates_.clear();
+  const std::size_t last = std::min<std::size_t>(path_.empty() ? 0 : path_.size() - 1,
+                                                 static_cast<std::size_t>(params_.shortcutNodes));
+  for (std::size_t k = 1; k <= last && blocked_[path_[k]] == 0; ++k) {
+    const Vec2& node = position_[path_[k]];
+    if ((node - robot_).norm() < problem_.robotRadius) {
+      continue;
+    }
+    ++counters_.collisionChecks;
+    if (problem_.world->isSegmentFree(robot_, node, problem_.robotRadius) && shortcutClear(node)) {
+      shortcutCandidates_.push_back(k);
+    }
+  }
+  // The robot gets ahead of the plan's timing by cutting across, so with time_check=on the
+  // route it will drive (from where it is through the target and on) is checked in time as
+  // the plan was; nearer targets are tried when it meets a predicted obstacle.
+  const bool timed = params_.timeCheck == TimeCheck::kOn && !sensedObstacles_.empty();
+  for (auto k = shortcutCandidates_.rbegin(); k != shortcutCandidates_.rend(); ++k) {
+    if (!timed || timedClear(shortcutRoute(*k), params_.timeCheckHorizonS)) {
+      return *k;
+    }
+  }
+  return 0;
+}
+
+const std::vector<Vec2>& RtFmt::shortcutRoute(std::size_t target) {
+  const double reach = params_.robotSpeed * params_.timeCheckHorizonS;
+  timedPoints_.assign(1, robot_);
+  double length = 0.0;
+  for (std::size_t i = target; i < path_.size() && length <= reach; ++i) {
+    length += (position_[path_[i]] - timedPoints_.back()).norm();
+    timedPoints_.push_back(position_[path_[i]]);
+  }
+  return timedPoints_;
+}
+
+bool RtFmt::shortcutClear(const Vec2& to) {
+  // The straight line keeps the clearance the tree's nodes keep: r_b from every blocking
+  // centre, current and predicted.
+  std::vector<Vec2>& centres = shortcutCentres_;
+  for (std::size_t i = 0; i < sensedObstacles_.size(); ++i) {
+    const double rb = blockingRadiusOf(i);
+    blockingCentresOf(i, centres);
+    for (const Vec2& c : centres) {
+      if (distanceToSegment(c, robot_, to) < rb) {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 
 bool RtFmt::waitForDetour(std::int64_t patienceTicks, double tolerance) {
@@ -247,17 +307,52 @@ std::int32_t RtFmt::evasionStep(bool fromPredictable) const {
 
 void RtFmt::handOverRoot(const Vec2& robot) {
   robot_ = robot;
+  if (path_.size() < 2) {
+    return;
+  }
   // UpdateRoot: within r_robot of the root, the next path node becomes the root (3.13).
-  if (path_.size() < 2 || (robot - position_[path_[0]]).norm() >= problem_.robotRadius) {
-    return;
+  std::size_t until = (robot - position_[path_[0]]).norm() < problem_.robotRadius ? 1 : 0;
+  if (params_.shortcut == Shortcut::kOn) {
+    // The robot cuts across the path, so the root moves on to the path node nearest to it
+    // among those a shortcut can reach and that it could drive straight back to (a wall's
+    // end may lie between them), one hand-over per node passed.
+    const std::size_t last =
+        std::min<std::size_t>(path_.size() - 1, static_cast<std::size_t>(params_.shortcutNodes));
+    const auto reachable = [&](std::size_t k) {
+      ++counters_.collisionChecks;
+      return problem_.world->isSegmentFree(robot, position_[path_[k]], problem_.robotRadius);
+    };
+    // Not to a next node round a wall's end that the robot cannot drive to straight from
+    // where it is, unless it is as close to the root as it ever steers (then it must move on).
+    if (until == 1 && (robot - position_[path_[0]]).norm() >= 0.5 * problem_.robotRadius &&
+        !reachable(1)) {
+      until = 0;
+    }
+    double nearest = (robot - position_[path_[until]]).norm();
+    for (std::size_t k = until + 1; k <= last; ++k) {
+      const double d = (robot - position_[path_[k]]).norm();
+      if (d < nearest && reachable(k)) {
+        nearest = d;
+        until = k;
+      }
+    }
   }
-  const Id candidate = path_[1];
-  if (static_cast<std::int32_t>(candidate) == lastRootCandidate_) {
-    return;
+  bool handedOver = false;
+  for (std::size_t k = 1; k <= until; ++k) {
+    const Id candidate = path_[k];
+    if (static_cast<std::int32_t>(candidate) == lastRootCandidate_) {
+      break;
+    }
+    lastRootCandidate_ = static_cast<std::int32_t>(candidate);
+    setRoot(candidate);
+    handedOver = true;
+    if (root_ != candidate) {
+      break;
+    }
   }
-  lastRootCandidate_ = static_cast<std::int32_t>(candidate);
-  setRoot(candidate);
-  path_.clear();
+  if (handedOver) {
+    path_.clear();
+  }
 }
 
 void RtFmt::setRoot(Id node) {

@@ -9,6 +9,7 @@ rtplan_add_test(rtplan_planners_test LIBS rtplan::conformance SOURCES
   goal_sequence_planners_test.cpp
   rt_fmt_fidelity_test.cpp
   rt_fmt_safe_test.cpp
+  rt_fmt_shortcut_test.cpp
   rt_fmt_time_check_test.cpp
   hard_cases_test.cpp
   rt_rrt_star_fidelity_test.cpp

@@ -186,14 +186,16 @@ TEST(RtFmt, ReopenGuardWaitsWhileAMovingObstacleCutsTheGoalOff) {
   // narrow_passage, safe preset: the shuttle in the corridor cuts the goal off for a while.
   // With the guard's plain rule the trial ends as planner_failed; with wait (the safe
   // preset's value) the robot gets through (docs/hard-cases.md, suite repetition 6). The safe
-  // preset as it was then: the scene's r_b and no time_check, under which this trial meets
-  // the cut-off.
+  // preset as it was then: the scene's r_b, no time_check and no shortcuts, under which this
+  // trial meets the cut-off.
   TrialConfig config;
   config.experiment = Experiment::kDynamic;
   config.samples = 4500;
   config.seed = 6621945103490291378ULL;
-  const ParamOverrides before = {
-      {"preset", "safe"}, {"blocking_radius_rule", "scene"}, {"time_check", "off"}};
+  const ParamOverrides before = {{"preset", "safe"},
+                                 {"blocking_radius_rule", "scene"},
+                                 {"time_check", "off"},
+                                 {"shortcut", "off"}};
   config.plannerParams = before;
   config.plannerParams["reopen_guard_moving"] = "fail";
   const TrialRecord failing = testing::runBuiltin("narrow_passage", "rt_fmt", config).record;

@@ -12,6 +12,7 @@
 // Batch planners derive from planner_kit's BatchPlanner, which publishes their fixed path
 // and follows it; real-time planners keep their tree across ticks and move its root.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -71,12 +72,23 @@ inline bool reachesGoal(PlanStatus status) {
 /// The planner's current answer, rebuilt once per tick by generatePath().
 struct Plan {
   PlanStatus status = PlanStatus::kPlanning;
-  /// The path the robot should follow; waypoints[0] is the point to steer to now (for tree
-  /// planners that keep their root at the robot, the root). Empty: stay where you are.
+  /// The path the robot should follow, from waypoints[0] (for tree planners that keep their
+  /// root at the robot, the root). Empty: stay where you are.
   std::vector<Vec2> waypoints;
+  /// The waypoint to steer to now: 0, unless the planner lets the robot cut straight across
+  /// the first ones (RT-FMT's shortcut=on); the robot then drives from where it is to
+  /// waypoints[steerTo] and on. Less than waypoints.size() whenever there are waypoints.
+  std::size_t steerTo = 0;
   /// Cost of the path from waypoints[0] (the remaining cost).
   double cost = 0.0;
   std::string failureReason;  ///< set with kFailed
+
+  /// The waypoints the robot drives through from where it is: waypoints[steerTo] onwards (a
+  /// steerTo past the end counts as the last waypoint).
+  const Vec2* driveBegin() const {
+    return waypoints.data() + (waypoints.empty() ? 0 : std::min(steerTo, waypoints.size() - 1));
+  }
+  const Vec2* driveEnd() const { return waypoints.data() + waypoints.size(); }
 };
 
 /// Read-only copy of a planner's tree, for metrics and drawing.

@@ -38,7 +38,7 @@ class ReplayRecorder {
     bool present = true;
   };
   void observeTree(const Planner& planner, nlohmann::json& events);
-  nlohmann::json pathFrame(const std::vector<Vec2>& waypoints);
+  nlohmann::json pathFrame(const Vec2* begin, const Vec2* end);
 
   Scenario scenario_;  // a copy: the world itself is shared
   nlohmann::json frames_;

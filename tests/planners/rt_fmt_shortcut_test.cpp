@@ -1,0 +1,142 @@
+// RT-FMT's shortcut switch (docs/rt-fmt-safe.md, "Shortcuts"): the robot drives straight to a
+// farther path node when the way is clear of walls and of every sensed obstacle's blocking
+// discs, and the root follows it along the path.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "rt_fmt/rt_fmt.hpp"
+#include "rtplan/framework/geometry.hpp"
+#include "rtplan/framework/trial.hpp"
+#include "test_support.hpp"
+
+namespace rtplan {
+namespace {
+
+using ::testing::IsEmpty;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// A maze planner grown by hand (no robot motion) until its goal is in the tree; the robot
+/// stands at the start, which is the root.
+std::unique_ptr<planners::RtFmt> plannedMaze(const planners::RtFmtParams& params) {
+  const Scenario maze = testing::scenario("maze");
+  auto planner = std::make_unique<planners::RtFmt>(planningProblem(maze, 1500), params, Rng(4));
+  PlannerContext context;
+  context.goal = maze.goal;
+  for (int tick = 0; tick < 5000 && !reachesGoal(testing::generate(*planner).status); ++tick) {
+    planner->updateContext(context);
+    for (int i = 0; i < 32; ++i) {
+      planner->iterate();
+    }
+  }
+  return planner;
+}
+
+planners::RtFmtParams withShortcut(planners::Shortcut shortcut, double blockingRadius) {
+  planners::RtFmtParams params;
+  params.shortcut = shortcut;
+  params.blockingRadius = blockingRadius;
+  return params;
+}
+
+TEST(RtFmtShortcut, SteersPastTheNextNodeOnlyWhereNoBlockingDiscLies) {
+  // Off, the robot steers to the root; on, the plan is the same but the robot steers to a
+  // path node beyond the next one (the maze's start is open). A disc sensed on that straight
+  // line, farther than r_b from every path node up to the target (so the path itself stays
+  // free), must shorten the shortcut to one that keeps r_b from it.
+  const Scenario maze = testing::scenario("maze");
+  const auto off = plannedMaze(withShortcut(planners::Shortcut::kOff, 2.0));
+  const std::vector<Vec2> path = off->currentPlan().waypoints;
+  ASSERT_GE(path.size(), 4U);
+  EXPECT_EQ(path.front(), maze.start);
+
+  EXPECT_EQ(off->currentPlan().steerTo, 0U);
+
+  const auto on = plannedMaze(withShortcut(planners::Shortcut::kOn, 2.0));
+  EXPECT_EQ(on->currentPlan().waypoints, path);  // the same plan, from the root
+  const std::size_t k = on->currentPlan().steerTo;
+  ASSERT_LT(k, path.size());
+  ASSERT_GE(k, 2U);
+  const Vec2 target = path[k];
+
+  // The disc: on the straight line, where it is farthest from the path's nodes up to k.
+  Vec2 disc = maze.start;
+  double roomy = 0.0;
+  for (int step = 1; step < 20; ++step) {
+    const Vec2 p = maze.start + (target - maze.start) * (step / 20.0);
+    double nearestNode = kInf;
+    for (std::size_t j = 0; j <= k; ++j) {
+      nearestNode = std::min(nearestNode, (path[j] - p).norm());
+    }
+    if (nearestNode > roomy) {
+      roomy = nearestNode;
+      disc = p;
+    }
+  }
+  ASSERT_GT(roomy, 0.05);
+  const double rb = 0.9 * roomy;
+  const auto guarded = plannedMaze(withShortcut(planners::Shortcut::kOn, rb));
+  ASSERT_EQ(guarded->currentPlan().steerTo, k);  // the same tree and shortcut
+  PlannerContext context;
+  context.goal = maze.goal;
+  context.obstacles = {ObstacleObservation{disc, Vec2::Zero(), DiscShape{0.01}}};
+  guarded->updateContext(context);
+  const Plan& plan = testing::generate(*guarded);
+  ASSERT_EQ(plan.waypoints, path);  // no path node is within r_b of the disc
+  EXPECT_LT(plan.steerTo, k);
+  EXPECT_GE(distanceToSegment(disc, maze.start, plan.waypoints[plan.steerTo]), rb);
+  EXPECT_THAT(guarded->checkInvariants(), IsEmpty());
+}
+
+TEST(RtFmtShortcut, TheRootMovesOnToThePathNodeNearestTheRobot) {
+  // The robot stands beside the path's fourth node, far from the root: with shortcuts the
+  // root is handed over along the path up to that node; without, it stays (the robot is not
+  // within its radius of the root).
+  for (const auto shortcut : {planners::Shortcut::kOff, planners::Shortcut::kOn}) {
+    const auto planner = plannedMaze(withShortcut(shortcut, 2.0));
+    const TreeSnapshot before = planner->tree();
+    const Vec2 root = before.positions[static_cast<std::size_t>(before.root)];
+    const auto off = plannedMaze(withShortcut(planners::Shortcut::kOff, 2.0));
+    const std::vector<Vec2> path = off->currentPlan().waypoints;
+    ASSERT_GE(path.size(), 5U);
+    const Vec2 robot = path[3] + Vec2(0.01, 0.0);
+    ASSERT_GT((robot - root).norm(), testing::scenario("maze").robot.radius);
+    planner->handOverRoot(robot);
+    const TreeSnapshot after = planner->tree();
+    const Vec2 expected = shortcut == planners::Shortcut::kOn ? path[3] : root;
+    EXPECT_EQ(after.positions[static_cast<std::size_t>(after.root)], expected)
+        << enumName(planners::kShortcutNames, shortcut);
+    EXPECT_THAT(planner->checkInvariants(), IsEmpty());
+  }
+}
+
+TEST(RtFmtShortcut, DrivesAShorterWayAndTouchesTheWallsLess) {
+  // Maze Experiment 2 (static walls only), the safe preset with and without shortcuts. Without,
+  // the robot takes the next node over from up to its radius away and drives straight at it,
+  // which can graze a wall's end; with, it hands the root on only to a node it can drive to
+  // straight (docs/rt-fmt-safe.md, "Shortcuts": 31 contacts and 9 in this trial).
+  TrialConfig config;
+  config.experiment = Experiment::kMoveAtOnce;
+  config.samples = 1500;
+  config.seed = 3;
+  TrialRecord records[2];
+  for (const bool shortcut : {false, true}) {
+    config.plannerParams = {{"preset", "safe"}, {"shortcut", shortcut ? "on" : "off"}};
+    const TrialResult result =
+        testing::runTicked(testing::scenario("maze"), testing::builtins().planners.get("rt_fmt"),
+                           config, [&](const Planner& planner, std::int64_t tick) {
+                             ASSERT_THAT(planner.checkInvariants(), IsEmpty()) << "tick " << tick;
+                           });
+    EXPECT_EQ(result.record.status, TrialStatus::kReachedGoal) << shortcut;
+    records[shortcut ? 1 : 0] = result.record;
+  }
+  EXPECT_LT(records[1].executedCost, records[0].executedCost);
+  EXPECT_LT(records[1].staticContacts, records[0].staticContacts);
+}
+
+}  // namespace
+}  // namespace rtplan
