@@ -95,7 +95,7 @@ def plot(result, path):
     ax.set_xlabel("maze Exp 3 executed cost over Exp 2 [%] (seeds 1-150, 4500 samples)")
     ax.set_ylabel("collisions in 350 trials\n(maze 1-150 and crowd 1-200)")
     ax.set_title("RT-FMT safe: cost against collisions by erratic_margin [m]", fontsize=10)
-    ax.legend(fontsize=8, loc="upper right")
+    ax.legend(fontsize=8, loc="center right")
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(path)
