@@ -61,7 +61,7 @@ TEST(RtFmtShortcut, SteersPastTheNextNodeOnlyWhereNoBlockingDiscLies) {
   const std::size_t k = on->currentPlan().steerTo;
   ASSERT_LT(k, path.size());
   ASSERT_GE(k, 2U);
-  const Vec2 target = path[k];
+  const Vec2& target = path[k];
 
   // The disc: on the straight line, where it is farthest from the path's nodes up to k.
   Vec2 disc = maze.start;
