@@ -8,7 +8,7 @@ RobotStep steerRobot(const Vec2& robot, const Vec2& target, const RobotSpec& spe
                      const StaticWorld& world) {
   const Vec2 offset = target - robot;
   const double distance = offset.norm();
-  if (distance <= 0.5 * spec.radius) {
+  if (distance <= steerStopDistance(spec.radius)) {
     return {robot, false};
   }
   const Vec2 step = offset * (std::min(spec.speed * dt, distance) / distance);

@@ -151,7 +151,6 @@ class RtFmt final : public Planner, public TreeObservable {
   bool firstEdgeIsUnsafe() const;
   std::size_t shortcutTarget();
   bool shortcutClear(const Vec2& to);
-  const std::vector<Vec2>& shortcutRoute(std::size_t target);
   bool waitForDetour(std::int64_t patienceTicks, double tolerance);
   /// edge_guard: the segment [a, b] passes within the robot's radius of a sensed footprint.
   bool segmentIsUnsafe(const Vec2& a, const Vec2& b) const;
@@ -186,6 +185,9 @@ class RtFmt final : public Planner, public TreeObservable {
   /// Whether it does so driving `points` in order from time 0 at robot_speed (up to the
   /// horizon) and standing at the last one until standUntil (at least the horizon).
   bool timedClear(const std::vector<Vec2>& points, double standUntil) const;
+  /// The robot's way ahead for the time check: from where it is through path_[first] and on,
+  /// up to the horizon's reach (in timedPoints_).
+  const std::vector<Vec2>& wayAhead(std::size_t first);
   /// The nearest tree node the robot can reach and stand at clear of the obstacles until the
   /// horizon (kNone: none among the refuge_search_nodes nearest).
   std::int32_t findRefuge();
@@ -283,7 +285,6 @@ class RtFmt final : public Planner, public TreeObservable {
   // Context and path.
   std::vector<ObstacleObservation> sensedObstacles_;  ///< the last context's obstacles
   std::vector<Vec2> blockingCentres_;  ///< scratch: one obstacle's current and predicted centres
-  std::vector<Vec2> shortcutCentres_;  ///< scratch: the same for shortcut=on
   std::vector<std::size_t> shortcutCandidates_;  ///< scratch: path indices a shortcut reaches
   std::vector<Id> obstructedList_;
   std::vector<Id> obstructedNow_;

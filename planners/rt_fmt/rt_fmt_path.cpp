@@ -5,6 +5,7 @@
 
 #include "rt_fmt/rt_fmt.hpp"
 #include "rt_fmt/rt_fmt_blocking.hpp"
+#include "rtplan/framework/robot_motion.hpp"
 
 namespace rtplan::planners {
 namespace {
@@ -164,9 +165,10 @@ std::size_t RtFmt::shortcutTarget() {
   // shortcut=on: the farthest of the next shortcut_nodes path nodes, none of them blocked,
   // that the robot reaches in a straight line clear of the walls and of every sensed
   // obstacle's blocking discs; 0 (the root) if none. A node within the robot's radius is not
-  // a target: the robot stops that close to the point it steers to. Every candidate is
-  // tested, not only up to the first that fails: past a wall's end the next nodes may lie
-  // behind the corner while a farther one is in plain view.
+  // a target: the robot stops short of a target within steerStopDistance, and the hand-over
+  // moves the root to a node that near. Every candidate is tested, not only up to the first
+  // that fails: past a wall's end the next nodes may lie behind the corner while a farther
+  // one is in plain view.
   shortcutCandidates_.clear();
   const std::size_t last = std::min<std::size_t>(path_.empty() ? 0 : path_.size() - 1,
                                                  static_cast<std::size_t>(params_.shortcutNodes));
@@ -185,28 +187,17 @@ std::size_t RtFmt::shortcutTarget() {
   // the plan was; nearer targets are tried when it meets a predicted obstacle.
   const bool timed = params_.timeCheck == TimeCheck::kOn && !sensedObstacles_.empty();
   for (auto k = shortcutCandidates_.rbegin(); k != shortcutCandidates_.rend(); ++k) {
-    if (!timed || timedClear(shortcutRoute(*k), params_.timeCheckHorizonS)) {
+    if (!timed || timedClear(wayAhead(*k), params_.timeCheckHorizonS)) {
       return *k;
     }
   }
   return 0;
 }
 
-const std::vector<Vec2>& RtFmt::shortcutRoute(std::size_t target) {
-  const double reach = params_.robotSpeed * params_.timeCheckHorizonS;
-  timedPoints_.assign(1, robot_);
-  double length = 0.0;
-  for (std::size_t i = target; i < path_.size() && length <= reach; ++i) {
-    length += (position_[path_[i]] - timedPoints_.back()).norm();
-    timedPoints_.push_back(position_[path_[i]]);
-  }
-  return timedPoints_;
-}
-
 bool RtFmt::shortcutClear(const Vec2& to) {
   // The straight line keeps the clearance the tree's nodes keep: r_b from every blocking
   // centre, current and predicted.
-  std::vector<Vec2>& centres = shortcutCentres_;
+  std::vector<Vec2>& centres = blockingCentres_;  // UpdateContext's scratch, free by now
   for (std::size_t i = 0; i < sensedObstacles_.size(); ++i) {
     const double rb = blockingRadiusOf(i);
     blockingCentresOf(i, centres);
@@ -324,12 +315,15 @@ void RtFmt::handOverRoot(const Vec2& robot) {
     };
     // Not to a next node round a wall's end that the robot cannot drive to straight from
     // where it is, unless it is as close to the root as it ever steers (then it must move on).
-    if (until == 1 && (robot - position_[path_[0]]).norm() >= 0.5 * problem_.robotRadius &&
+    std::size_t from = until + 1;
+    if (until == 1 &&
+        (robot - position_[path_[0]]).norm() >= steerStopDistance(problem_.robotRadius) &&
         !reachable(1)) {
       until = 0;
+      from = 2;  // path_[1] is out of sight
     }
     double nearest = (robot - position_[path_[until]]).norm();
-    for (std::size_t k = until + 1; k <= last; ++k) {
+    for (std::size_t k = from; k <= last; ++k) {
       const double d = (robot - position_[path_[k]]).norm();
       if (d < nearest && reachable(k)) {
         nearest = d;

@@ -134,18 +134,21 @@ bool RtFmt::timedClear(const std::vector<Vec2>& points, double standUntil) const
   return legClear(points.back(), points.back(), t, std::max(horizon, standUntil));
 }
 
-RtFmt::TimeCheckResult RtFmt::applyTimeCheck() {
+const std::vector<Vec2>& RtFmt::wayAhead(std::size_t first) {
+  // From where the robot is through path_[first], path_[first + 1], ... up to the first node
+  // beyond the horizon's reach (the rest lies beyond the horizon).
   const double reach = params_.robotSpeed * params_.timeCheckHorizonS;
   timedPoints_.assign(1, robot_);
   double length = 0.0;
-  for (Id n : path_) {
-    length += (position_[n] - timedPoints_.back()).norm();
-    timedPoints_.push_back(position_[n]);
-    if (length > reach) {
-      break;  // the rest lies beyond the horizon
-    }
+  for (std::size_t i = first; i < path_.size() && length <= reach; ++i) {
+    length += (position_[path_[i]] - timedPoints_.back()).norm();
+    timedPoints_.push_back(position_[path_[i]]);
   }
-  if (timedClear(timedPoints_, params_.timeCheckHorizonS)) {
+  return timedPoints_;
+}
+
+RtFmt::TimeCheckResult RtFmt::applyTimeCheck() {
+  if (timedClear(wayAhead(0), params_.timeCheckHorizonS)) {
     return TimeCheckResult::kClear;
   }
   // A conflict ahead: wait at the root if the root stays clear, else go to a refuge.
