@@ -27,12 +27,7 @@ std::unique_ptr<planners::RtFmt> plannedMaze(const planners::RtFmtParams& params
   auto planner = std::make_unique<planners::RtFmt>(planningProblem(maze, 1500), params, Rng(4));
   PlannerContext context;
   context.goal = maze.goal;
-  for (int tick = 0; tick < 5000 && !reachesGoal(testing::generate(*planner).status); ++tick) {
-    planner->updateContext(context);
-    for (int i = 0; i < 32; ++i) {
-      planner->iterate();
-    }
-  }
+  EXPECT_TRUE(testing::planUntilGlobalPath(*planner, context));
   return planner;
 }
 

@@ -16,17 +16,6 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::IsEmpty;
 
-/// Ticks the planner by hand (no robot motion) until the goal is in the tree.
-void planUntilGlobalPath(planners::RtFmt& planner, const PlannerContext& context) {
-  for (int tick = 0; tick < 5000 && !reachesGoal(testing::generate(planner).status); ++tick) {
-    planner.updateContext(context);
-    for (int i = 0; i < 32; ++i) {
-      planner.iterate();
-    }
-  }
-  ASSERT_TRUE(reachesGoal(planner.currentPlan().status));
-}
-
 TEST(RtFmt, InvariantsHoldAfterEveryTickWithMovingObstacles) {
   for (const char* scene : {"maze", "wall"}) {
     TrialConfig config;
@@ -52,7 +41,7 @@ TEST(RtFmt, BlockingAndUnblockingANodeRestoresItsCost) {
   planners::RtFmt planner(planningProblem(maze, 1500), planners::RtFmtParams{}, Rng(4));
   PlannerContext context;
   context.goal = maze.goal;
-  planUntilGlobalPath(planner, context);
+  ASSERT_TRUE(testing::planUntilGlobalPath(planner, context));
   const TreeSnapshot before = planner.tree();
   const double goalCost = planner.costNear(maze.goal);
   ASSERT_TRUE(std::isfinite(goalCost));
@@ -82,7 +71,7 @@ TEST(RtFmt, RewiringRoutesAroundABlockedNode) {
   planners::RtFmt planner(planningProblem(maze, 1500), planners::RtFmtParams{}, Rng(5));
   PlannerContext context;
   context.goal = maze.goal;
-  planUntilGlobalPath(planner, context);
+  ASSERT_TRUE(testing::planUntilGlobalPath(planner, context));
   // Block a node in the middle of a wide corridor: the tree routes around it in Q_o steps.
   const std::vector<Vec2> path = planner.currentPlan().waypoints;
   const Vec2& obstacle = path[path.size() / 2];
@@ -268,7 +257,7 @@ TEST(RtFmt, ARootChangeRecomputesNoCostUntilOneIsRead) {
   planners::RtFmt planner(planningProblem(maze, 1500), planners::RtFmtParams{}, Rng(4));
   PlannerContext context;
   context.goal = maze.goal;
-  planUntilGlobalPath(planner, context);
+  ASSERT_TRUE(testing::planUntilGlobalPath(planner, context));
   ASSERT_GT(planner.treeSize(), 1000U);
   const Plan& plan = testing::generate(planner);
   ASSERT_GE(plan.waypoints.size(), 2U);

@@ -35,4 +35,14 @@ const Plan& generate(Planner& planner) {
   return planner.currentPlan();
 }
 
+bool planUntilGlobalPath(Planner& planner, const PlannerContext& context, std::int64_t maxTicks) {
+  for (std::int64_t tick = 0; tick < maxTicks && !reachesGoal(generate(planner).status); ++tick) {
+    planner.updateContext(context);
+    for (int i = 0; i < 32; ++i) {
+      planner.iterate();
+    }
+  }
+  return reachesGoal(planner.currentPlan().status);
+}
+
 }  // namespace rtplan::testing

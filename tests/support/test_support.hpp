@@ -29,4 +29,10 @@ TrialResult runTicked(const Scenario& scenario, const PlannerEntry& planner,
 /// generatePath(), then the plan: for tests that drive a planner by hand.
 const Plan& generate(Planner& planner);
 
+/// Ticks the planner by hand (no robot motion; updateContext, N_e = 32 iterations,
+/// generatePath) until its plan reaches the goal, for at most `maxTicks` ticks. Returns
+/// whether it does.
+bool planUntilGlobalPath(Planner& planner, const PlannerContext& context,
+                         std::int64_t maxTicks = 5000);
+
 }  // namespace rtplan::testing
