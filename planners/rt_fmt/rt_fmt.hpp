@@ -150,7 +150,11 @@ class RtFmt final : public Planner, public TreeObservable {
   /// edge_guard: path_[0] -> path_[1] within the robot's radius of a sensed footprint.
   bool firstEdgeIsUnsafe() const;
   std::size_t shortcutTarget();
+  /// shortcut: the line from the robot to `to` keeps r_b from every blocking centre.
   bool shortcutClear(const Vec2& to);
+  /// shortcut with edge_guard: the robot's way to a new root at `to` keeps the tree's edges'
+  /// clearance from the sensed obstacles the time check does not follow.
+  bool handOverClear(const Vec2& to) const;
   bool waitForDetour(std::int64_t patienceTicks, double tolerance);
   /// edge_guard: the segment [a, b] passes within the robot's radius of a sensed footprint.
   bool segmentIsUnsafe(const Vec2& a, const Vec2& b) const;
@@ -177,6 +181,9 @@ class RtFmt final : public Planner, public TreeObservable {
   bool predictableMoverSensed() const;
   /// r_b for sensed obstacle i (blocking_radius_rule).
   double blockingRadiusOf(std::size_t obstacle) const;
+  /// The distance from sensed obstacle i's centre that every edge between nodes outside its
+  /// r_b keeps: sqrt(r_b^2 - (r_n / 2)^2).
+  double edgeClearanceOf(std::size_t obstacle) const;
   /// The centres sensed obstacle i blocks around (rt_fmt_blocking.hpp).
   void blockingCentresOf(std::size_t obstacle, std::vector<Vec2>& centres) const;
   /// Whether the robot keeps its clearance from every sensed obstacle, moving on at its
@@ -313,9 +320,10 @@ class RtFmt final : public Planner, public TreeObservable {
   std::vector<RefugeItem> refugeHeap_;
   struct ObstacleTrack {
     Vec2 center;
-    Vec2 runVelocity;            ///< the velocity its steady run began with
-    std::int64_t runLength = 0;  ///< contexts in that run
-    Vec2 meanVelocity;           ///< exponential mean over mobility_contexts contexts
+    Vec2 runVelocity;              ///< the velocity its steady run began with
+    std::int64_t runLength = 0;    ///< contexts in that run
+    Vec2 meanVelocity;             ///< exponential mean over mobility_contexts contexts
+    bool everPredictable = false;  ///< predictable in some context so far (a shuttle turning)
   };
   std::vector<ObstacleTrack> tracks_;  ///< parallel to sensedObstacles_
   std::vector<ObstacleTrack> nextTracks_;

@@ -210,6 +210,29 @@ bool RtFmt::shortcutClear(const Vec2& to) {
   return true;
 }
 
+bool RtFmt::handOverClear(const Vec2& to) const {
+  // Against the obstacles the time check does not follow (nor has followed: a shuttle is
+  // unpredictable for a moment where it turns, and the time check's way out must not be
+  // refused then). With the obstacle moving on at its observed velocity while the robot
+  // drives to `to`, the robot keeps what the tree's edges keep, or at least what it would
+  // keep standing where it is (a robot that stands is no safer from a pedestrian that walks
+  // on into it).
+  const double driveTime = (to - robot_).norm() / params_.robotSpeed;
+  for (std::size_t i = 0; i < sensedObstacles_.size(); ++i) {
+    if (params_.timeCheck == TimeCheck::kOn && tracks_[i].everPredictable) {
+      continue;
+    }
+    const ObstacleObservation& o = sensedObstacles_[i];
+    const Vec2 shift = o.velocity * driveTime;  // relative motion: the obstacle stands still
+    const double driving = distanceToSegment(o.center, robot_, to - shift);
+    const double standing = distanceToSegment(o.center, robot_, robot_ - shift);
+    if (driving < std::min(edgeClearanceOf(i), standing)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 bool RtFmt::waitForDetour(std::int64_t patienceTicks, double tolerance) {
   // The projected executed cost: what the robot has driven plus the tree's cost to the goal.
   // Following a path keeps it constant; a rewiring around a blocked region raises it by the
@@ -306,21 +329,28 @@ void RtFmt::handOverRoot(const Vec2& robot) {
   if (params_.shortcut == Shortcut::kOn) {
     // The robot cuts across the path, so the root moves on to the path node nearest to it
     // among those a shortcut can reach and that it could drive straight back to (a wall's
-    // end may lie between them), one hand-over per node passed.
+    // end may lie between them), one hand-over per node passed. With edge_guard=on the way
+    // there must also keep from the sensed obstacles what the tree's edges keep: a new root
+    // can lie up to r_n from the robot, which then drives straight to it.
     const std::size_t last =
         std::min<std::size_t>(path_.size() - 1, static_cast<std::size_t>(params_.shortcutNodes));
+    const bool guarded = params_.edgeGuard == EdgeGuard::kOn;
+    const auto safe = [&](std::size_t k) { return !guarded || handOverClear(position_[path_[k]]); };
     const auto reachable = [&](std::size_t k) {
       ++counters_.collisionChecks;
-      return problem_.world->isSegmentFree(robot, position_[path_[k]], problem_.robotRadius);
+      return problem_.world->isSegmentFree(robot, position_[path_[k]], problem_.robotRadius) &&
+             safe(k);
     };
     // Not to a next node round a wall's end that the robot cannot drive to straight from
-    // where it is, unless it is as close to the root as it ever steers (then it must move on).
+    // where it is, unless it is as close to the root as it ever steers (then it must move on),
+    // and never to one the way to which passes a sensed obstacle too near (the robot waits).
     std::size_t from = until + 1;
     if (until == 1 &&
-        (robot - position_[path_[0]]).norm() >= steerStopDistance(problem_.robotRadius) &&
-        !reachable(1)) {
+        ((robot - position_[path_[0]]).norm() >= steerStopDistance(problem_.robotRadius)
+             ? !reachable(1)
+             : !safe(1))) {
       until = 0;
-      from = 2;  // path_[1] is out of sight
+      from = 2;  // path_[1] is out of sight, or the way there is not clear
     }
     double nearest = (robot - position_[path_[until]]).norm();
     for (std::size_t k = from; k <= last; ++k) {

@@ -48,7 +48,9 @@ void RtFmt::trackObstacles(const std::vector<ObstacleObservation>& observed) {
         track.runVelocity = before.runVelocity;
         track.runLength = before.runLength + 1;
       }
+      track.everPredictable = before.everPredictable;
     }
+    track.everPredictable = track.everPredictable || track.runLength >= params_.predictableAfter;
     nextTracks_.push_back(track);
   }
   tracks_.swap(nextTracks_);
@@ -73,6 +75,12 @@ double RtFmt::blockingRadiusOf(std::size_t obstacle) const {
   const double clear =
       problem_.robotRadius + circumradius(sensedObstacles_[obstacle].shape) + margin;
   return std::hypot(clear, 0.5 * radius_);
+}
+
+double RtFmt::edgeClearanceOf(std::size_t obstacle) const {
+  const double rb = blockingRadiusOf(obstacle);
+  const double halfEdge = 0.5 * radius_;
+  return rb > halfEdge ? std::sqrt(rb * rb - halfEdge * halfEdge) : 0.0;
 }
 
 void RtFmt::blockingCentresOf(std::size_t obstacle, std::vector<Vec2>& centres) const {

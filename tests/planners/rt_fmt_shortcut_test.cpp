@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -105,6 +106,61 @@ TEST(RtFmtShortcut, TheRootMovesOnToThePathNodeNearestTheRobot) {
     const Vec2 expected = shortcut == planners::Shortcut::kOn ? path[3] : root;
     EXPECT_EQ(after.positions[static_cast<std::size_t>(after.root)], expected)
         << enumName(planners::kShortcutNames, shortcut);
+    EXPECT_THAT(planner->checkInvariants(), IsEmpty());
+  }
+}
+
+TEST(RtFmtShortcut, HandsTheRootOnOnlyWhereTheWayThereKeepsTheEdgesClearance) {
+  // The robot stands within its radius of the root, off the path's first edge, so the
+  // authors' rule hands the root to the next node and the robot drives straight there. A disc
+  // sensed beside that straight line (nearer to it than every edge between unblocked nodes
+  // keeps, yet not so near that the edge guard's contact test fires, and outside r_b of every
+  // path node, so the plan stays) must stop the hand-over with edge_guard=on: the robot then
+  // waits at the root. With edge_guard=off it goes on (maze Experiment 3 at 500 samples, seed
+  // 14305781001629085625 of the paper suite: the walker came on and the robot drove into it).
+  const Scenario maze = testing::scenario("maze");
+  const double robotRadius = maze.robot.radius;
+  for (const auto guard : {planners::EdgeGuard::kOff, planners::EdgeGuard::kOn}) {
+    planners::RtFmtParams params = withShortcut(planners::Shortcut::kOn, 2.0);
+    params.edgeGuard = guard;
+    params.blockingRadiusRule = planners::BlockingRadiusRule::kObstacle;
+    const auto planner = plannedMaze(params);
+    const std::vector<Vec2> path = planner->currentPlan().waypoints;
+    ASSERT_GE(path.size(), 3U);
+    const Vec2 root = path[0];
+    const Vec2 next = path[1];
+    const Vec2 along = (next - root).normalized();
+    const Vec2 robot = root + 0.9 * robotRadius * Vec2(-along.y(), along.x());
+
+    const double discRadius = 0.01;
+    const double clear = robotRadius + discRadius + params.blockingMargin;
+    const double rb = std::hypot(clear, 0.5 * planner->radius());
+    // Search a disc position that meets every condition above.
+    std::optional<Vec2> disc;
+    for (int i = -80; i <= 80 && !disc; ++i) {
+      for (int j = -80; j <= 80 && !disc; ++j) {
+        const Vec2 p = robot + Vec2(0.05 * i, 0.05 * j);
+        const double line = distanceToSegment(p, robot, next);
+        const bool pathFree = std::all_of(
+            path.begin(), path.end(), [&](const Vec2& n) { return (n - p).norm() > rb + 0.02; });
+        if (pathFree && line > robotRadius + discRadius + 0.05 && line < clear - 0.02 &&
+            (p - robot).norm() > line + 0.05) {
+          disc = p;
+        }
+      }
+    }
+    ASSERT_TRUE(disc.has_value());
+    PlannerContext context;
+    context.goal = maze.goal;
+    context.obstacles = {ObstacleObservation{*disc, Vec2::Zero(), DiscShape{discRadius}}};
+    planner->updateContext(context);
+    ASSERT_EQ(testing::generate(*planner).waypoints, path);  // the plan is unchanged
+
+    planner->handOverRoot(robot);
+    const TreeSnapshot after = planner->tree();
+    const Vec2 expected = guard == planners::EdgeGuard::kOn ? root : next;
+    EXPECT_EQ(after.positions[static_cast<std::size_t>(after.root)], expected)
+        << enumName(planners::kEdgeGuardNames, guard);
     EXPECT_THAT(planner->checkInvariants(), IsEmpty());
   }
 }
