@@ -155,6 +155,9 @@ class RtFmt final : public Planner, public TreeObservable {
   /// shortcut with edge_guard: the robot's way to a new root at `to` keeps the tree's edges'
   /// clearance from the sensed obstacles the time check does not follow.
   bool handOverClear(const Vec2& to) const;
+  /// shortcut with edge_guard: gives up the way to the root when a sensed obstacle comes
+  /// onto it, by handing the root back to the former root; whether it did.
+  bool handBackRoot();
   bool waitForDetour(std::int64_t patienceTicks, double tolerance);
   /// edge_guard: the segment [a, b] passes within the robot's radius of a sensed footprint.
   bool segmentIsUnsafe(const Vec2& a, const Vec2& b) const;

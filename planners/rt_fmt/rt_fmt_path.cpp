@@ -319,9 +319,36 @@ std::int32_t RtFmt::evasionStep(bool fromPredictable) const {
   return best;
 }
 
+bool RtFmt::handBackRoot() {
+  // shortcut with edge_guard: the robot drives straight to a root up to r_n away. When a
+  // sensed obstacle comes onto that way (handOverClear fails), the committed way is given up:
+  // the root goes back to the node the robot came from, if the way there is clear.
+  if (params_.shortcut != Shortcut::kOn || params_.edgeGuard != EdgeGuard::kOn ||
+      formerRoot_ == kNone) {
+    return false;
+  }
+  const Vec2& root = position_[root_];
+  if ((robot_ - root).norm() < steerStopDistance(problem_.robotRadius) || handOverClear(root)) {
+    return false;
+  }
+  const auto former = static_cast<Id>(formerRoot_);
+  if (inTree_[former] == 0 || parent_[former] != static_cast<std::int32_t>(root_)) {
+    return false;
+  }
+  ++counters_.collisionChecks;
+  if (!problem_.world->isSegmentFree(robot_, position_[former], problem_.robotRadius) ||
+      !handOverClear(position_[former])) {
+    return false;
+  }
+  setRoot(former);
+  lastRootCandidate_ = kNone;  // the root given up may be taken over again
+  path_.clear();
+  return true;
+}
+
 void RtFmt::handOverRoot(const Vec2& robot) {
   robot_ = robot;
-  if (path_.size() < 2) {
+  if (handBackRoot() || path_.size() < 2) {
     return;
   }
   // UpdateRoot: within r_robot of the root, the next path node becomes the root (3.13).

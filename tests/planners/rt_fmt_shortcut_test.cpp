@@ -165,6 +165,40 @@ TEST(RtFmtShortcut, HandsTheRootOnOnlyWhereTheWayThereKeepsTheEdgesClearance) {
   }
 }
 
+TEST(RtFmtShortcut, GivesUpTheWayToTheRootWhenAnObstacleComesOntoIt) {
+  // The root is handed to the next node while the robot is near the start; then a disc is
+  // sensed on the robot's straight way to that root. With edge_guard=on the root goes back to
+  // the start (the robot backs off); with edge_guard=off the robot keeps driving at it.
+  const Scenario maze = testing::scenario("maze");
+  for (const auto guard : {planners::EdgeGuard::kOff, planners::EdgeGuard::kOn}) {
+    planners::RtFmtParams params = withShortcut(planners::Shortcut::kOn, 2.0);
+    params.edgeGuard = guard;
+    params.rootBlocking = planners::RootBlocking::kExempt;
+    params.blockingRadiusRule = planners::BlockingRadiusRule::kObstacle;
+    const auto planner = plannedMaze(params);
+    const std::vector<Vec2> path = planner->currentPlan().waypoints;
+    ASSERT_GE(path.size(), 3U);
+    const Vec2 start = path[0];
+    const Vec2 next = path[1];
+    ASSERT_GT((next - start).norm(), 0.8);
+    const Vec2 robot = start + 0.2 * (next - start).normalized();
+    planner->handOverRoot(robot);
+    TreeSnapshot tree = planner->tree();
+    ASSERT_EQ(tree.positions[static_cast<std::size_t>(tree.root)], next);
+
+    PlannerContext context;
+    context.goal = maze.goal;
+    context.obstacles = {ObstacleObservation{0.5 * (robot + next), Vec2::Zero(), DiscShape{0.01}}};
+    planner->updateContext(context);
+    planner->handOverRoot(robot);
+    tree = planner->tree();
+    const Vec2 expected = guard == planners::EdgeGuard::kOn ? start : next;
+    EXPECT_EQ(tree.positions[static_cast<std::size_t>(tree.root)], expected)
+        << enumName(planners::kEdgeGuardNames, guard);
+    EXPECT_THAT(planner->checkInvariants(), IsEmpty());
+  }
+}
+
 TEST(RtFmtShortcut, DrivesAShorterWayAndTouchesTheWallsLess) {
   // Maze Experiment 2 (static walls only), the safe preset with and without shortcuts. Without,
   // the robot takes the next node over from up to its radius away and drives straight at it,
