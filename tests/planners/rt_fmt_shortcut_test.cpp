@@ -127,8 +127,8 @@ TEST(RtFmtShortcut, HandsTheRootOnOnlyWhereTheWayThereKeepsTheEdgesClearance) {
     const auto planner = plannedMaze(params);
     const std::vector<Vec2> path = planner->currentPlan().waypoints;
     ASSERT_GE(path.size(), 3U);
-    const Vec2 root = path[0];
-    const Vec2 next = path[1];
+    const Vec2& root = path[0];
+    const Vec2& next = path[1];
     const Vec2 along = (next - root).normalized();
     const Vec2 robot = root + 0.9 * robotRadius * Vec2(-along.y(), along.x());
 
@@ -178,8 +178,8 @@ TEST(RtFmtShortcut, GivesUpTheWayToTheRootWhenAnObstacleComesOntoIt) {
     const auto planner = plannedMaze(params);
     const std::vector<Vec2> path = planner->currentPlan().waypoints;
     ASSERT_GE(path.size(), 3U);
-    const Vec2 start = path[0];
-    const Vec2 next = path[1];
+    const Vec2& start = path[0];
+    const Vec2& next = path[1];
     ASSERT_GT((next - start).norm(), 0.8);
     const Vec2 robot = start + 0.2 * (next - start).normalized();
     planner->handOverRoot(robot);
