@@ -57,8 +57,10 @@ ParamSchema RtFmtParams::schema() {
                "horizon H [s] of predictive_blocking: positions centre + velocity * t, t <= H")
       .addEnumOrAuto("edge_guard", kEdgeGuardNames,
                      "stay at the root when the plan's first edge passes within the robot's "
-                     "radius of a sensed obstacle (on; safe) or not (off, as the code and the "
-                     "paper)")
+                     "radius of a sensed obstacle, and with shortcut=on hand the root on only "
+                     "(and back, if a sensed obstacle comes onto the way) where the robot's way "
+                     "to it keeps the edges' clearance (on; safe) or not (off, as the code and "
+                     "the paper)")
       .addEnumOrAuto("evasion", kEvasionNames,
                      "with no path and the root obstructed, step to the root's child farthest "
                      "from the obstacles (on; safe) or stay (off, as the code and the paper)")

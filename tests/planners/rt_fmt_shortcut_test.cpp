@@ -39,6 +39,15 @@ planners::RtFmtParams withShortcut(planners::Shortcut shortcut, double blockingR
   return params;
 }
 
+/// Shortcuts on, r_b per obstacle (blocking_margin beyond contact, no time check), and the
+/// edge guard on or off: the hand-over's rules apply only with it on.
+planners::RtFmtParams guardedShortcut(planners::EdgeGuard guard) {
+  planners::RtFmtParams params = withShortcut(planners::Shortcut::kOn, 2.0);
+  params.edgeGuard = guard;
+  params.blockingRadiusRule = planners::BlockingRadiusRule::kObstacle;
+  return params;
+}
+
 TEST(RtFmtShortcut, SteersPastTheNextNodeOnlyWhereNoBlockingDiscLies) {
   // Off, the robot steers to the root; on, the plan is the same but the robot steers to a
   // path node beyond the next one (the maze's start is open). A disc sensed on that straight
@@ -121,9 +130,7 @@ TEST(RtFmtShortcut, HandsTheRootOnOnlyWhereTheWayThereKeepsTheEdgesClearance) {
   const Scenario maze = testing::scenario("maze");
   const double robotRadius = maze.robot.radius;
   for (const auto guard : {planners::EdgeGuard::kOff, planners::EdgeGuard::kOn}) {
-    planners::RtFmtParams params = withShortcut(planners::Shortcut::kOn, 2.0);
-    params.edgeGuard = guard;
-    params.blockingRadiusRule = planners::BlockingRadiusRule::kObstacle;
+    const planners::RtFmtParams params = guardedShortcut(guard);
     const auto planner = plannedMaze(params);
     const std::vector<Vec2> path = planner->currentPlan().waypoints;
     ASSERT_GE(path.size(), 3U);
@@ -171,10 +178,8 @@ TEST(RtFmtShortcut, GivesUpTheWayToTheRootWhenAnObstacleComesOntoIt) {
   // the start (the robot backs off); with edge_guard=off the robot keeps driving at it.
   const Scenario maze = testing::scenario("maze");
   for (const auto guard : {planners::EdgeGuard::kOff, planners::EdgeGuard::kOn}) {
-    planners::RtFmtParams params = withShortcut(planners::Shortcut::kOn, 2.0);
-    params.edgeGuard = guard;
+    planners::RtFmtParams params = guardedShortcut(guard);
     params.rootBlocking = planners::RootBlocking::kExempt;
-    params.blockingRadiusRule = planners::BlockingRadiusRule::kObstacle;
     const auto planner = plannedMaze(params);
     const std::vector<Vec2> path = planner->currentPlan().waypoints;
     ASSERT_GE(path.size(), 3U);
