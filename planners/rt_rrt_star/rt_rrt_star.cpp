@@ -92,6 +92,7 @@ RtRrtStar::Id RtRrtStar::addNode(const Vec2& x, Id parent) {
   cost_.push_back(0.0);
   nodeStamp_.push_back(0);
   blocked_.push_back(0);
+  blockMark_.push_back(0);
   qsEpoch_.push_back(0);
   deadEpoch_.push_back(0);
   nearFirst_.push_back(nullptr);
@@ -130,6 +131,7 @@ void RtRrtStar::reserveNodes(std::size_t n) {
   reserveTouched(cost_, n);
   reserveTouched(nodeStamp_, n);
   reserveTouched(blocked_, n);
+  reserveTouched(blockMark_, n);
   reserveTouched(qsEpoch_, n);
   reserveTouched(deadEpoch_, n);
   reserveTouched(nearFirst_, n);

@@ -151,7 +151,11 @@ class RtRrtStar final : public Planner, public TreeObservable {
   std::vector<std::uint8_t> blocked_;  // bytes, not vector<bool>: read in every rewiring step
   std::vector<Id> blockedList_;
   std::vector<Id> blockScratch_;  // blockNodes' next blocked set (swapped with blockedList_)
-  std::vector<Id> blockHits_;     // blockNodes' per-obstacle hits, then the newly blocked
+  std::vector<Id> blockHits_;     // blockNodes' per-obstacle hits
+  std::vector<Id> blockNew_;      // blockNodes' newly blocked nodes
+  std::vector<Id> blockFreed_;    // blockNodes' freed nodes
+  std::vector<std::uint64_t> blockMark_;  // == blockEpoch_: within r_b in this blockNodes call
+  std::uint64_t blockEpoch_ = 0;
 
   // Rewiring queues. Q_s pushes a node once per restart (visitEpoch_ == rootEpoch_).
   std::deque<Id> qr_;

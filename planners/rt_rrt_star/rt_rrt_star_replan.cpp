@@ -54,45 +54,58 @@ bool RtRrtStar::blockedByRule(Id node) const {
 void RtRrtStar::blockNodes(const std::vector<ObstacleObservation>& obstacles) {
   // Nodes within r_b of a sensed obstacle's centre are blocked (cost infinite, their subtrees
   // through cost()); with the grid only among the obstacle's 3x3 window ([A], [F]). The set is
-  // recomputed each tick, so a node recovers as soon as no obstacle covers it.
+  // recomputed each tick, so a node recovers as soon as no obstacle covers it. A tick stamp
+  // marks this tick's set, so only its changes are sorted (the set itself is thousands of
+  // nodes at 45 000 samples, its changes a few).
   obstacles_.clear();
-  std::vector<Id>& next = blockScratch_;  // reused buffers: no allocation per tick
-  std::vector<Id>& hit = blockHits_;
-  next.clear();
+  ++blockEpoch_;
+  std::vector<Id>& hit = blockHits_;  // reused buffers: no allocation per tick
+  std::vector<Id>& newlyBlocked = blockNew_;
+  newlyBlocked.clear();
   for (const ObstacleObservation& o : obstacles) {
     obstacles_.push_back({o.center, index_->blockRegion(o.center)});
     index_->nodesInRegion(obstacles_.back().region, o.center, blockingRadius_, hit);
-    next.insert(next.end(), hit.begin(), hit.end());
+    for (const Id x : hit) {
+      if (blockMark_[x] == blockEpoch_ || (params_.exemptRoot && x == root_)) {
+        continue;
+      }
+      blockMark_[x] = blockEpoch_;
+      if (blocked_[x] == 0) {
+        newlyBlocked.push_back(x);
+      }
+    }
   }
-  std::sort(next.begin(), next.end());
-  next.erase(std::unique(next.begin(), next.end()), next.end());
-  if (params_.exemptRoot) {
-    next.erase(std::remove(next.begin(), next.end(), root_), next.end());
-  }
-  if (next == blockedList_) {
+  const auto freedNow = [&](Id x) { return blockMark_[x] != blockEpoch_; };
+  std::vector<Id>& freed = blockFreed_;
+  freed.clear();
+  std::copy_if(blockedList_.begin(), blockedList_.end(), std::back_inserter(freed), freedNow);
+  if (newlyBlocked.empty() && freed.empty()) {
     return;
   }
   // Q_s restarts when a newly blocked node is cheaper than the current circle ([N] 4.3).
-  std::vector<Id>& newlyBlocked = blockHits_;
-  newlyBlocked.clear();
-  std::set_difference(next.begin(), next.end(), blockedList_.begin(), blockedList_.end(),
-                      std::back_inserter(newlyBlocked));
+  std::sort(newlyBlocked.begin(), newlyBlocked.end());
   double cheapest = kInf;
   for (Id x : newlyBlocked) {
     cheapest = std::min(cheapest, cost(x));
   }
   // The costs that change are those below a node whose flag changes (below the root: all of
-  // them, and the walk falls back to staling every cost).
+  // them, and the walk falls back to staling every cost). Both lists are in id order.
   std::vector<Id>& changed = staleRoots_;
   changed.clear();
-  std::set_symmetric_difference(next.begin(), next.end(), blockedList_.begin(), blockedList_.end(),
-                                std::back_inserter(changed));
-  for (Id x : blockedList_) {
+  std::merge(newlyBlocked.begin(), newlyBlocked.end(), freed.begin(), freed.end(),
+             std::back_inserter(changed));
+  for (Id x : freed) {
     blocked_[x] = 0;
   }
-  for (Id x : next) {
+  for (Id x : newlyBlocked) {
     blocked_[x] = 1;
   }
+  blockedList_.erase(std::remove_if(blockedList_.begin(), blockedList_.end(), freedNow),
+                     blockedList_.end());
+  std::vector<Id>& next = blockScratch_;
+  next.clear();
+  std::merge(blockedList_.begin(), blockedList_.end(), newlyBlocked.begin(), newlyBlocked.end(),
+             std::back_inserter(next));
   blockedList_.swap(next);
   staleSubtrees(changed);
   if (cheapest < circleCost_) {
