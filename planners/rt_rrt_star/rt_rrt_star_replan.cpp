@@ -62,6 +62,7 @@ void RtRrtStar::blockNodes(const std::vector<ObstacleObservation>& obstacles) {
   std::vector<Id>& hit = blockHits_;  // reused buffers: no allocation per tick
   std::vector<Id>& newlyBlocked = blockNew_;
   newlyBlocked.clear();
+  std::size_t stillBlocked = 0;
   for (const ObstacleObservation& o : obstacles) {
     obstacles_.push_back({o.center, index_->blockRegion(o.center)});
     index_->nodesInRegion(obstacles_.back().region, o.center, blockingRadius_, hit);
@@ -72,16 +73,18 @@ void RtRrtStar::blockNodes(const std::vector<ObstacleObservation>& obstacles) {
       blockMark_[x] = blockEpoch_;
       if (blocked_[x] == 0) {
         newlyBlocked.push_back(x);
+      } else {
+        ++stillBlocked;
       }
     }
+  }
+  if (newlyBlocked.empty() && stillBlocked == blockedList_.size()) {
+    return;  // the same set as before (blocked_ marks exactly blockedList_'s nodes)
   }
   const auto freedNow = [&](Id x) { return blockMark_[x] != blockEpoch_; };
   std::vector<Id>& freed = blockFreed_;
   freed.clear();
   std::copy_if(blockedList_.begin(), blockedList_.end(), std::back_inserter(freed), freedNow);
-  if (newlyBlocked.empty() && freed.empty()) {
-    return;
-  }
   // Q_s restarts when a newly blocked node is cheaper than the current circle ([N] 4.3).
   std::sort(newlyBlocked.begin(), newlyBlocked.end());
   double cheapest = kInf;
