@@ -19,6 +19,13 @@ add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_te
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.end_to_end PROPERTIES LABELS cli TIMEOUT 120)
 
+# Every relative link and anchor of the Markdown files resolves (scripts/check-doc-links.py).
+add_test(NAME docs.links COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-doc-links.py
+         ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.links_self_test
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-doc-links.py --self-test)
+set_tests_properties(docs.links docs.links_self_test PROPERTIES LABELS docs TIMEOUT 60)
+
 add_test(NAME report.render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/run_report_test.sh)
 set_tests_properties(report.render PROPERTIES LABELS report TIMEOUT 180 SKIP_REGULAR_EXPRESSION "SKIPPED:")
 
