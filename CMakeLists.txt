@@ -33,6 +33,7 @@ add_subdirectory(metrics)
 add_subdirectory(experiments)
 add_subdirectory(conformance)
 add_subdirectory(builtin)
+add_subdirectory(bench/kit)  # rtplan bench, and the programs in bench/ (RTPLAN_BUILD_BENCH)
 add_subdirectory(apps)
 # Optional: OMPL's planners as the default plugin `ompl`, when libompl-dev is installed.
 add_subdirectory(ompl_bridge)

@@ -1,7 +1,9 @@
-add_executable(rtplan cli/main.cpp cli/commands.cpp cli/data_dir.cpp cli/describe_files.cpp)
+add_executable(rtplan cli/main.cpp cli/bench_command.cpp cli/commands.cpp cli/data_dir.cpp
+                      cli/describe_files.cpp)
 rtplan_target_defaults(rtplan)
 rtplan_executable(rtplan)
-target_link_libraries(rtplan PRIVATE rtplan::builtin rtplan::metrics rtplan::experiments CLI11::CLI11)
+target_link_libraries(rtplan PRIVATE rtplan::builtin rtplan::metrics rtplan::experiments
+                                     rtplan_bench_kit CLI11::CLI11)
 # A relative path ("../share/rtplan"): the executable finds its data next to itself.
 target_compile_definitions(rtplan PRIVATE RTPLAN_BIN_TO_DATA="${RTPLAN_BIN_TO_DATA}"
                                           RTPLAN_BIN_TO_PLUGINS="${RTPLAN_BIN_TO_PLUGINS}")

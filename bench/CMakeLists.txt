@@ -6,7 +6,7 @@ foreach(name IN LISTS RTPLAN_MICRO_BENCHMARKS)
   set(target rtplan_${name}_bench)
   add_executable(${target} micro/${name}_bench.cpp)
   rtplan_target_defaults(${target})
-  target_link_libraries(${target} PRIVATE rtplan::builtin fmt::fmt benchmark::benchmark)
+  target_link_libraries(${target} PRIVATE rtplan::builtin rtplan_bench_kit fmt::fmt benchmark::benchmark)
   list(APPEND RTPLAN_MICRO_BENCH_TARGETS ${target})
 
   # The smoke run: every benchmark once at a tiny minimum time (1.7.1 syntax: no "s" suffix),

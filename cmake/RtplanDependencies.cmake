@@ -15,6 +15,5 @@ pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0>=2.52 cairo>=1.16)
 if(RTPLAN_BUILD_TESTS)
   find_package(GTest 1.12 REQUIRED)
 endif()
-if(RTPLAN_BUILD_BENCH)
-  find_package(benchmark 1.7 REQUIRED)
-endif()
+# Google Benchmark: `rtplan bench` (apps/cli) and the programs in bench/.
+find_package(benchmark 1.7 REQUIRED)

@@ -58,6 +58,8 @@ void printSchema(const ParamSchema& schema, std::ostream& out) {
   }
 }
 
+}  // namespace
+
 ParamOverrides parseSets(const std::vector<std::string>& sets) {
   ParamOverrides overrides;
   for (const std::string& text : sets) {
@@ -68,6 +70,8 @@ ParamOverrides parseSets(const std::vector<std::string>& sets) {
   }
   return overrides;
 }
+
+namespace {
 
 /// "builtin 0.1.0" or "plugin <name> <version>, <library>".
 std::string originText(const Provenance& provenance) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "rtplan/framework/params.hpp"
 #include "rtplan/framework/plugin_loader.hpp"
 #include "rtplan/framework/registry.hpp"
 
@@ -38,6 +39,9 @@ struct CompareOptions {
   int experiment = 1;
   std::uint64_t seeds = 3;
 };
+
+/// key=value assignments (--set, --scenario-set); a key given twice is a ConfigError.
+ParamOverrides parseSets(const std::vector<std::string>& sets);
 
 void listPlugins(const Registries& registries, const std::vector<LoadedPlugin>& plugins,
                  std::ostream& out);

@@ -1,4 +1,4 @@
-// rtplan: list plugins, describe them, run one trial, compare planners.
+// rtplan: list plugins, describe them, run one trial, compare planners, run suites, time them.
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "bench_command.hpp"
 #include "commands.hpp"
 #include "data_dir.hpp"
 #include "rtplan/builtin.hpp"
@@ -196,6 +197,46 @@ int runCommandLine(int argc, char** argv) {
       ->check(kUnsigned64)
       ->check(CLI::Range(1, 100000));
 
+  rtplan::cli::BenchOptions bench;
+  auto* benchCmd = app.add_subcommand(
+      "bench",
+      "time planners with Google Benchmark: set-up, one iteration, one tick, expansion and "
+      "steady state apart (docs/benchmarks.md); Google Benchmark's --benchmark_* flags pass "
+      "through");
+  benchCmd
+      ->add_option("--planner", bench.planners,
+                   "planner, or planner:key=value,key=value (repeatable; see 'rtplan list')")
+      ->required();
+  benchCmd->add_option("--scenario", bench.scenarios, "scenario name or file (repeatable)")
+      ->required();
+  benchCmd->add_option("--samples", bench.samples, "sample budget (repeatable; default 4500)")
+      ->check(kUnsigned64)
+      ->check(CLI::Range(1, 10000000));
+  benchCmd
+      ->add_option("--experiment", bench.experiment,
+                   "experiment of the tick cases, 1, 2 or 3 (default: 3 for real-time planners, "
+                   "1 for the others)")
+      ->check(CLI::Range(1, 3));
+  benchCmd->add_option("--set", bench.plannerSets,
+                       "parameter key=value for every planner (repeatable)");
+  benchCmd
+      ->add_option("--benchmarks", bench.families,
+                   "the families to run: setup, iterate, tick (comma-separated; default all)")
+      ->delimiter(',');
+  benchCmd->add_option("--seed", bench.seed, "first trial seed of every case")->check(kUnsigned64);
+  benchCmd->add_option("--n-e", bench.iterationsPerTick, "planner iterations per tick (N_e)")
+      ->check(CLI::Range(1, 1000000));
+  benchCmd->add_option("--dt", bench.dt, "tick length [s]")
+      ->check(kFinite)
+      ->check(CLI::Range(1e-4, 1.0));
+  // Google Benchmark's flags stay with the command (which checks them) instead of falling
+  // through to the global options, so the global --plugin is repeated here.
+  benchCmd->allow_extras()->fallthrough(false);
+  benchCmd
+      ->add_option("--plugin", plugins,
+                   "load a plugin library (repeatable; also RTPLAN_PLUGIN_PATH, docs/packaging.md)")
+      ->type_name("LIB");
+
   std::string suitePath;
   std::string outDir;
   std::size_t jobs = std::max(1U, std::thread::hardware_concurrency());
@@ -285,6 +326,12 @@ int runCommandLine(int argc, char** argv) {
                               !noReplays, experimentTickClock);
     } else if (mergeCmd->parsed()) {
       rtplan::cli::merge(mergeInputs, mergeOut, reportScript);
+    } else if (benchCmd->parsed()) {
+      bench.benchmarkFlags = benchCmd->remaining();
+      const int code = rtplan::cli::bench(registries, bench);
+      if (code != 0) {
+        return code;
+      }
     }
   } catch (const std::exception& e) {
     return fail(e.what());

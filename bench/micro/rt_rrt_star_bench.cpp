@@ -9,7 +9,7 @@
 //     then ticks of Experiment 3 driven by hand (the same calls as TrialSimulation) while the
 //     robot follows the plans.
 // Tick counters: p50/p99/max thread CPU per tick [us] over all the ticks run; rt_rrt_star_tick
-// also the mean time of each planner call per tick (tick_phases.hpp).
+// also the mean time of each planner call per tick (rtplan/bench/tick_phases.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -23,6 +23,7 @@
 
 #include "bench_main.hpp"
 #include "rt_rrt_star/rt_rrt_star.hpp"
+#include "rtplan/bench/tick_phases.hpp"
 #include "rtplan/builtin.hpp"
 #include "rtplan/environments/scenario_io.hpp"
 #include "rtplan/framework/cpu_clock.hpp"
@@ -36,7 +37,6 @@
 #include "rtplan/framework/stats.hpp"
 #include "rtplan/framework/trial.hpp"
 #include "rtplan/framework/trial_simulation.hpp"
-#include "tick_phases.hpp"
 
 namespace rtplan {
 namespace {

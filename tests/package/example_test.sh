@@ -3,7 +3,7 @@
 # temporary prefix, configure and build the example with find_package(rtplan) only, run its
 # tests (the conformance macro for its planner, its generator's checks), then run its
 # two-planner suite through the installed `rtplan --plugin` and check that the report shows
-# the plugin's planner, its origin and its scene.
+# the plugin's planner, its origin and its scene; then time the planner with `rtplan bench`.
 #   example_test.sh <cmake> <ctest> <build dir> <source dir> <generator> <c++ compiler>
 set -euo pipefail
 cmake="$1"
@@ -63,5 +63,18 @@ grep -q '"planner_origin":"rtplan_example"' "$tmp/results/trials.jsonl" ||
 grep -q "plain_rrt" "$tmp/results/report.html" || fail "the report does not show plain_rrt"
 grep -q "rtplan_example" "$tmp/results/report.html" || fail "the report does not show the plugin"
 grep -q "slalom" "$tmp/results/report.html" || fail "the report does not show the slalom scene"
+
+echo "== the installed rtplan times the plugin's planner (rtplan bench)"
+run_logged "$tmp/bench.log" "$prefix/bin/rtplan" bench --plugin "$plugin" --planner plain_rrt \
+  --scenario slalom --samples 3000 --benchmark_min_time=0.01 \
+  --benchmark_out="$tmp/bench.json" --benchmark_out_format=json
+for case in setup iterate/env=slalom/samples=3000/phase=expansion \
+  tick/env=slalom/samples=3000/phase=expansion tick/env=slalom/samples=3000/phase=steady; do
+  grep -q "\"name\": \"plain_rrt/${case}" "$tmp/bench.json" ||
+    fail "rtplan bench did not time plain_rrt/$case: $(cat "$tmp/bench.log")"
+done
+if grep -q '"error_occurred": true' "$tmp/bench.json"; then
+  fail "a bench case of plain_rrt failed: $(cat "$tmp/bench.log")"
+fi
 
 echo "example: passed"

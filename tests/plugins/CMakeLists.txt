@@ -32,3 +32,11 @@ add_test(NAME cli.plugins
     $<TARGET_FILE:rtplan_clashing_plugin> $<TARGET_FILE:rtplan_framework>
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.plugins PROPERTIES LABELS "cli;plugins" TIMEOUT 120)
+
+# `rtplan bench`: the plugin's planner beside a built-in one, the JSON output, family and filter
+# choices, a failing case (exit 1) and every refusal (exit 2).
+add_test(NAME cli.bench
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/bench_cli_test.sh $<TARGET_FILE:rtplan>
+    $<TARGET_FILE:rtplan_test_plugin>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.bench PROPERTIES LABELS "cli;plugins" TIMEOUT 120)

@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# `rtplan bench` end to end: a plugin's planner and a built-in one timed side by side, the
+# JSON that Google Benchmark writes (names, phases, counters), the family and filter choices,
+# a case that fails (exit 1), and bad input (one line on stderr, exit 2).
+#   bench_cli_test.sh <rtplan> <test plugin>
+set -uo pipefail
+rtplan="$1"
+plugin="$2"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+passed=0
+
+check() {  # check <description> <command...>: the command must succeed
+  local what="$1"
+  shift
+  if "$@"; then
+    passed=$((passed + 1))
+  else
+    echo "FAIL: $what"
+    failures=$((failures + 1))
+  fi
+}
+
+expect_error() {  # expect_error <substring> <args...>: exit 2, one line on stderr
+  local want="$1"
+  shift
+  "$rtplan" "$@" >"$tmp/out" 2>"$tmp/err"
+  local code=$?
+  if [[ $code -ne 2 || $(wc -l <"$tmp/err") -ne 1 ]] || ! grep -qF -- "$want" "$tmp/err" ||
+    ! grep -q "^rtplan: error: " "$tmp/err"; then
+    echo "FAIL: rtplan $* -> exit $code: $(cat "$tmp/err"), wanted: $want"
+    failures=$((failures + 1))
+  else
+    passed=$((passed + 1))
+  fi
+}
+
+# The plugin's batch planner and RT-FMT's safe preset on the plugin's scene, all families.
+"$rtplan" bench --plugin "$plugin" --planner straight_line --planner rt_fmt:preset=safe \
+  --scenario open_field --samples 300 --benchmark_min_time=0.01 \
+  --benchmark_out="$tmp/bench.json" --benchmark_out_format=json >"$tmp/console" 2>"$tmp/err"
+check "rtplan bench exits 0 ($(cat "$tmp/err"))" test $? -eq 0
+check "the JSON holds every case with sane counters" python3 - "$tmp/bench.json" <<'PY'
+import json, sys
+runs = {b["name"]: b for b in json.load(open(sys.argv[1]))["benchmarks"]}
+base = "env=open_field/samples=300"
+want = [f"straight_line/setup/{base}", f"straight_line/iterate/{base}/phase=expansion",
+        f"straight_line/tick/{base}/phase=expansion/manual_time",
+        f"straight_line/tick/{base}/phase=steady/manual_time",
+        f"rt_fmt:preset=safe/setup/{base}",
+        f"rt_fmt:preset=safe/iterate/{base}/phase=expansion",
+        f"rt_fmt:preset=safe/iterate/{base}/phase=steady",
+        f"rt_fmt:preset=safe/tick/{base}/phase=expansion/manual_time",
+        f"rt_fmt:preset=safe/tick/{base}/phase=steady/manual_time"]
+if sorted(runs) != sorted(want):
+    sys.exit(f"names {sorted(runs)}, wanted {sorted(want)}")
+for name, run in runs.items():
+    if run.get("error_occurred") or run["iterations"] < 1 or run["cpu_time"] <= 0:
+        sys.exit(f"{name}: {run}")
+for name in want:
+    run = runs[name]
+    if "/tick/" in name:
+        if not 0 < run["tick_p50_us"] <= run["tick_p99_us"] <= run["tick_max_us"]:
+            sys.exit(f"{name}: tick percentiles out of order: {run}")
+        if run["trials"] < 1 or run["tree_nodes"] < 1 or "iterations_us" not in run:
+            sys.exit(f"{name}: counters: {run}")
+    if "/iterate/" in name and not ("collision_checks" in run and run["planners"] >= 1):
+        sys.exit(f"{name}: counters: {run}")
+PY
+
+# --benchmarks picks the families; Google Benchmark's filter and listing pass through.
+"$rtplan" bench --planner rt_rrt_star --scenario maze --samples 500 --samples 1000 \
+  --benchmarks tick --benchmark_list_tests >"$tmp/list" 2>"$tmp/err"
+check "--benchmarks tick lists the four tick cases: $(cat "$tmp/list" "$tmp/err")" \
+  test "$(grep -c '^rt_rrt_star/tick/env=maze/samples=[0-9]*/phase=' "$tmp/list")" -eq 4 -a \
+  "$(wc -l <"$tmp/list")" -eq 4
+"$rtplan" bench --planner fmt_star --scenario wall --samples 200 \
+  --benchmark_filter='iterate' --benchmark_min_time=0.01 >"$tmp/filtered" 2>"$tmp/err"
+check "--benchmark_filter runs only the iterate case: $(cat "$tmp/filtered")" \
+  test "$(grep -c '^fmt_star/' "$tmp/filtered")" -eq 1 -a \
+  "$(grep -c '^fmt_star/iterate/env=wall/samples=200/phase=expansion ' "$tmp/filtered")" -eq 1
+
+# A case that cannot run (two samples: no path) ends with an error, exit 1.
+"$rtplan" bench --planner rt_fmt --scenario maze --samples 2 --benchmarks iterate \
+  --benchmark_min_time=0.01 >"$tmp/out" 2>"$tmp/err"
+code=$?
+check "a failing case exits 1 and says so (exit $code: $(cat "$tmp/err"))" \
+  test $code -eq 1 -a "$(grep -c 'ERROR OCCURRED' "$tmp/out")" -eq 1
+check "the failure is named on stderr" grep -q "^rtplan: error: 1 benchmark case(s) ended" "$tmp/err"
+
+expect_error "unknown planner 'nope'" bench --planner nope --scenario maze
+expect_error "unknown scenario 'nowhere'" bench --planner rt_fmt --scenario nowhere
+expect_error "parameter 'preset': expected one of" bench --planner rt_fmt:preset=x --scenario maze
+expect_error "expected key=value" bench --planner rt_fmt:gamma_s --scenario maze
+expect_error "no parameters after ':'" bench --planner rt_fmt: --scenario maze
+expect_error "parameter 'preset' is set twice" bench --planner rt_fmt:preset=paper --scenario maze \
+  --set preset=safe
+expect_error "unknown family 'foo'" bench --planner rt_fmt --scenario maze --benchmarks tick,foo
+expect_error "unknown option '--frobnicate'" bench --planner rt_fmt --scenario maze --frobnicate
+expect_error "does not know '--benchmark_frob=1'" bench --planner rt_fmt --scenario maze \
+  --benchmark_frob=1
+expect_error "--samples" bench --planner rt_fmt --scenario maze --samples 0
+expect_error "max_length" bench --plugin "$plugin" --planner straight_line:max_length=1 \
+  --scenario open_field --benchmarks setup
+expect_error "no-such.so" bench --plugin "$tmp/no-such.so" --planner rt_fmt --scenario maze
+expect_error "--planner is required" bench --scenario maze
+
+echo "bench cli: $passed passed, $failures failed"
+[[ $failures -eq 0 ]]
