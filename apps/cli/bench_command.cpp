@@ -110,6 +110,26 @@ int bench(const Registries& registries, const BenchOptions& options) {
   for (const std::string& name : options.scenarios) {
     scenarios.push_back(environments::resolveScenario(registries.environments, name));
   }
+  // Two equal cases would get one name.
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (specs[i].label == specs[j].label) {
+        throw ConfigError(fmt::format("--planner: '{}' is given twice", specs[i].label));
+      }
+    }
+  }
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (scenarios[i].name == scenarios[j].name) {
+        throw ConfigError(fmt::format("--scenario: '{}' is given twice", scenarios[i].name));
+      }
+    }
+  }
+  std::vector<std::size_t> budgets = options.samples;
+  std::sort(budgets.begin(), budgets.end());
+  if (std::adjacent_find(budgets.begin(), budgets.end()) != budgets.end()) {
+    throw ConfigError("--samples: a sample budget is given twice");
+  }
   std::vector<bench::PlannerBenchCase> cases;  // every case checked before any runs
   for (const PlannerSpec& spec : specs) {
     for (const Scenario& scenario : scenarios) {

@@ -105,6 +105,11 @@ expect_error "max_length" bench --plugin "$plugin" --planner straight_line:max_l
   --scenario open_field --benchmarks setup
 expect_error "no-such.so" bench --plugin "$tmp/no-such.so" --planner rt_fmt --scenario maze
 expect_error "--planner is required" bench --scenario maze
+expect_error "'rt_fmt:preset=safe' is given twice" bench --planner rt_fmt:preset=safe \
+  --planner rt_fmt:preset=safe --scenario maze
+expect_error "'maze' is given twice" bench --planner rt_fmt --scenario maze --scenario maze
+expect_error "a sample budget is given twice" bench --planner rt_fmt --scenario maze \
+  --samples 500 --samples 500
 
 echo "bench cli: $passed passed, $failures failed"
 [[ $failures -eq 0 ]]
