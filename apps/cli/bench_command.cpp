@@ -2,15 +2,20 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "commands.hpp"
 #include "rtplan/bench/planner_benchmarks.hpp"
 #include "rtplan/environments/scenario_io.hpp"
 #include "rtplan/framework/errors.hpp"
+#include "rtplan/framework/file_io.hpp"
 #include "rtplan/framework/trial_simulation.hpp"
 
 namespace rtplan::cli {
@@ -86,6 +91,73 @@ bench::PlannerBenchCase makeCase(const Registries& registries, const PlannerSpec
   return c;
 }
 
+/// --benchmark_out=FILE, written through rtplan's checked, atomic file writer: Google
+/// Benchmark writes into a temporary file (it does not check its writes), which is read back,
+/// checked (a JSON file must parse) and then written to FILE.
+class BenchmarkOutput {
+ public:
+  /// Takes --benchmark_out=FILE out of `flags` and puts the temporary file in its place.
+  explicit BenchmarkOutput(std::vector<std::string>& flags) {
+    const std::string outFlag = "--benchmark_out=";
+    const std::string formatFlag = "--benchmark_out_format=";
+    for (std::string& flag : flags) {
+      if (flag.rfind(formatFlag, 0) == 0) {
+        json_ = flag.substr(formatFlag.size()) == "json";
+      } else if (flag.rfind(outFlag, 0) == 0) {
+        target_ = flag.substr(outFlag.size());
+        temporary_ = (std::filesystem::temp_directory_path() /
+                      fmt::format("rtplan-bench-{}.out", ::getpid()))
+                         .string();
+        flag = outFlag + temporary_;
+      }
+    }
+    if (!target_.empty()) {  // fail before the run, not after it
+      const std::filesystem::path folder = std::filesystem::path(target_).parent_path().empty()
+                                               ? std::filesystem::path(".")
+                                               : std::filesystem::path(target_).parent_path();
+      std::error_code ec;
+      if (!std::filesystem::is_directory(folder, ec)) {
+        throw ConfigError(
+            fmt::format("--benchmark_out: {}: no such folder '{}'", target_, folder.string()));
+      }
+    }
+  }
+  ~BenchmarkOutput() {
+    if (!temporary_.empty()) {
+      std::error_code ec;
+      std::filesystem::remove(temporary_, ec);
+    }
+  }
+  BenchmarkOutput(const BenchmarkOutput&) = delete;
+  BenchmarkOutput& operator=(const BenchmarkOutput&) = delete;
+
+  /// After the run: the checked copy to FILE.
+  void finish() const {
+    if (target_.empty()) {
+      return;
+    }
+    std::string content;
+    try {
+      content = readRegularFile(temporary_, "Google Benchmark's output");
+    } catch (const ConfigError& e) {
+      throw ConfigError(fmt::format("--benchmark_out: {}: {}", target_, e.what()));
+    }
+    const bool complete =
+        json_ ? nlohmann::json::accept(content) : !content.empty() && content.back() == '\n';
+    if (!complete) {
+      throw ConfigError(fmt::format(
+          "--benchmark_out: {}: Google Benchmark's output is incomplete (a full disk in {}?)",
+          target_, std::filesystem::temp_directory_path().string()));
+    }
+    writeFileAtomically(target_, content);
+  }
+
+ private:
+  std::string target_;
+  std::string temporary_;
+  bool json_ = true;  // Google Benchmark's default --benchmark_out_format
+};
+
 }  // namespace
 
 int bench(const Registries& registries, const BenchOptions& options) {
@@ -143,8 +215,10 @@ int bench(const Registries& registries, const BenchOptions& options) {
   }
 
   // Google Benchmark parses its own flags from an argv of its own.
+  std::vector<std::string> flags = options.benchmarkFlags;
+  const BenchmarkOutput output(flags);
   std::vector<std::string> args{"rtplan bench"};
-  args.insert(args.end(), options.benchmarkFlags.begin(), options.benchmarkFlags.end());
+  args.insert(args.end(), flags.begin(), flags.end());
   std::vector<char*> argv;
   argv.reserve(args.size());
   for (std::string& arg : args) {
@@ -158,6 +232,7 @@ int bench(const Registries& registries, const BenchOptions& options) {
   std::fflush(stdout);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  output.finish();
   if (bench::failedCases() != 0) {
     std::cerr << fmt::format(
         "rtplan: error: {} benchmark case(s) ended with an error (ERROR "

@@ -104,6 +104,15 @@ expect_error "--samples" bench --planner rt_fmt --scenario maze --samples 0
 expect_error "max_length" bench --plugin "$plugin" --planner straight_line:max_length=1 \
   --scenario open_field --benchmarks setup
 expect_error "no-such.so" bench --plugin "$tmp/no-such.so" --planner rt_fmt --scenario maze
+expect_error "--benchmark_out: $tmp/none/b.json: no such folder" bench --planner fmt_star \
+  --scenario wall --samples 200 --benchmarks setup --benchmark_out="$tmp/none/b.json"
+# A write that fails after the run (Google Benchmark's context lines precede the error).
+"$rtplan" bench --planner fmt_star --scenario wall --samples 200 --benchmarks setup \
+  --benchmark_min_time=0.01 --benchmark_out=/dev/full >"$tmp/out" 2>"$tmp/err"
+code=$?
+check "--benchmark_out=/dev/full is exit 2 with the error last (exit $code: $(cat "$tmp/err"))" \
+  test $code -eq 2 -a "$(tail -1 "$tmp/err")" = \
+  "rtplan: error: /dev/full: cannot write: No space left on device"
 expect_error "--planner is required" bench --scenario maze
 expect_error "'rt_fmt:preset=safe' is given twice" bench --planner rt_fmt:preset=safe \
   --planner rt_fmt:preset=safe --scenario maze
