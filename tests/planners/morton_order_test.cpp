@@ -17,8 +17,10 @@ namespace {
 TEST(MortonOrder, IsAPermutationThatVisitsTheQuadrantsOneAfterTheOther) {
   Rng rng(7);
   std::vector<Vec2> points;
+  points.reserve(1000);
   for (int i = 0; i < 1000; ++i) {
-    points.emplace_back(rng.uniform(-15.0, 15.0), rng.uniform(-15.0, 15.0));
+    const double x = rng.uniform(-15.0, 15.0);  // x first: argument order is unspecified
+    points.emplace_back(x, rng.uniform(-15.0, 15.0));
   }
   std::vector<std::uint32_t> order(points.size());
   std::iota(order.begin(), order.end(), 0U);
