@@ -142,8 +142,10 @@ environments::OccupancyGrid syntheticMap(int width, int height, std::uint64_t se
   }
   const auto noise = static_cast<int>(cells / 5000.0);
   for (int i = 0; i < noise; ++i) {
-    set(static_cast<int>(rng.uniformInt(0, width - 1)),
-        static_cast<int>(rng.uniformInt(0, height - 1)), CellState::kOccupied);
+    // Row first: the order in which a call's arguments are evaluated is unspecified, and
+    // GCC (which measured the numbers in docs/benchmarks.md) draws the last first.
+    const auto row = static_cast<int>(rng.uniformInt(0, height - 1));
+    set(static_cast<int>(rng.uniformInt(0, width - 1)), row, CellState::kOccupied);
   }
   return grid;
 }

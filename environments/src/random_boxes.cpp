@@ -50,9 +50,13 @@ Scenario makeRandomBoxes(const ParamSet& params) {
   for (std::int64_t attempt = 0;
        attempt < count * kAttemptsPerBox && static_cast<std::int64_t>(boxes.size()) < count;
        ++attempt) {
-    const Vec2 center(rng.uniform(bounds.min.x(), bounds.max.x()),
-                      rng.uniform(bounds.min.y(), bounds.max.y()));
-    const Vec2 size(rng.uniform(minSize, maxSize), rng.uniform(minSize, maxSize));
+    // One draw per statement: a call's arguments are evaluated in an unspecified order (GCC
+    // draws the second first, clang the first), and a scene must be the same with every
+    // compiler. y before x is the order of every scene made so far (GCC builds).
+    const double centreY = rng.uniform(bounds.min.y(), bounds.max.y());
+    const Vec2 center(rng.uniform(bounds.min.x(), bounds.max.x()), centreY);
+    const double sizeY = rng.uniform(minSize, maxSize);
+    const Vec2 size(rng.uniform(minSize, maxSize), sizeY);
     const Box box = Box::fromCenter(center, size);
     if (distance(start, box) > keepClear && distance(goal, box) > keepClear) {
       boxes.push_back(box);

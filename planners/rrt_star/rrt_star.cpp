@@ -127,10 +127,14 @@ IterationResult RrtStar::sampleOnce() {
   ++attempts_;
   ++counters_.iterations;
   const Box& bounds = problem_.world->bounds();
-  const Vec2 sample = rng_.uniform01() < params_.goalBias
-                          ? problem_.goal
-                          : Vec2(rng_.uniform(bounds.min.x(), bounds.max.x()),
-                                 rng_.uniform(bounds.min.y(), bounds.max.y()));
+  Vec2 sample = problem_.goal;
+  if (!(rng_.uniform01() < params_.goalBias)) {
+    // One draw per statement: a call's arguments are evaluated in an unspecified order (GCC
+    // draws the second first, clang the first), and a trial must be the same with every
+    // compiler. y before x is the order of every record made so far (GCC builds).
+    const double y = rng_.uniform(bounds.min.y(), bounds.max.y());
+    sample = Vec2(rng_.uniform(bounds.min.x(), bounds.max.x()), y);
+  }
   const auto nearest = index_->nearest(sample);
   ++counters_.neighborQueries;
   const Vec2& from = positions_[nearest->id];

@@ -13,6 +13,7 @@ rtplan_add_test(rtplan_planners_test LIBS rtplan::conformance SOURCES
   rt_fmt_time_check_test.cpp
   hard_cases_test.cpp
   rt_rrt_star_fidelity_test.cpp
+  draw_order_test.cpp
 )
 # Multi-seed acceptance runs on the real scenes; skipped by the sanitizer preset.
 rtplan_add_test(rtplan_rt_fmt_paper_test SOURCES rt_fmt_paper_test.cpp)

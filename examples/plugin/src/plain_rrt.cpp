@@ -46,10 +46,13 @@ IterationResult PlainRrt::iterate() {
   ++attempts_;
   ++counters_.iterations;
   const rtplan::Box& bounds = problem_.world->bounds();
-  const Vec2 sample = rng_.uniform01() < params_.goalBias
-                          ? problem_.goal
-                          : Vec2(rng_.uniform(bounds.min.x(), bounds.max.x()),
-                                 rng_.uniform(bounds.min.y(), bounds.max.y()));
+  Vec2 sample = problem_.goal;
+  if (!(rng_.uniform01() < params_.goalBias)) {
+    // One draw per statement: a call's arguments are evaluated in an unspecified order (GCC
+    // draws the second first, clang the first), and a trial must not depend on the compiler.
+    const double x = rng_.uniform(bounds.min.x(), bounds.max.x());
+    sample = Vec2(x, rng_.uniform(bounds.min.y(), bounds.max.y()));
+  }
   const rtplan::NeighborIndex::Neighbor nearest = *index_->nearest(sample);
   ++counters_.neighborQueries;
   if (nearest.distance == 0.0) {
