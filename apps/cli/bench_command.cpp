@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>  // mkstemp
 #include <filesystem>
 #include <iostream>
-#include <optional>
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
+#include <unistd.h>  // close
 
 #include "commands.hpp"
 #include "rtplan/bench/planner_benchmarks.hpp"
@@ -100,27 +100,32 @@ class BenchmarkOutput {
   explicit BenchmarkOutput(std::vector<std::string>& flags) {
     const std::string outFlag = "--benchmark_out=";
     const std::string formatFlag = "--benchmark_out_format=";
+    std::string* out = nullptr;
     for (std::string& flag : flags) {
       if (flag.rfind(formatFlag, 0) == 0) {
         json_ = flag.substr(formatFlag.size()) == "json";
       } else if (flag.rfind(outFlag, 0) == 0) {
+        if (out != nullptr) {
+          throw ConfigError("--benchmark_out is given twice");
+        }
+        out = &flag;
         target_ = flag.substr(outFlag.size());
-        temporary_ = (std::filesystem::temp_directory_path() /
-                      fmt::format("rtplan-bench-{}.out", ::getpid()))
-                         .string();
-        flag = outFlag + temporary_;
       }
     }
-    if (!target_.empty()) {  // fail before the run, not after it
-      const std::filesystem::path folder = std::filesystem::path(target_).parent_path().empty()
-                                               ? std::filesystem::path(".")
-                                               : std::filesystem::path(target_).parent_path();
-      std::error_code ec;
-      if (!std::filesystem::is_directory(folder, ec)) {
-        throw ConfigError(
-            fmt::format("--benchmark_out: {}: no such folder '{}'", target_, folder.string()));
-      }
+    if (out == nullptr) {
+      return;
     }
+    // Fail before the run, not after it.
+    const std::filesystem::path folder = std::filesystem::path(target_).parent_path().empty()
+                                             ? std::filesystem::path(".")
+                                             : std::filesystem::path(target_).parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec)) {
+      throw ConfigError(
+          fmt::format("--benchmark_out: {}: no such folder '{}'", target_, folder.string()));
+    }
+    temporary_ = makeTemporaryFile();
+    *out = outFlag + temporary_;
   }
   ~BenchmarkOutput() {
     if (!temporary_.empty()) {
@@ -130,6 +135,19 @@ class BenchmarkOutput {
   }
   BenchmarkOutput(const BenchmarkOutput&) = delete;
   BenchmarkOutput& operator=(const BenchmarkOutput&) = delete;
+
+  /// A new, empty file of ours (mkstemp: created exclusively, mode 0600), so that no other
+  /// user's file or link can stand at the name Google Benchmark then opens.
+  static std::string makeTemporaryFile() {
+    std::string name = (std::filesystem::temp_directory_path() / "rtplan-bench-XXXXXX").string();
+    const int fd = ::mkstemp(name.data());
+    if (fd < 0) {
+      throw ConfigError(fmt::format("--benchmark_out: cannot create a temporary file in {}",
+                                    std::filesystem::temp_directory_path().string()));
+    }
+    ::close(fd);
+    return name;
+  }
 
   /// After the run: the checked copy to FILE.
   void finish() const {

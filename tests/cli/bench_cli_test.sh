@@ -10,6 +10,9 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 failures=0
 passed=0
+# --benchmark_out goes through a temporary file; none may be left behind.
+export TMPDIR="$tmp/tmpdir"
+mkdir -p "$TMPDIR"
 
 check() {  # check <description> <command...>: the command must succeed
   local what="$1"
@@ -106,6 +109,8 @@ expect_error "max_length" bench --plugin "$plugin" --planner straight_line:max_l
 expect_error "no-such.so" bench --plugin "$tmp/no-such.so" --planner rt_fmt --scenario maze
 expect_error "--benchmark_out: $tmp/none/b.json: no such folder" bench --planner fmt_star \
   --scenario wall --samples 200 --benchmarks setup --benchmark_out="$tmp/none/b.json"
+expect_error "--benchmark_out is given twice" bench --planner fmt_star --scenario wall \
+  --benchmark_out="$tmp/a.json" --benchmark_out="$tmp/b.json"
 # A write that fails after the run (Google Benchmark's context lines precede the error).
 "$rtplan" bench --planner fmt_star --scenario wall --samples 200 --benchmarks setup \
   --benchmark_min_time=0.01 --benchmark_out=/dev/full >"$tmp/out" 2>"$tmp/err"
@@ -119,6 +124,8 @@ expect_error "'rt_fmt:preset=safe' is given twice" bench --planner rt_fmt:preset
 expect_error "'maze' is given twice" bench --planner rt_fmt --scenario maze --scenario maze
 expect_error "a sample budget is given twice" bench --planner rt_fmt --scenario maze \
   --samples 500 --samples 500
+
+check "no temporary file is left in TMPDIR: $(ls "$TMPDIR")" test -z "$(ls -A "$TMPDIR")"
 
 echo "bench cli: $passed passed, $failures failed"
 [[ $failures -eq 0 ]]
