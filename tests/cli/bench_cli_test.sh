@@ -8,36 +8,11 @@ rtplan="$1"
 plugin="$2"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-failures=0
-passed=0
+# check, expect_error, finish
+source "$(dirname "$0")/check_lib.sh"
 # --benchmark_out goes through a temporary file; none may be left behind.
 export TMPDIR="$tmp/tmpdir"
 mkdir -p "$TMPDIR"
-
-check() {  # check <description> <command...>: the command must succeed
-  local what="$1"
-  shift
-  if "$@"; then
-    passed=$((passed + 1))
-  else
-    echo "FAIL: $what"
-    failures=$((failures + 1))
-  fi
-}
-
-expect_error() {  # expect_error <substring> <args...>: exit 2, one line on stderr
-  local want="$1"
-  shift
-  "$rtplan" "$@" >"$tmp/out" 2>"$tmp/err"
-  local code=$?
-  if [[ $code -ne 2 || $(wc -l <"$tmp/err") -ne 1 ]] || ! grep -qF -- "$want" "$tmp/err" ||
-    ! grep -q "^rtplan: error: " "$tmp/err"; then
-    echo "FAIL: rtplan $* -> exit $code: $(cat "$tmp/err"), wanted: $want"
-    failures=$((failures + 1))
-  else
-    passed=$((passed + 1))
-  fi
-}
 
 # The plugin's batch planner and RT-FMT's safe preset on the plugin's scene, all families.
 "$rtplan" bench --plugin "$plugin" --planner straight_line --planner rt_fmt:preset=safe \
@@ -127,5 +102,4 @@ expect_error "a sample budget is given twice" bench --planner rt_fmt --scenario 
 
 check "no temporary file is left in TMPDIR: $(ls "$TMPDIR")" test -z "$(ls -A "$TMPDIR")"
 
-echo "bench cli: $passed passed, $failures failed"
-[[ $failures -eq 0 ]]
+finish "cli.bench"

@@ -12,35 +12,8 @@ clashing="$4"
 not_plugin="$5"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-failures=0
-passed=0
-
-check() {  # check <description> <command...>: the command must succeed
-  local what="$1"
-  shift
-  if "$@"; then
-    passed=$((passed + 1))
-  else
-    echo "FAIL: $what"
-    failures=$((failures + 1))
-  fi
-}
-
-expect_error() {  # expect_error <substring> <args...>
-  local want="$1"
-  shift
-  "$rtplan" "$@" >"$tmp/out" 2>"$tmp/err"
-  local code=$?
-  local lines
-  lines=$(wc -l <"$tmp/err")
-  if [[ $code -ne 2 || $lines -ne 1 ]] || ! grep -qF -- "$want" "$tmp/err" ||
-    ! grep -q "^rtplan: error: " "$tmp/err"; then
-    echo "FAIL: rtplan $* -> exit $code, $lines stderr lines: $(cat "$tmp/err"), wanted: $want"
-    failures=$((failures + 1))
-  else
-    passed=$((passed + 1))
-  fi
-}
+# check, expect_error, finish
+source "$(dirname "$0")/../cli/check_lib.sh"
 
 version=$("$rtplan" --version | sed -E 's/^rtplan ([^ ]+) .*/\1/')
 abi=$("$rtplan" --version | sed -E 's/.*plugin ABI version ([0-9]+).*/\1/')
@@ -142,5 +115,4 @@ expect_error "scalar.json: /plugins: expected an array" experiment "$tmp/suite/s
 sed 's#"plugins": \["lib/libtest.so"\],##' "$tmp/suite/plugin_suite.json" >"$tmp/suite/none.json"
 expect_error "/scenarios/0: 'open_field' is neither a registered scenario" experiment "$tmp/suite/none.json" --out "$tmp/r4"
 
-echo "cli.plugins: $passed passed, $failures failed"
-[[ $failures -eq 0 ]]
+finish "cli.plugins"
