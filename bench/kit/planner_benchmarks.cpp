@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <cstdint>
 #include <exception>
 #include <memory>
@@ -11,6 +10,7 @@
 
 #include "rtplan/bench/tick_phases.hpp"
 #include "rtplan/framework/planner.hpp"
+#include "rtplan/framework/stats.hpp"
 #include "rtplan/framework/trial_simulation.hpp"
 
 namespace rtplan::bench {
@@ -96,15 +96,6 @@ class IterateDriver {
 };
 
 }  // namespace
-
-double nearestRank(std::vector<double> values, double q) {
-  if (values.empty()) {
-    return 0.0;
-  }
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
-  return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
-}
 
 void setupBench(benchmark::State& state, const PlannerBenchCase& c) {
   std::uint64_t seed = c.trial.seed;
@@ -201,9 +192,9 @@ void tickBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase) 
       break;
     }
   }
-  state.counters["tick_p50_us"] = nearestRank(tickUs, 0.50);
-  state.counters["tick_p99_us"] = nearestRank(tickUs, 0.99);
-  state.counters["tick_max_us"] = nearestRank(tickUs, 1.0);
+  state.counters["tick_p50_us"] = quantile(tickUs, 0.50);
+  state.counters["tick_p99_us"] = quantile(tickUs, 0.99);
+  state.counters["tick_max_us"] = quantile(tickUs, 1.0);
   state.counters["node_updates_per_tick_max"] = static_cast<double>(maxUpdates);
   phases.report(state, "");
   state.counters["tree_nodes"] = static_cast<double>(simulation->planner().treeSize());
@@ -228,41 +219,40 @@ const std::vector<std::string>& familyNames() {
   return names;
 }
 
-std::vector<std::string> registerPlannerBenchmarks(const PlannerBenchCase& c,
-                                                   const std::vector<std::string>& families) {
+void registerPlannerBenchmarks(const PlannerBenchCase& c,
+                               const std::vector<std::string>& families) {
   const auto wanted = [&](const char* family) {
     return std::find(families.begin(), families.end(), family) != families.end();
   };
   const std::string base =
       fmt::format("env={}/samples={}", c.scenario.name, static_cast<std::size_t>(c.trial.samples));
-  std::vector<std::string> names;
   if (wanted("setup")) {
-    names.push_back(fmt::format("{}/setup/{}", c.label, base));
-    benchmark::RegisterBenchmark(names.back().c_str(), [c](benchmark::State& state) {
-      guarded(state, [&] { setupBench(state, c); });
-    })->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(
+        fmt::format("{}/setup/{}", c.label, base).c_str(),
+        [c](benchmark::State& state) { guarded(state, [&] { setupBench(state, c); }); })
+        ->Unit(benchmark::kMicrosecond);
   }
   const bool keepsPlanning = c.planner.capabilities.realTime || c.planner.capabilities.anytime;
   for (const Phase phase : {Phase::kExpansion, Phase::kSteady}) {
     if (wanted("iterate") && (phase == Phase::kExpansion || keepsPlanning)) {
-      names.push_back(fmt::format("{}/iterate/{}/phase={}", c.label, base, phaseName(phase)));
-      benchmark::RegisterBenchmark(names.back().c_str(), [c, phase](benchmark::State& state) {
-        guarded(state, [&] { iterateBench(state, c, phase); });
-      });
+      benchmark::RegisterBenchmark(
+          fmt::format("{}/iterate/{}/phase={}", c.label, base, phaseName(phase)).c_str(),
+          [c, phase](benchmark::State& state) {
+            guarded(state, [&] { iterateBench(state, c, phase); });
+          });
     }
   }
   for (const Phase phase : {Phase::kExpansion, Phase::kSteady}) {
     if (wanted("tick")) {
-      names.push_back(fmt::format("{}/tick/{}/phase={}", c.label, base, phaseName(phase)));
-      benchmark::RegisterBenchmark(names.back().c_str(),
-                                   [c, phase](benchmark::State& state) {
-                                     guarded(state, [&] { tickBench(state, c, phase); });
-                                   })
+      benchmark::RegisterBenchmark(
+          fmt::format("{}/tick/{}/phase={}", c.label, base, phaseName(phase)).c_str(),
+          [c, phase](benchmark::State& state) {
+            guarded(state, [&] { tickBench(state, c, phase); });
+          })
           ->UseManualTime()
           ->Unit(benchmark::kMicrosecond);
     }
   }
-  return names;
 }
 
 }  // namespace rtplan::bench

@@ -49,7 +49,8 @@ constexpr std::size_t kIterationsPerSampleCap = 200;
 
 void setupBench(benchmark::State& state, const PlannerBenchCase& c);
 void iterateBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase);
-/// Counters: tick_p50_us, tick_p99_us, tick_max_us over the measured ticks;
+/// Counters: tick_p50_us, tick_p99_us, tick_max_us over the measured ticks (quantiles as the
+/// trial records' tick_cpu_* fields take them);
 /// node_updates_per_tick_max; handover_us, context_us, iterations_us, path_us (the mean time
 /// of each planner call of a measured tick, TrialSimulation::setPhaseTiming); tree_nodes;
 /// trials (how many seeds were started).
@@ -59,15 +60,11 @@ void tickBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase);
 const std::vector<std::string>& familyNames();  // {"setup", "iterate", "tick"}
 
 /// Registers `families` (a subset of familyNames()) for the case; the steady iterate case only
-/// for planners that declare realTime or anytime. Returns the names registered.
-std::vector<std::string> registerPlannerBenchmarks(const PlannerBenchCase& c,
-                                                   const std::vector<std::string>& families);
+/// for planners that declare realTime or anytime.
+void registerPlannerBenchmarks(const PlannerBenchCase& c, const std::vector<std::string>& families);
 
 /// How many cases of this process ended with an error (a planner that threw, a plan that never
 /// reached the goal, no tick of the wanted phase in 3 trials in a row).
 std::size_t failedCases();
-
-/// The p-quantile (0 < q <= 1) of `values` by the nearest-rank rule; 0 for none.
-double nearestRank(std::vector<double> values, double q);
 
 }  // namespace rtplan::bench
