@@ -62,8 +62,8 @@ PlannerSpec parsePlannerSpec(const std::string& text, const std::vector<std::str
   return spec;
 }
 
-/// Builds one case and checks it as a trial would: the planner's parameters on this scene, and
-/// for the tick cases the experiment (a trial set-up, planner included).
+/// Builds one case and checks it as a trial would: the planner's set-up on this scene with these
+/// parameters, as a whole trial's set-up (experiment included) when the tick cases run.
 bench::PlannerBenchCase makeCase(const Registries& registries, const PlannerSpec& spec,
                                  const Scenario& scenario, std::size_t samples,
                                  const BenchOptions& options) {
@@ -80,10 +80,11 @@ bench::PlannerBenchCase makeCase(const Registries& registries, const PlannerSpec
   const std::string where =
       fmt::format("{} on {} at {} samples", spec.label, scenario.name, samples);
   try {
-    makePlanner(c.planner, scenario, samples, options.seed, spec.params);  // its factory's checks
     if (std::find(options.families.begin(), options.families.end(), "tick") !=
         options.families.end()) {
-      const TrialSimulation check(scenario, c.planner, c.trial);
+      const TrialSimulation check(scenario, c.planner, c.trial);  // sets the planner up too
+    } else {
+      makePlanner(c.planner, scenario, samples, options.seed, spec.params);
     }
   } catch (const ConfigError& e) {
     throw ConfigError(fmt::format("{}: {}", where, e.what()));

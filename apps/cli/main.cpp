@@ -124,9 +124,14 @@ int runCommandLine(int argc, char** argv) {
   app.fallthrough();
   app.set_version_flag("--version", versionText);
   std::vector<std::string> plugins;
-  app.add_option("--plugin", plugins,
-                 "load a plugin library (repeatable; also RTPLAN_PLUGIN_PATH, docs/packaging.md)")
-      ->type_name("LIB");
+  const auto addPluginOption = [&plugins](CLI::App& command) {
+    command
+        .add_option(
+            "--plugin", plugins,
+            "load a plugin library (repeatable; also RTPLAN_PLUGIN_PATH, docs/packaging.md)")
+        ->type_name("LIB");
+  };
+  addPluginOption(app);
 
   app.add_subcommand("list", "list the registered planners and scenarios");
 
@@ -232,10 +237,7 @@ int runCommandLine(int argc, char** argv) {
   // Google Benchmark's flags stay with the command (which checks them) instead of falling
   // through to the global options, so the global --plugin is repeated here.
   benchCmd->allow_extras()->fallthrough(false);
-  benchCmd
-      ->add_option("--plugin", plugins,
-                   "load a plugin library (repeatable; also RTPLAN_PLUGIN_PATH, docs/packaging.md)")
-      ->type_name("LIB");
+  addPluginOption(*benchCmd);
 
   std::string suitePath;
   std::string outDir;
