@@ -30,7 +30,6 @@ namespace rtplan {
 namespace {
 
 constexpr std::size_t kCaseCount = 4096;  // cycled through, so the timing loop draws nothing
-constexpr double kPi = 3.14159265358979323846;
 
 struct Segment {
   Vec2 a;

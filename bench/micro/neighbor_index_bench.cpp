@@ -22,7 +22,6 @@
 namespace rtplan {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMeanNeighbors = 20.0;
 constexpr std::size_t kQueryCount = 4096;  // cycled through, so the timing loop draws nothing
 

@@ -21,6 +21,9 @@ namespace rtplan::environments::detail {
 
 using Json = nlohmann::json;
 
+/// The format tag of a scenario file: what the loader accepts and the writer writes.
+inline constexpr std::string_view kScenarioFormat = "rtplan-scenario/1";
+
 /// A JSON pointer to one field, built as the loader descends.
 inline std::string childPath(const std::string& parent, std::string_view key) {
   return fmt::format("{}/{}", parent, key);

@@ -26,8 +26,7 @@ namespace {
 using detail::childPath;
 using detail::FieldReader;
 using detail::Json;
-
-constexpr std::string_view kFormat = "rtplan-scenario/1";
+using detail::kScenarioFormat;
 
 /// Static obstacles (boxes, circles and grid cells together) and dynamic obstacles a scenario
 /// may have: far above any real scene (the built-in maze has a few hundred), low enough that
@@ -427,8 +426,9 @@ Scenario parseScenarioDocument(const FieldReader& in, const Json& doc, std::stri
   }
   // The version first: a newer file may have keys that this reader does not know.
   const std::string format = in.string(in.required(doc, "", "format"), "/format");
-  if (format != kFormat) {
-    in.fail("/format", fmt::format("unsupported format '{}'; expected '{}'", format, kFormat));
+  if (format != kScenarioFormat) {
+    in.fail("/format",
+            fmt::format("unsupported format '{}'; expected '{}'", format, kScenarioFormat));
   }
   in.object(doc, "",
             {"format", "name", "description", "bounds", "start", "goal", "goals", "robot",

@@ -13,8 +13,7 @@ namespace rtplan::environments {
 namespace {
 
 using detail::Json;
-
-constexpr std::string_view kFormat = "rtplan-scenario/1";
+using detail::kScenarioFormat;
 
 Json pointJson(const Vec2& p) { return Json::array({p.x(), p.y()}); }
 
@@ -113,7 +112,7 @@ Json toJson(const Scenario& scenario) {
     dynamic.push_back(std::move(item));
   }
   const Box& b = world.bounds();
-  Json doc{{"format", kFormat},
+  Json doc{{"format", kScenarioFormat},
            {"name", scenario.name},
            {"description", scenario.description},
            {"bounds", {{"x", {b.min.x(), b.max.x()}}, {"y", {b.min.y(), b.max.y()}}}},

@@ -11,9 +11,8 @@
 #include "rtplan/framework/version.hpp"
 
 namespace rtplan::experiments {
-namespace {
-
 using Json = nlohmann::json;
+namespace {
 
 std::string shown(const Json& value) {
   constexpr std::size_t kMaxShown = 80;

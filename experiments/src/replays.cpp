@@ -45,8 +45,8 @@ std::vector<Pick> pickTrials(const std::vector<TrialSpec>& matrix,
     }
   }
   // The matrix order is fixed (expandMatrix), so the pick does not depend on finishing order.
-  using Group = std::tuple<std::size_t, int, std::size_t, const PlannerConfig*>;
-  std::map<Group, bool> groupHasExample;
+  using CellKey = std::tuple<std::size_t, int, std::size_t, const PlannerConfig*>;
+  std::map<CellKey, bool> groupHasExample;
   std::vector<Pick> picks;
   std::size_t failedPicked = 0;
   failedTotal = 0;

@@ -18,9 +18,8 @@
 #include "rtplan/framework/json_document.hpp"
 
 namespace rtplan::experiments {
-namespace {
-
 using Json = nlohmann::json;
+namespace {
 
 /// Field access with errors of the form "<source>: <pointer>: <problem>".
 class Reader {

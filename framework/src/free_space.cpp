@@ -33,7 +33,6 @@ double freeMeasureOf(const StaticWorld& world, std::uint64_t trials, std::uint64
 
 double prmStarRadius(std::uint64_t n, double freeMeasure, double gammaS, RadiusLog log) {
   constexpr double kDimension = 2.0;
-  constexpr double kPi = 3.14159265358979323846;
   const double count = std::max(2.0, static_cast<double>(n));
   const double logN = log == RadiusLog::kNatural ? std::log(count) : std::log10(count);
   const double constant = 2.0 * std::pow(1.0 + 1.0 / kDimension, 1.0 / kDimension);

@@ -8,8 +8,6 @@
 namespace rtplan {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // Which way a one-dimensional motion starts: +1 when the start lies on the negative side of
 // the world centre along `direction` (so the obstacle heads for the far half), else -1.
 // A start exactly on the centre counts as the positive side, as linearMotion's "z < 0" does.

@@ -8,13 +8,12 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "rtplan/framework/numbers.hpp"
 #include "rtplan/framework/rng.hpp"
 #include "rtplan/framework/stats.hpp"
 
 namespace rtplan::metrics {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double mean(const std::vector<double>& values) {
   return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());

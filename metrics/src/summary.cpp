@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "rtplan/framework/numbers.hpp"
 #include "rtplan/framework/rng.hpp"
 #include "rtplan/framework/stats.hpp"
 
@@ -22,7 +23,6 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kMinEllipsePoints = 3;
 constexpr double kEllipseLevel = 0.90;
 constexpr const char* kComparedMetrics[] = {"executed_cost", "arrival_time_s", "planning_time_s",

@@ -10,10 +10,6 @@
 #include "rtplan/planner_kit/sampling.hpp"
 
 namespace rtplan::planners {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
-
 ParamSchema FmtStarParams::schema() {
   ParamSchema schema;
   schema.addReal("gamma_s", 1.1, 0.1, 50.0, "radius multiplier gamma_s of eq. (1)")

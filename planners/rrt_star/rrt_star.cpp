@@ -8,7 +8,6 @@
 
 namespace rtplan::planners {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDimension = 2.0;
 constexpr double kSameState = 1e-9;
 }  // namespace

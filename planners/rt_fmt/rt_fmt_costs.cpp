@@ -10,9 +10,6 @@
 #include "rt_fmt/rt_fmt.hpp"
 
 namespace rtplan::planners {
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}  // namespace
 
 double RtFmt::computeCost(Id x) const {
   // Up to the first ancestor whose cost is current (or past the root) ...

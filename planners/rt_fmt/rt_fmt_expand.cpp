@@ -9,9 +9,6 @@
 #include "rt_fmt/rt_fmt.hpp"
 
 namespace rtplan::planners {
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}  // namespace
 
 /// std::*_heap keep the largest on top; "after" in z's order puts the smallest (c, seq) there.
 struct RtFmt::OpenAfter {

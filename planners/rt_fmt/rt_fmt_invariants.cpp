@@ -11,7 +11,6 @@
 
 namespace rtplan::planners {
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Bit for bit on purpose (a cached cost must be the eager sum exactly): -0.0 is not 0.0.
 // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison): doubles have no padding bits

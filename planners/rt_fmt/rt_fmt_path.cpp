@@ -8,9 +8,6 @@
 #include "rtplan/framework/robot_motion.hpp"
 
 namespace rtplan::planners {
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}  // namespace
 
 std::vector<RtFmt::Id> RtFmt::pathToRoot(Id node) const {
   std::vector<Id> path;

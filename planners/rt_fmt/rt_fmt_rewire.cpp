@@ -8,9 +8,6 @@
 #include "rt_fmt/rt_fmt_blocking.hpp"
 
 namespace rtplan::planners {
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}  // namespace
 
 // ---------------------------------------------------------------------------------------
 // UpdateContext: the tree nodes within r_b of a sensed obstacle are obstructed; c = inf for

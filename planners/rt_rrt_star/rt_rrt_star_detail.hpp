@@ -8,8 +8,6 @@
 
 namespace rtplan::planners::rt_rrt_star_detail {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSamePoint = 1e-9;
 
 /// ||a - b|| without Eigen expression templates, which dominate Debug-build profiles.

@@ -8,23 +8,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 namespace rtplan {
 namespace {
 
 constexpr double kDt = 0.02;
 
-StaticWorld emptyWorld(double half = 20.0) {
-  return StaticWorld(Box{Vec2(-half, -half), Vec2(half, half)}, {}, {});
-}
-
-DynamicObstacleSpec disc(const Vec2& start, MotionModel motion, double radius = 0.5) {
-  DynamicObstacleSpec spec;
-  spec.name = "test";
-  spec.shape = DiscShape{radius};
-  spec.start = start;
-  spec.motion = std::move(motion);
-  return spec;
-}
+using testing::discObstacle;
+using testing::openSquare;
 
 std::vector<Vec2> track(const DynamicObstacleSpec& spec, std::uint64_t seed,
                         const StaticWorld& world, int ticks) {
@@ -38,9 +30,9 @@ std::vector<Vec2> track(const DynamicObstacleSpec& spec, std::uint64_t seed,
 }
 
 TEST(RandomWalk, KeepsItsSpeedAndFollowsTheRecurrence) {
-  const StaticWorld world = emptyWorld(1000.0);
+  const StaticWorld world = openSquare(1000.0);
   const RandomWalkMotion walk{1.5, 0.6};
-  DynamicObstacle obstacle(disc(Vec2(1, 2), walk), 42, world);
+  DynamicObstacle obstacle(discObstacle(Vec2(1, 2), walk), 42, world);
   // The rule of RandomMotion.cs, reproduced from the same stream.
   Rng rng(42);
   Vec2 memory(0, 0);
@@ -60,8 +52,8 @@ TEST(RandomWalk, KeepsItsSpeedAndFollowsTheRecurrence) {
 }
 
 TEST(RandomWalk, TheSeedDeterminesTheTrack) {
-  const StaticWorld world = emptyWorld();
-  const auto spec = disc(Vec2(0, 0), RandomWalkMotion{});
+  const StaticWorld world = openSquare(20.0);
+  const auto spec = discObstacle(Vec2(0, 0), RandomWalkMotion{});
   EXPECT_EQ(track(spec, 5, world, 300), track(spec, 5, world, 300));
   EXPECT_NE(track(spec, 5, world, 300), track(spec, 6, world, 300));
 }
@@ -72,7 +64,7 @@ TEST(RandomWalk, NeverOverlapsTheWallsOfASmallRoom) {
                           {Box{Vec2(-2, -2), Vec2(2, -1.5)}, Box{Vec2(-2, 1.5), Vec2(2, 2)},
                            Box{Vec2(-2, -2), Vec2(-1.5, 2)}, Box{Vec2(1.5, -2), Vec2(2, 2)}},
                           {});
-  DynamicObstacle obstacle(disc(Vec2(0, 0), RandomWalkMotion{3.0, 0.9}), 9, world);
+  DynamicObstacle obstacle(discObstacle(Vec2(0, 0), RandomWalkMotion{3.0, 0.9}), 9, world);
   for (int tick = 0; tick < 5000; ++tick) {
     obstacle.advance(kDt, world);
     ASSERT_GT(world.clearance(obstacle.position()), 0.5) << "tick " << tick;
@@ -110,8 +102,9 @@ TEST(StraightLine, TrucksPickAStartRowAndCrossTheMap) {
 }
 
 TEST(StraightLine, WithoutCrossCenterFollowsTheDirection) {
-  const StaticWorld world = emptyWorld();
-  DynamicObstacle obstacle(disc(Vec2(5, 5), StraightLineMotion{1.0, Vec2(3, 4), false}), 1, world);
+  const StaticWorld world = openSquare(20.0);
+  DynamicObstacle obstacle(discObstacle(Vec2(5, 5), StraightLineMotion{1.0, Vec2(3, 4), false}), 1,
+                           world);
   obstacle.advance(1.0, world);
   EXPECT_NEAR((obstacle.velocity() - Vec2(0.6, 0.8)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((obstacle.position() - Vec2(5.6, 5.8)).norm(), 0.0, 1e-12);
@@ -121,7 +114,8 @@ TEST(BackAndForth, ReversesAtTheWallsAndStaysBetweenThem) {
   const StaticWorld world(Box{Vec2(-10, -10), Vec2(10, 10)},
                           {Box{Vec2(-5.5, -10), Vec2(-5, 10)}, Box{Vec2(5, -10), Vec2(5.5, 10)}},
                           {});
-  DynamicObstacle obstacle(disc(Vec2(1, 3), BackAndForthMotion{2.0, Vec2(1, 0), true}), 1, world);
+  DynamicObstacle obstacle(discObstacle(Vec2(1, 3), BackAndForthMotion{2.0, Vec2(1, 0), true}), 1,
+                           world);
   int reversals = 0;
   double lastVx = 0.0;
   double lo = 1.0;
@@ -149,9 +143,9 @@ TEST(BackAndForth, ReversesAtTheWallsAndStaysBetweenThem) {
 }
 
 TEST(Waypoints, VisitsThePointsInOrderAndLoops) {
-  const StaticWorld world = emptyWorld();
+  const StaticWorld world = openSquare(20.0);
   const WaypointMotion square{1.0, {Vec2(2, 0), Vec2(2, 2), Vec2(0, 2), Vec2(0, 0)}, true};
-  DynamicObstacle obstacle(disc(Vec2(0, 0), square), 1, world);
+  DynamicObstacle obstacle(discObstacle(Vec2(0, 0), square), 1, world);
   const std::vector<std::pair<int, Vec2>> checkpoints = {
       {8, Vec2(2, 0)}, {16, Vec2(2, 2)}, {24, Vec2(0, 2)}, {32, Vec2(0, 0)}, {36, Vec2(1, 0)}};
   int tick = 0;
@@ -166,9 +160,9 @@ TEST(Waypoints, VisitsThePointsInOrderAndLoops) {
 }
 
 TEST(Waypoints, TurnsCornersWithinAStepAndStopsAtTheLastPoint) {
-  const StaticWorld world = emptyWorld();
+  const StaticWorld world = openSquare(20.0);
   const WaypointMotion path{1.0, {Vec2(2, 0), Vec2(2, 2)}, false};
-  DynamicObstacle obstacle(disc(Vec2(0, 0), path), 1, world);
+  DynamicObstacle obstacle(discObstacle(Vec2(0, 0), path), 1, world);
   for (int i = 0; i < 7; ++i) {  // 2.1 m: 2 along x, then 0.1 up, no overshoot past (2, 0)
     obstacle.advance(0.3, world);
   }
@@ -183,8 +177,8 @@ TEST(Waypoints, TurnsCornersWithinAStepAndStopsAtTheLastPoint) {
 TEST(StaticContacts, ADiscSlidesAlongAWallInsteadOfEnteringIt) {
   const StaticWorld world(Box{Vec2(-10, -10), Vec2(10, 10)}, {Box{Vec2(0, -10), Vec2(0.5, 10)}},
                           {});
-  DynamicObstacle obstacle(disc(Vec2(-3, -3), StraightLineMotion{1.0, Vec2(1, 1), false}), 1,
-                           world);
+  DynamicObstacle obstacle(discObstacle(Vec2(-3, -3), StraightLineMotion{1.0, Vec2(1, 1), false}),
+                           1, world);
   for (int tick = 0; tick < 500; ++tick) {  // 10 s: reaches the wall after about 3.5 s
     obstacle.advance(kDt, world);
     ASSERT_GT(world.clearance(obstacle.position()), 0.5) << "tick " << tick;
@@ -212,7 +206,7 @@ TEST(StaticContacts, ABoxObstacleStopsAtAStaticBox) {
 TEST(StaticContacts, ObstaclesThatIgnoreStaticGeometryPassThrough) {
   const StaticWorld world(Box{Vec2(-10, -10), Vec2(10, 10)}, {Box{Vec2(0, -10), Vec2(0.5, 10)}},
                           {});
-  auto spec = disc(Vec2(-3, 0), StraightLineMotion{1.0, Vec2(1, 0), false});
+  auto spec = discObstacle(Vec2(-3, 0), StraightLineMotion{1.0, Vec2(1, 0), false});
   spec.collidesWithStatic = false;
   DynamicObstacle obstacle(spec, 1, world);
   for (int tick = 0; tick < 300; ++tick) {
@@ -222,15 +216,15 @@ TEST(StaticContacts, ObstaclesThatIgnoreStaticGeometryPassThrough) {
 }
 
 TEST(SurfaceDistance, Disc) {
-  const StaticWorld world = emptyWorld();
-  DynamicObstacle obstacle(disc(Vec2(1, 1), StraightLineMotion{}, 0.5), 1, world);
+  const StaticWorld world = openSquare(20.0);
+  DynamicObstacle obstacle(discObstacle(Vec2(1, 1), StraightLineMotion{}, 0.5), 1, world);
   EXPECT_DOUBLE_EQ(obstacle.surfaceDistance(Vec2(4, 5)), 4.5);
   EXPECT_DOUBLE_EQ(obstacle.surfaceDistance(Vec2(1.5, 1)), 0.0);
   EXPECT_DOUBLE_EQ(obstacle.surfaceDistance(Vec2(1, 1)), -0.5);
 }
 
 TEST(SurfaceDistance, BoxIsSignedWithTheDepthInside) {
-  const StaticWorld world = emptyWorld();
+  const StaticWorld world = openSquare(20.0);
   DynamicObstacleSpec spec;
   spec.shape = BoxShape{Vec2(2, 4)};  // x in [-1, 1], y in [-2, 2]
   DynamicObstacle obstacle(spec, 1, world);

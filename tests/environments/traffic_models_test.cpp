@@ -7,30 +7,21 @@
 
 #include "rtplan/framework/geometry.hpp"
 #include "rtplan/framework/obstacles.hpp"
+#include "test_support.hpp"
 
 namespace rtplan {
 namespace {
 
-StaticWorld emptyWorld(double half = 50.0) {
-  return StaticWorld(Box{Vec2(-half, -half), Vec2(half, half)}, {}, {});
-}
-
-DynamicObstacleSpec disc(const Vec2& start, MotionModel motion) {
-  DynamicObstacleSpec spec;
-  spec.name = "test";
-  spec.shape = DiscShape{0.5};
-  spec.start = start;
-  spec.motion = std::move(motion);
-  return spec;
-}
+using testing::discObstacle;
+using testing::openSquare;
 
 TEST(PingPong, ShuttlesBetweenItsEndsAndTurnsRoundAtEach) {
-  const StaticWorld world = emptyWorld();
+  const StaticWorld world = openSquare(50.0);
   PingPongMotion m;
   m.speed = 1.0;
   m.a = {0.0, 0.0};
   m.b = {4.0, 0.0};
-  DynamicObstacle obstacle(disc(m.a, m), 1, world);
+  DynamicObstacle obstacle(discObstacle(m.a, m), 1, world);
   double minX = 0.0;
   double maxX = 0.0;
   int reversals = 0;
@@ -54,14 +45,14 @@ TEST(PingPong, ShuttlesBetweenItsEndsAndTurnsRoundAtEach) {
 }
 
 TEST(PingPong, RandomPhaseStartsAnywhereOnTheShuttleAndDependsOnTheSeed) {
-  const StaticWorld world = emptyWorld();
+  const StaticWorld world = openSquare(50.0);
   PingPongMotion m;
   m.a = {-2.0, 1.0};
   m.b = {6.0, 1.0};
   m.randomPhase = true;
   std::vector<double> starts;
   for (std::uint64_t seed = 1; seed <= 50; ++seed) {
-    const DynamicObstacle obstacle(disc(m.a, m), seed, world);
+    const DynamicObstacle obstacle(discObstacle(m.a, m), seed, world);
     EXPECT_NEAR(obstacle.position().y(), 1.0, 1e-12);
     EXPECT_GE(obstacle.position().x(), -2.0);
     EXPECT_LE(obstacle.position().x(), 6.0);
@@ -74,18 +65,18 @@ TEST(PingPong, RandomPhaseStartsAnywhereOnTheShuttleAndDependsOnTheSeed) {
   }
   EXPECT_NEAR(mean, 2.0, 4.0 * (8.0 / std::sqrt(12.0)) / std::sqrt(50.0));
   // The same seed gives the same phase.
-  EXPECT_EQ(DynamicObstacle(disc(m.a, m), 7, world).position(),
-            DynamicObstacle(disc(m.a, m), 7, world).position());
+  EXPECT_EQ(DynamicObstacle(discObstacle(m.a, m), 7, world).position(),
+            DynamicObstacle(discObstacle(m.a, m), 7, world).position());
 }
 
 TEST(Waypoints, RandomPhaseOnALoopLiesOnTheLoopAndKeepsGoingRound) {
-  const StaticWorld world = emptyWorld();
+  const StaticWorld world = openSquare(50.0);
   WaypointMotion m;
   m.speed = 2.0;
   m.points = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
   m.randomPhase = true;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    DynamicObstacle obstacle(disc({100, 100}, m), seed, world);
+    DynamicObstacle obstacle(discObstacle({100, 100}, m), seed, world);
     for (int tick = 0; tick < 200; ++tick) {
       const Vec2& p = obstacle.position();
       // On the square's perimeter.
@@ -98,13 +89,13 @@ TEST(Waypoints, RandomPhaseOnALoopLiesOnTheLoopAndKeepsGoingRound) {
 }
 
 TEST(Waypoints, OneWayRandomPhaseStopsAtTheLastPoint) {
-  const StaticWorld world = emptyWorld();
+  const StaticWorld world = openSquare(50.0);
   WaypointMotion m;
   m.speed = 1.0;
   m.points = {{5, 0}, {5, 5}};
   m.loop = false;
   m.randomPhase = true;
-  DynamicObstacle obstacle(disc({0, 0}, m), 3, world);
+  DynamicObstacle obstacle(discObstacle({0, 0}, m), 3, world);
   for (int tick = 0; tick < 1000; ++tick) {
     obstacle.advance(0.02, world);
   }
@@ -114,7 +105,7 @@ TEST(Waypoints, OneWayRandomPhaseStopsAtTheLastPoint) {
 
 /// Mean of cos(heading(t) - heading(0)) over many walkers, for a time step dt.
 double headingCorrelation(double dt, double t, double tau) {
-  const StaticWorld world = emptyWorld(1e6);
+  const StaticWorld world = openSquare(1e6);
   PedestrianMotion m;
   m.speed = 1.0;
   m.timeConstantS = tau;
@@ -122,7 +113,7 @@ double headingCorrelation(double dt, double t, double tau) {
   constexpr int kWalkers = 2000;
   const int steps = static_cast<int>(std::lround(t / dt));
   for (int w = 0; w < kWalkers; ++w) {
-    DynamicObstacle walker(disc({0, 0}, m), static_cast<std::uint64_t>(w + 1), world);
+    DynamicObstacle walker(discObstacle({0, 0}, m), static_cast<std::uint64_t>(w + 1), world);
     walker.advance(dt, world);
     const Vec2 first = walker.velocity();
     for (int i = 1; i < steps; ++i) {
@@ -146,7 +137,7 @@ TEST(Pedestrian, WalksAtItsSpeedAndTurnsRoundInACorner) {
   const StaticWorld world(Box{Vec2(-3, -3), Vec2(3, 3)}, {}, {});
   PedestrianMotion m;
   m.speed = 1.5;
-  DynamicObstacle walker(disc({0, 0}, m), 11, world);
+  DynamicObstacle walker(discObstacle({0, 0}, m), 11, world);
   for (int tick = 0; tick < 3000; ++tick) {
     walker.advance(0.02, world);
     ASSERT_GT(world.clearance(walker.position()), 0.5 - 1e-9) << "tick " << tick;
@@ -155,12 +146,12 @@ TEST(Pedestrian, WalksAtItsSpeedAndTurnsRoundInACorner) {
 }
 
 TEST(RandomWalkRate, FiftyHertzAtFiftyTicksPerSecondIsTheDefaultWalk) {
-  const StaticWorld world = emptyWorld();
+  const StaticWorld world = openSquare(50.0);
   RandomWalkMotion perTick;
   RandomWalkMotion fifty;
   fifty.rateHz = 50.0;
-  DynamicObstacle a(disc({0, 0}, perTick), 5, world);
-  DynamicObstacle b(disc({0, 0}, fifty), 5, world);
+  DynamicObstacle a(discObstacle({0, 0}, perTick), 5, world);
+  DynamicObstacle b(discObstacle({0, 0}, fifty), 5, world);
   for (int tick = 0; tick < 500; ++tick) {
     a.advance(0.02, world);
     b.advance(0.02, world);
@@ -169,10 +160,10 @@ TEST(RandomWalkRate, FiftyHertzAtFiftyTicksPerSecondIsTheDefaultWalk) {
 }
 
 TEST(RandomWalkRate, AFasterWalkTurnsMoreOftenButCoversTheSamePathLength) {
-  const StaticWorld world = emptyWorld();
+  const StaticWorld world = openSquare(50.0);
   RandomWalkMotion fast;
   fast.rateHz = 500.0;
-  DynamicObstacle walker(disc({0, 0}, fast), 5, world);
+  DynamicObstacle walker(discObstacle({0, 0}, fast), 5, world);
   double pathLength = 0.0;
   double netAfter = 0.0;
   for (int tick = 0; tick < 500; ++tick) {
@@ -190,10 +181,10 @@ TEST(RandomWalkRate, AFasterWalkTurnsMoreOftenButCoversTheSamePathLength) {
 }
 
 TEST(RandomWalkRate, ARateBelowTheTickRateCoastsBetweenUpdates) {
-  const StaticWorld world = emptyWorld();
+  const StaticWorld world = openSquare(50.0);
   RandomWalkMotion slow;
   slow.rateHz = 10.0;  // one update every 5 ticks of 0.02 s
-  DynamicObstacle walker(disc({0, 0}, slow), 9, world);
+  DynamicObstacle walker(discObstacle({0, 0}, slow), 9, world);
   std::vector<Vec2> velocities;
   for (int tick = 0; tick < 20; ++tick) {
     walker.advance(0.02, world);

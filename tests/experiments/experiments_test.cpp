@@ -32,11 +32,7 @@ const char* kSmallSuite = R"({
 
 Suite smallSuite() { return parseSuite(kSmallSuite, "small.json", testing::builtins()); }
 
-fs::path freshDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("rtplan_test_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+using testing::freshTempDir;
 
 RunOptions quietOptions(std::size_t jobs) {
   RunOptions options;
@@ -159,7 +155,7 @@ TEST(Runner, TheTickClockIsASuiteSettingAndPartOfTheFingerprint) {
   const Suite monotonic = parseSuite(text, "small.json", testing::builtins());
   EXPECT_EQ(monotonic.trial.tickClock, TickClock::kMonotonic);
   EXPECT_EQ(smallSuite().trial.tickClock, TickClock::kThreadCpu);
-  const fs::path dir = freshDir("tick_clock");
+  const fs::path dir = freshTempDir("rtplan_test_tick_clock");
   runSuite(monotonic, testing::builtins(), dir.string(), quietOptions(2));
   const std::vector<StoredTrial> trials = readTrials((dir / "trials.jsonl").string());
   ASSERT_EQ(trials.size(), 12U);
@@ -170,7 +166,7 @@ TEST(Runner, TheTickClockIsASuiteSettingAndPartOfTheFingerprint) {
   EXPECT_THAT([&] { runSuite(smallSuite(), testing::builtins(), dir.string(), quietOptions(2)); },
               ::testing::ThrowsMessage<ConfigError>(
                   HasSubstr(R"(tick_clock was "monotonic", now "thread_cpu")")));
-  const fs::path threadCpu = freshDir("tick_clock_thread");
+  const fs::path threadCpu = freshTempDir("rtplan_test_tick_clock_thread");
   runSuite(smallSuite(), testing::builtins(), threadCpu.string(), quietOptions(2));
   // Records from before the clock was a choice have no tick_clock: read as thread CPU, they
   // resume under the default clock.
@@ -180,7 +176,7 @@ TEST(Runner, TheTickClockIsASuiteSettingAndPartOfTheFingerprint) {
     record["fingerprint"].erase("tick_clock");
     older += record.dump() + "\n";
   }
-  const fs::path olderDir = freshDir("tick_clock_older");
+  const fs::path olderDir = freshTempDir("rtplan_test_tick_clock_older");
   fs::create_directories(olderDir);
   std::ofstream(olderDir / "trials.jsonl") << older;
   EXPECT_EQ(runSuite(smallSuite(), testing::builtins(), olderDir.string(), quietOptions(2)).skipped,
@@ -190,8 +186,8 @@ TEST(Runner, TheTickClockIsASuiteSettingAndPartOfTheFingerprint) {
                   HasSubstr(R"(tick_clock was "thread_cpu", now "monotonic")")));
   EXPECT_THAT(
       [&] {
-        mergeShards({dir.string(), threadCpu.string()}, freshDir("tick_clock_merged").string(),
-                    quietOptions(1));
+        mergeShards({dir.string(), threadCpu.string()},
+                    freshTempDir("rtplan_test_tick_clock_merged").string(), quietOptions(1));
       },
       ::testing::ThrowsMessage<ConfigError>(HasSubstr("disagree on tick_clock")));
   std::string bad = kSmallSuite;
@@ -202,8 +198,8 @@ TEST(Runner, TheTickClockIsASuiteSettingAndPartOfTheFingerprint) {
 
 TEST(Runner, ResultsDoNotDependOnTheNumberOfJobs) {
   const Suite suite = smallSuite();
-  const fs::path one = freshDir("jobs1");
-  const fs::path two = freshDir("jobs2");
+  const fs::path one = freshTempDir("rtplan_test_jobs1");
+  const fs::path two = freshTempDir("rtplan_test_jobs2");
   EXPECT_EQ(runSuite(suite, testing::builtins(), one.string(), quietOptions(1)).ran, 12U);
   EXPECT_EQ(runSuite(suite, testing::builtins(), two.string(), quietOptions(2)).ran, 12U);
   EXPECT_EQ(comparable(one), comparable(two));
@@ -211,11 +207,11 @@ TEST(Runner, ResultsDoNotDependOnTheNumberOfJobs) {
 
 TEST(Runner, ResumesAfterAKillAndRunsOnlyTheMissingTrials) {
   const Suite suite = smallSuite();
-  const fs::path full = freshDir("full");
+  const fs::path full = freshTempDir("rtplan_test_full");
   runSuite(suite, testing::builtins(), full.string(), quietOptions(2));
 
   // A killed run: five complete records and half of a sixth.
-  const fs::path killed = freshDir("killed");
+  const fs::path killed = freshTempDir("rtplan_test_killed");
   fs::create_directories(killed);
   std::ifstream in(full / "trials.jsonl");
   std::ofstream out(killed / "trials.jsonl");
@@ -237,19 +233,19 @@ TEST(Runner, ResumesAfterAKillAndRunsOnlyTheMissingTrials) {
 
 TEST(Runner, ShardsMergedEqualASingleRun) {
   const Suite suite = smallSuite();
-  const fs::path single = freshDir("single");
+  const fs::path single = freshTempDir("rtplan_test_single");
   runSuite(suite, testing::builtins(), single.string(), quietOptions(1));
   std::vector<std::string> shardDirs;
   std::size_t total = 0;
   for (std::size_t i = 0; i < 3; ++i) {
-    const fs::path dir = freshDir("shard" + std::to_string(i));
+    const fs::path dir = freshTempDir("rtplan_test_shard" + std::to_string(i));
     RunOptions options = quietOptions(1);
     options.shard = {i, 3};
     total += runSuite(suite, testing::builtins(), dir.string(), options).ran;
     shardDirs.push_back(dir.string());
   }
   EXPECT_EQ(total, 12U);
-  const fs::path merged = freshDir("merged");
+  const fs::path merged = freshTempDir("rtplan_test_merged");
   EXPECT_EQ(mergeShards(shardDirs, merged.string(), quietOptions(1)), 12U);
   EXPECT_EQ(comparable(merged), comparable(single));
 }
@@ -267,7 +263,7 @@ TEST(Runner, AThrowingTrialIsRecordedAndTheSweepGoesOn) {
       "experiments": [1], "samples": [200], "repetitions": 2,
       "planners": [{"planner": "broken"}, {"planner": "fmt_star"}]})",
                                  "b.json", registries);
-  const fs::path dir = freshDir("broken");
+  const fs::path dir = freshTempDir("rtplan_test_broken");
   const RunStats stats = runSuite(suite, registries, dir.string(), quietOptions(2));
   EXPECT_EQ(stats.ran, 4U);
   EXPECT_EQ(stats.errors, 2U);
@@ -303,7 +299,7 @@ RunOptions reportsWithoutScript() {
 }
 
 TEST(Runner, ReadingRecordsNamesTheLineAndTheField) {
-  const fs::path dir = freshDir("badrecord");
+  const fs::path dir = freshTempDir("rtplan_test_badrecord");
   runSuite(smallSuite(), testing::builtins(), dir.string(), quietOptions(1));
   std::vector<std::string> lines;
   {
@@ -329,9 +325,9 @@ TEST(Runner, ReadingRecordsNamesTheLineAndTheField) {
 TEST(Runner, SummaryDoesNotDependOnTheOrderOfTheTrials) {
   // trials.jsonl holds the trials in the order they finished, which varies with --jobs; every
   // output written from it must not. The same records in reverse order give the same bytes.
-  const fs::path dir = freshDir("order");
+  const fs::path dir = freshTempDir("rtplan_test_order");
   runSuite(smallSuite(), testing::builtins(), dir.string(), reportsWithoutScript());
-  const fs::path reversed = freshDir("order_reversed");
+  const fs::path reversed = freshTempDir("rtplan_test_order_reversed");
   fs::create_directories(reversed);
   std::vector<StoredTrial> trials = readTrials((dir / "trials.jsonl").string());
   ASSERT_EQ(trials.size(), 12U);
@@ -346,7 +342,7 @@ TEST(Runner, SummaryDoesNotDependOnTheOrderOfTheTrials) {
 }
 
 TEST(Runner, ClaimSetsComeFromTheSuiteAndSurviveAMerge) {
-  const fs::path plain = freshDir("noclaims");
+  const fs::path plain = freshTempDir("rtplan_test_noclaims");
   runSuite(smallSuite(), testing::builtins(), plain.string(), reportsWithoutScript());
   const Json none = Json::parse(readFile(plain / "summary.json"));
   EXPECT_EQ(none["format"], "rtplan-summary/2");
@@ -356,7 +352,7 @@ TEST(Runner, ClaimSetsComeFromTheSuiteAndSurviveAMerge) {
   suite.claimSets = {"rt_fmt_paper"};
   std::vector<std::string> shardDirs;
   for (std::size_t i = 0; i < 2; ++i) {
-    const fs::path dir = freshDir("claims_shard" + std::to_string(i));
+    const fs::path dir = freshTempDir("rtplan_test_claims_shard" + std::to_string(i));
     RunOptions options = reportsWithoutScript();
     options.shard = {i, 2};
     runSuite(suite, testing::builtins(), dir.string(), options);
@@ -365,7 +361,7 @@ TEST(Runner, ClaimSetsComeFromTheSuiteAndSurviveAMerge) {
     EXPECT_EQ(shard["claim_sets"][0]["name"], "rt_fmt_paper");
   }
   // The records carry the claim sets, so the merge checks them without the suite file.
-  const fs::path merged = freshDir("claims_merged");
+  const fs::path merged = freshTempDir("rtplan_test_claims_merged");
   mergeShards(shardDirs, merged.string(), reportsWithoutScript());
   const Json summary = Json::parse(readFile(merged / "summary.json"));
   ASSERT_EQ(summary["claim_sets"].size(), 1U);
@@ -450,7 +446,7 @@ OmplLog readOmplLog(const fs::path& path) {
 
 TEST(Outputs, OmplLogsFollowTheGrammarAndCsvHasOneRowPerTrial) {
   const Suite suite = smallSuite();
-  const fs::path dir = freshDir("outputs");
+  const fs::path dir = freshTempDir("rtplan_test_outputs");
   runSuite(suite, testing::builtins(), dir.string(), quietOptions(2));
   std::vector<Json> trials;
   for (const StoredTrial& stored : readTrials((dir / "trials.jsonl").string())) {

@@ -209,11 +209,7 @@ TEST(SuiteCells, ThePaperSuiteRunsItsWalkRateVariantsInExp3Only) {
 
 // ---- the runner on a restricted matrix -----------------------------------------------------
 
-fs::path freshDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("rtplan_cells_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+using testing::freshTempDir;
 
 RunOptions quiet(std::size_t jobs = 1, Shard shard = {}) {
   RunOptions options;
@@ -230,7 +226,7 @@ Suite small(const std::string& entry) {
 }
 
 TEST(SuiteCells, ResumeRunsWhatAWiderEntryAddsAndRejectsANarrowerOne) {
-  const fs::path dir = freshDir("resume");
+  const fs::path dir = freshTempDir("rtplan_cells_resume");
   const Suite narrow = small(R"({"scenario": "wall", "configs": ["fmt"], "samples": [300]})");
   EXPECT_EQ(runSuite(narrow, testing::builtins(), dir.string(), quiet()).ran, 2U);
   const Suite wider = small(R"({"scenario": "wall", "configs": ["fmt"]})");
@@ -248,12 +244,12 @@ TEST(SuiteCells, ResumeRunsWhatAWiderEntryAddsAndRejectsANarrowerOne) {
 
 TEST(SuiteCells, ShardsOfARestrictedMatrixMergeToIt) {
   const Suite suite = small(R"({"scenario": "wall", "configs": ["fmt"]})");
-  const fs::path a = freshDir("shard0");
-  const fs::path b = freshDir("shard1");
-  const fs::path merged = freshDir("merged");
+  const fs::path a = freshTempDir("rtplan_cells_shard0");
+  const fs::path b = freshTempDir("rtplan_cells_shard1");
+  const fs::path merged = freshTempDir("rtplan_cells_merged");
   const RunStats first = runSuite(suite, testing::builtins(), a.string(), quiet(1, {0, 3}));
   const RunStats second = runSuite(suite, testing::builtins(), b.string(), quiet(1, {1, 3}));
-  const fs::path c = freshDir("shard2");
+  const fs::path c = freshTempDir("rtplan_cells_shard2");
   const RunStats third = runSuite(suite, testing::builtins(), c.string(), quiet(1, {2, 3}));
   EXPECT_EQ(first.matrix + second.matrix + third.matrix, matrixSize(suite));
   EXPECT_EQ(mergeShards({a.string(), b.string(), c.string()}, merged.string(), quiet()),

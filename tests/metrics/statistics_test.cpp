@@ -11,8 +11,6 @@
 namespace rtplan::metrics {
 namespace {
 
-const double kPi = std::acos(-1.0);
-
 // Reference values from the closed form (p + z^2/2n ± z sqrt(p(1-p)/n + z^2/4n^2)) /
 // (1 + z^2/n), as tabulated e.g. by Newcombe (1998), to three decimals.
 TEST(Wilson, MatchesKnownIntervals) {

@@ -10,13 +10,7 @@
 namespace rtplan {
 namespace {
 
-TrialConfig experimentOne(std::size_t samples, std::uint64_t seed) {
-  TrialConfig config;
-  config.experiment = Experiment::kWaitForGlobalPath;
-  config.samples = samples;
-  config.seed = seed;
-  return config;
-}
+using testing::experimentOne;
 
 TEST(FmtStar, MazeAt4500SamplesIsWithinEightPercentOfTheOptimum) {
   const Scenario maze = testing::scenario("maze");

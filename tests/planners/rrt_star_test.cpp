@@ -5,13 +5,7 @@
 namespace rtplan {
 namespace {
 
-TrialConfig experimentOne(std::size_t samples, std::uint64_t seed) {
-  TrialConfig config;
-  config.experiment = Experiment::kWaitForGlobalPath;
-  config.samples = samples;
-  config.seed = seed;
-  return config;
-}
+using testing::experimentOne;
 
 TEST(RrtStar, MoreIterationsNeverGiveAWorsePath) {
   // The same seed draws the same samples, so the tree after 2000 iterations is a prefix of

@@ -19,8 +19,6 @@ namespace {
 
 using ::testing::IsEmpty;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 /// A maze planner grown by hand (no robot motion) until its goal is in the tree; the robot
 /// stands at the start, which is the root.
 std::unique_ptr<planners::RtFmt> plannedMaze(const planners::RtFmtParams& params) {

@@ -45,4 +45,31 @@ bool planUntilGlobalPath(Planner& planner, const PlannerContext& context, std::i
   return reachesGoal(planner.currentPlan().status);
 }
 
+TrialConfig experimentOne(std::size_t samples, std::uint64_t seed) {
+  TrialConfig config;
+  config.experiment = Experiment::kWaitForGlobalPath;
+  config.samples = samples;
+  config.seed = seed;
+  return config;
+}
+
+std::filesystem::path freshTempDir(const std::string& name) {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+StaticWorld openSquare(double half) {
+  return StaticWorld(Box{Vec2(-half, -half), Vec2(half, half)}, {}, {});
+}
+
+DynamicObstacleSpec discObstacle(const Vec2& start, MotionModel motion, double radius) {
+  DynamicObstacleSpec spec;
+  spec.name = "test";
+  spec.shape = DiscShape{radius};
+  spec.start = start;
+  spec.motion = std::move(motion);
+  return spec;
+}
+
 }  // namespace rtplan::testing

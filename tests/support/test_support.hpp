@@ -1,10 +1,12 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <string>
 
 #include "rtplan/builtin.hpp"
+#include "rtplan/framework/obstacles.hpp"
 #include "rtplan/framework/scenario.hpp"
 #include "rtplan/framework/trial.hpp"
 
@@ -16,6 +18,12 @@ const Registries& builtins();
 /// A built-in scenario by name.
 Scenario scenario(const std::string& name);
 
+/// Experiment 1 (the robot waits for the global path) with `samples` samples and `seed`.
+TrialConfig experimentOne(std::size_t samples, std::uint64_t seed);
+
+/// `name` in the system's temporary folder, removed first if it exists (not created).
+std::filesystem::path freshTempDir(const std::string& name);
+
 /// Runs one trial of a built-in planner on a built-in scenario.
 TrialResult runBuiltin(const std::string& scenarioName, const std::string& plannerName,
                        const TrialConfig& config);
@@ -25,6 +33,12 @@ TrialResult runBuiltin(const std::string& scenarioName, const std::string& plann
 TrialResult runTicked(const Scenario& scenario, const PlannerEntry& planner,
                       const TrialConfig& config,
                       const std::function<void(const Planner&, std::int64_t)>& afterTick);
+
+/// An obstacle-free square world [-half, half]^2, for the motion models' tests.
+StaticWorld openSquare(double half);
+
+/// A disc obstacle named "test" that starts at `start` and moves by `motion`.
+DynamicObstacleSpec discObstacle(const Vec2& start, MotionModel motion, double radius = 0.5);
 
 /// generatePath(), then the plan: for tests that drive a planner by hand.
 const Plan& generate(Planner& planner);

@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 
+#include "rtplan/framework/numbers.hpp"
+
 namespace rtplan {
 
 /// A point or vector of the planning plane. Coordinates are (x, z) of the authors' Unity
