@@ -64,22 +64,28 @@ const std::vector<Vec2>& queryPoints(std::size_t n) {
 
 using IndexFactory = std::unique_ptr<NeighborIndex> (*)();
 
-void withinRadiusBench(benchmark::State& state, IndexFactory factory, std::size_t n) {
-  const std::unique_ptr<NeighborIndex> index = factory();
-  index->build(dataPoints(n));
+/// The timing loop of the radius-query cases: the query points of n cycled through, with the
+/// mean result size as the counter "neighbors".
+void timeRadiusQueries(benchmark::State& state, const NeighborIndex& index, std::size_t n) {
   const std::vector<Vec2>& queries = queryPoints(n);
   const double radius = queryRadius();
   std::vector<NeighborIndex::Neighbor> found;
   std::size_t next = 0;
   std::uint64_t neighbors = 0;
   for (auto _ : state) {
-    index->withinRadius(queries[next], radius, found);
+    index.withinRadius(queries[next], radius, found);
     benchmark::DoNotOptimize(found.data());
     neighbors += found.size();
     next = (next + 1) % queries.size();
   }
   state.counters["neighbors"] =
       benchmark::Counter(static_cast<double>(neighbors), benchmark::Counter::kAvgIterations);
+}
+
+void withinRadiusBench(benchmark::State& state, IndexFactory factory, std::size_t n) {
+  const std::unique_ptr<NeighborIndex> index = factory();
+  index->build(dataPoints(n));
+  timeRadiusQueries(state, *index, n);
   state.counters["points"] = static_cast<double>(n);
 }
 
@@ -122,19 +128,7 @@ void withinRadiusAfterAddBench(benchmark::State& state, std::size_t n) {
   for (const Vec2& p : dataPoints(n)) {
     index->add(p);
   }
-  const std::vector<Vec2>& queries = queryPoints(n);
-  const double radius = queryRadius();
-  std::vector<NeighborIndex::Neighbor> found;
-  std::size_t next = 0;
-  std::uint64_t neighbors = 0;
-  for (auto _ : state) {
-    index->withinRadius(queries[next], radius, found);
-    benchmark::DoNotOptimize(found.data());
-    neighbors += found.size();
-    next = (next + 1) % queries.size();
-  }
-  state.counters["neighbors"] =
-      benchmark::Counter(static_cast<double>(neighbors), benchmark::Counter::kAvgIterations);
+  timeRadiusQueries(state, *index, n);
 }
 
 void registerBenchmarks() {

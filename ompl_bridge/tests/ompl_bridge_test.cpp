@@ -19,13 +19,7 @@
 namespace rtplan::ompl_bridge {
 namespace {
 
-TrialConfig config(Experiment experiment, std::size_t samples, std::uint64_t seed) {
-  TrialConfig c;
-  c.experiment = experiment;
-  c.samples = samples;
-  c.seed = seed;
-  return c;
-}
+using testing::trialConfig;
 
 TEST(OmplBridge, RegistersEveryPlannerOfTheTableWithItsOmplParameters) {
   Registries registries;
@@ -52,7 +46,7 @@ TEST(OmplBridge, BadParameterNamesAndValuesAreConfigErrors) {
 }
 
 TEST(OmplBridge, RrtConnectSolvesTheMazeOverSeveralTicksWithinItsBudget) {
-  TrialConfig c = config(Experiment::kWaitForGlobalPath, 4500, 1);
+  TrialConfig c = trialConfig(Experiment::kWaitForGlobalPath, 4500, 1);
   const TrialRecord r =
       runTrial(testing::scenario("maze"), plannerEntry("ompl.RRTConnect"), c).record;
   ASSERT_EQ(r.status, TrialStatus::kReachedGoal) << r.failureReason;
@@ -66,7 +60,7 @@ TEST(OmplBridge, RrtConnectSolvesTheMazeOverSeveralTicksWithinItsBudget) {
 }
 
 TEST(OmplBridge, TheIterationBudgetBoundsASolve) {
-  TrialConfig c = config(Experiment::kWaitForGlobalPath, 4500, 1);
+  TrialConfig c = trialConfig(Experiment::kWaitForGlobalPath, 4500, 1);
   c.plannerParams = {{"rtplan_iterations", "20"}};
   const TrialRecord r = runTrial(testing::scenario("maze"), plannerEntry("ompl.RRTstar"), c).record;
   EXPECT_EQ(r.status, TrialStatus::kPlannerFailed);
@@ -75,7 +69,7 @@ TEST(OmplBridge, TheIterationBudgetBoundsASolve) {
 }
 
 TEST(OmplBridge, AValueOutsideOmplsSuggestedRangeIsAConfigErrorAtTrialSetUp) {
-  TrialConfig c = config(Experiment::kWaitForGlobalPath, 500, 1);
+  TrialConfig c = trialConfig(Experiment::kWaitForGlobalPath, 500, 1);
   c.plannerParams = {{"goal_bias", "2"}};  // outside OMPL's suggested 0:1
   try {
     runTrial(testing::scenario("maze"), plannerEntry("ompl.RRT"), c);

@@ -16,18 +16,7 @@ example="$source/examples/plugin"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
-run_logged() {  # run_logged <log> <command...>: quiet unless it fails
-  local log="$1"
-  shift
-  "$@" >"$log" 2>&1 || {
-    cat "$log"
-    fail "$*"
-  }
-}
+source "$(dirname "$0")/package_lib.sh"
 
 echo "== install rtplan into a temporary prefix"
 prefix="$tmp/prefix"

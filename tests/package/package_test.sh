@@ -14,18 +14,7 @@ consumer="$source/tests/package/consumer"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
-run_logged() {  # run_logged <log> <command...>: quiet unless it fails
-  local log="$1"
-  shift
-  "$@" >"$log" 2>&1 || {
-    cat "$log"
-    fail "$*"
-  }
-}
+source "$(dirname "$0")/package_lib.sh"
 # Every librtplan_* the program loads comes from under <dir>.
 libraries_from() {  # libraries_from <dir> <program>
   local dir="$1" program="$2" line

@@ -7,21 +7,17 @@
 namespace rtplan {
 namespace {
 
-TrialConfig config(Experiment experiment, std::size_t samples, std::uint64_t seed) {
-  TrialConfig c;
-  c.experiment = experiment;
-  c.samples = samples;
-  c.seed = seed;
-  return c;
-}
+using testing::trialConfig;
 
 TEST(RtFmtPaper, ExperimentTwoOnTheMazeMatchesExperimentOneCostFor20Seeds) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const TrialRecord one =
-        testing::runBuiltin("maze", "rt_fmt", config(Experiment::kWaitForGlobalPath, 1500, seed))
+        testing::runBuiltin("maze", "rt_fmt",
+                            trialConfig(Experiment::kWaitForGlobalPath, 1500, seed))
             .record;
     const TrialRecord two =
-        testing::runBuiltin("maze", "rt_fmt", config(Experiment::kMoveAtOnce, 1500, seed)).record;
+        testing::runBuiltin("maze", "rt_fmt", trialConfig(Experiment::kMoveAtOnce, 1500, seed))
+            .record;
     ASSERT_TRUE(one.plannedCost.has_value()) << "seed " << seed;
     EXPECT_EQ(two.status, TrialStatus::kReachedGoal) << "seed " << seed;
     EXPECT_NEAR(two.executedCost, *one.plannedCost, 0.10 * *one.plannedCost) << "seed " << seed;
@@ -32,7 +28,7 @@ TEST(RtFmtPaper, ExperimentThreeOnTheMazeReachesTheGoalInNineOfTenTrials) {
   int reached = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const TrialRecord r =
-        testing::runBuiltin("maze", "rt_fmt", config(Experiment::kDynamic, 4500, seed)).record;
+        testing::runBuiltin("maze", "rt_fmt", trialConfig(Experiment::kDynamic, 4500, seed)).record;
     reached += r.status == TrialStatus::kReachedGoal ? 1 : 0;
   }
   EXPECT_GE(reached, 18);

@@ -45,12 +45,16 @@ bool planUntilGlobalPath(Planner& planner, const PlannerContext& context, std::i
   return reachesGoal(planner.currentPlan().status);
 }
 
-TrialConfig experimentOne(std::size_t samples, std::uint64_t seed) {
+TrialConfig trialConfig(Experiment experiment, std::size_t samples, std::uint64_t seed) {
   TrialConfig config;
-  config.experiment = Experiment::kWaitForGlobalPath;
+  config.experiment = experiment;
   config.samples = samples;
   config.seed = seed;
   return config;
+}
+
+TrialConfig experimentOne(std::size_t samples, std::uint64_t seed) {
+  return trialConfig(Experiment::kWaitForGlobalPath, samples, seed);
 }
 
 std::filesystem::path freshTempDir(const std::string& name) {

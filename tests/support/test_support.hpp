@@ -18,6 +18,9 @@ const Registries& builtins();
 /// A built-in scenario by name.
 Scenario scenario(const std::string& name);
 
+/// A trial of `experiment` with `samples` samples and `seed`, the rest at its defaults.
+TrialConfig trialConfig(Experiment experiment, std::size_t samples, std::uint64_t seed);
+
 /// Experiment 1 (the robot waits for the global path) with `samples` samples and `seed`.
 TrialConfig experimentOne(std::size_t samples, std::uint64_t seed);
 
