@@ -27,11 +27,11 @@ if [[ "${RTPLAN_SKIP_ASAN:-0}" != 1 ]]; then
   # The package tests build and install whole consumer projects: they check the CMake
   # package, not memory safety, and the ci preset runs them already. The safe preset's
   # every-tick invariant check of a 4500-sample trial took 43 s under the sanitizers; the ci
-  # preset runs it, and the other RT-FMT invariant tests run here. The pinned records are the
-  # same with clang as with GCC (29 s under the sanitizers, so the ci preset runs them);
-  # DrawOrder.* checks here, in milliseconds, that random draws do not depend on the compiler.
+  # preset runs it, and the other RT-FMT invariant tests run here. The pinned records run here
+  # too (29 s under the sanitizers): the same seed must give the same trial with clang as with
+  # GCC, the compiler that wrote them.
   phase asan-test ctest --preset asan -j "$jobs" \
-    -LE 'bench|package|rtplan_rt_fmt_paper_test|rtplan_rt_rrt_star_test|rtplan_pinned_records_test' \
+    -LE 'bench|package|rtplan_rt_fmt_paper_test|rtplan_rt_rrt_star_test' \
     -E 'RtFmtSafePreset.KeepsThePlannerInvariantsOverAMazeExperiment3Trial'
   fuzz_preset=asan
 fi
