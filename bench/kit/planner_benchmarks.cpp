@@ -27,7 +27,31 @@ void fail(benchmark::State& state, const std::string& message) {
   state.SkipWithError(message.c_str());
 }
 
-const char* phaseName(Phase phase) { return phase == Phase::kExpansion ? "expansion" : "steady"; }
+const char* phaseName(Phase phase) {
+  switch (phase) {
+    case Phase::kExpansion:
+      return "expansion";
+    case Phase::kSteady:
+      return "steady";
+    case Phase::kSettled:
+      return "settled";
+  }
+  return "?";
+}
+
+/// Whether a tick belongs to `phase`: `steady` = the plan reached the goal before the tick,
+/// `grew` = the tick added tree nodes.
+bool inPhase(Phase phase, bool steady, bool grew) {
+  switch (phase) {
+    case Phase::kExpansion:
+      return !steady;
+    case Phase::kSteady:
+      return steady;
+    case Phase::kSettled:
+      return steady && !grew;
+  }
+  return false;
+}
 
 void addCounters(PlannerCounters& total, const PlannerCounters& now, const PlannerCounters& base) {
   total.iterations += now.iterations - base.iterations;
@@ -155,6 +179,7 @@ void tickBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase) 
   simulation->setPhaseTiming(true);
   std::vector<double> tickUs;
   std::uint64_t maxUpdates = 0;
+  std::size_t maxAdded = 0;
   bench::PhaseTotals phases;
   int trialsWithoutPhase = 0;
   bool measuredThisTrial = false;
@@ -174,13 +199,16 @@ void tickBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase) 
       }
       const bool steady = reachesGoal(simulation->planner().currentPlan().status);
       const std::uint64_t updatesBefore = simulation->planner().counters().nodeUpdates;
+      const std::size_t treeBefore = simulation->planner().treeSize();
       simulation->step();
-      if (steady == (phase == Phase::kSteady)) {
+      const std::size_t treeAfter = simulation->planner().treeSize();
+      if (inPhase(phase, steady, treeAfter != treeBefore)) {
         const double seconds = simulation->lastTickCpuS();
         state.SetIterationTime(seconds);
         tickUs.push_back(seconds * 1e6);
         maxUpdates =
             std::max(maxUpdates, simulation->planner().counters().nodeUpdates - updatesBefore);
+        maxAdded = std::max(maxAdded, treeAfter > treeBefore ? treeAfter - treeBefore : 0);
         phases.add(simulation->lastTickPhases());
         measuredThisTrial = true;
         break;
@@ -196,6 +224,7 @@ void tickBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase) 
   state.counters["tick_p99_us"] = quantile(tickUs, 0.99);
   state.counters["tick_max_us"] = quantile(tickUs, 1.0);
   state.counters["node_updates_per_tick_max"] = static_cast<double>(maxUpdates);
+  state.counters["tree_nodes_added_per_tick_max"] = static_cast<double>(maxAdded);
   phases.report(state, "");
   state.counters["tree_nodes"] = static_cast<double>(simulation->planner().treeSize());
   state.counters["trials"] = static_cast<double>(config.seed - c.trial.seed + 1);
@@ -242,8 +271,8 @@ void registerPlannerBenchmarks(const PlannerBenchCase& c,
           });
     }
   }
-  for (const Phase phase : {Phase::kExpansion, Phase::kSteady}) {
-    if (wanted("tick")) {
+  for (const Phase phase : {Phase::kExpansion, Phase::kSteady, Phase::kSettled}) {
+    if (wanted("tick") && (phase != Phase::kSettled || c.planner.capabilities.realTime)) {
       benchmark::RegisterBenchmark(
           fmt::format("{}/tick/{}/phase={}", c.label, base, phaseName(phase)).c_str(),
           [c, phase](benchmark::State& state) {

@@ -2,7 +2,8 @@
 // TrialSimulation runs them (obstacles, updateContext, N_e = 32 iterations, generatePath,
 // robot step, handOverRoot), split by phase:
 //   rt_fmt/tick/.../phase=expansion: ticks that start before the goal is in the tree;
-//   rt_fmt/tick/.../phase=steady: the ticks after it (rewiring, root changes, blocking).
+//   rt_fmt/tick/.../phase=steady: the ticks after it (rewiring, root changes, blocking);
+//   rt_fmt/tick/.../phase=settled: the steady ticks that add no node to the tree.
 // The time of a benchmark iteration is the planner's thread CPU time in that tick (manual
 // time, the value the trial record's tick_cpu_* percentiles are made of); ticks of the other
 // phase are run in between and not counted. A trial that ends (or, for the expansion ticks,

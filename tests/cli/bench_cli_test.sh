@@ -14,7 +14,8 @@ source "$(dirname "$0")/check_lib.sh"
 export TMPDIR="$tmp/tmpdir"
 mkdir -p "$TMPDIR"
 
-# The plugin's batch planner and RT-FMT's safe preset on the plugin's scene, all families.
+# The plugin's batch planner and RT-FMT's safe preset on the plugin's scene, all families
+# (the settled tick case only for the real-time planner).
 "$rtplan" bench --plugin "$plugin" --planner straight_line --planner rt_fmt:preset=safe \
   --scenario open_field --samples 300 --benchmark_min_time=0.01 \
   --benchmark_out="$tmp/bench.json" --benchmark_out_format=json >"$tmp/console" 2>"$tmp/err"
@@ -30,7 +31,8 @@ want = [f"straight_line/setup/{base}", f"straight_line/iterate/{base}/phase=expa
         f"rt_fmt:preset=safe/iterate/{base}/phase=expansion",
         f"rt_fmt:preset=safe/iterate/{base}/phase=steady",
         f"rt_fmt:preset=safe/tick/{base}/phase=expansion/manual_time",
-        f"rt_fmt:preset=safe/tick/{base}/phase=steady/manual_time"]
+        f"rt_fmt:preset=safe/tick/{base}/phase=steady/manual_time",
+        f"rt_fmt:preset=safe/tick/{base}/phase=settled/manual_time"]
 if sorted(runs) != sorted(want):
     sys.exit(f"names {sorted(runs)}, wanted {sorted(want)}")
 for name, run in runs.items():
@@ -43,6 +45,9 @@ for name in want:
             sys.exit(f"{name}: tick percentiles out of order: {run}")
         if run["trials"] < 1 or run["tree_nodes"] < 1 or "iterations_us" not in run:
             sys.exit(f"{name}: counters: {run}")
+        added = run["tree_nodes_added_per_tick_max"]
+        if ("phase=settled" in name and added != 0) or ("phase=expansion" in name and added < 1):
+            sys.exit(f"{name}: tree nodes added in a measured tick: {added}")
     if "/iterate/" in name and not ("collision_checks" in run and run["planners"] >= 1):
         sys.exit(f"{name}: counters: {run}")
 PY
@@ -50,9 +55,9 @@ PY
 # --benchmarks picks the families; Google Benchmark's filter and listing pass through.
 "$rtplan" bench --planner rt_rrt_star --scenario maze --samples 500 --samples 1000 \
   --benchmarks tick --benchmark_list_tests >"$tmp/list" 2>"$tmp/err"
-check "--benchmarks tick lists the four tick cases: $(cat "$tmp/list" "$tmp/err")" \
-  test "$(grep -c '^rt_rrt_star/tick/env=maze/samples=[0-9]*/phase=' "$tmp/list")" -eq 4 -a \
-  "$(wc -l <"$tmp/list")" -eq 4
+check "--benchmarks tick lists the six tick cases: $(cat "$tmp/list" "$tmp/err")" \
+  test "$(grep -c '^rt_rrt_star/tick/env=maze/samples=[0-9]*/phase=' "$tmp/list")" -eq 6 -a \
+  "$(grep -c '/phase=settled/' "$tmp/list")" -eq 2 -a "$(wc -l <"$tmp/list")" -eq 6
 "$rtplan" bench --planner fmt_star --scenario wall --samples 200 \
   --benchmark_filter='iterate' --benchmark_min_time=0.01 >"$tmp/filtered" 2>"$tmp/err"
 check "--benchmark_filter runs only the iterate case: $(cat "$tmp/filtered")" \

@@ -13,7 +13,12 @@
 //   tick, expansion      one whole tick of a trial (obstacles, updateContext, N_e iterations,
 //                        generatePath, robot step, hand-over) while the plan does not reach the
 //                        goal; the time is the planner's thread CPU time in the tick;
-//   tick, steady         the same for the ticks after the plan reaches the goal.
+//   tick, steady         the same for the ticks after the plan reaches the goal;
+//   tick, settled        the steady ticks that add no node to the tree (real-time planners
+//                        only). A real-time planner's tree may still grow after its plan
+//                        first reaches the goal (RT-FMT's expansion goes on, RT-RRT* samples
+//                        up to its node budget), more so with more samples: these ticks leave
+//                        that growth out, so that two sample budgets compare the same work.
 // The iterate cases call generatePath() every kIterationsPerPathCheck iterations (untimed) to
 // see the plan's status, as a trial does after N_e iterations.
 #include <cstddef>
@@ -29,7 +34,7 @@
 
 namespace rtplan::bench {
 
-enum class Phase { kExpansion, kSteady };
+enum class Phase { kExpansion, kSteady, kSettled };
 
 /// One planner configuration on one scene at one sample budget.
 struct PlannerBenchCase {
@@ -51,7 +56,8 @@ void setupBench(benchmark::State& state, const PlannerBenchCase& c);
 void iterateBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase);
 /// Counters: tick_p50_us, tick_p99_us, tick_max_us over the measured ticks (quantiles as the
 /// trial records' tick_cpu_* fields take them);
-/// node_updates_per_tick_max; handover_us, context_us, iterations_us, path_us (the mean time
+/// node_updates_per_tick_max; tree_nodes_added_per_tick_max (0 in the settled case);
+/// handover_us, context_us, iterations_us, path_us (the mean time
 /// of each planner call of a measured tick, TrialSimulation::setPhaseTiming); tree_nodes;
 /// trials (how many seeds were started).
 void tickBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase);
@@ -60,7 +66,7 @@ void tickBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase);
 const std::vector<std::string>& familyNames();  // {"setup", "iterate", "tick"}
 
 /// Registers `families` (a subset of familyNames()) for the case; the steady iterate case only
-/// for planners that declare realTime or anytime.
+/// for planners that declare realTime or anytime, the settled tick case only for realTime.
 void registerPlannerBenchmarks(const PlannerBenchCase& c, const std::vector<std::string>& families);
 
 /// How many cases of this process ended with an error (a planner that threw, a plan that never
