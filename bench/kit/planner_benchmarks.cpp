@@ -215,8 +215,14 @@ void tickBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase) 
       }
     }
     if (trialsWithoutPhase == kTrialsWithoutPhase) {
-      fail(state, fmt::format("{} trials in a row (seeds up to {}) had no {} tick",
-                              kTrialsWithoutPhase, config.seed, phaseName(phase)));
+      const std::string message = fmt::format("{} trials in a row (seeds up to {}) had no {} tick",
+                                              kTrialsWithoutPhase, config.seed, phaseName(phase));
+      if (phase == Phase::kSettled) {
+        // A finding, not a failure: the tree grew in every steady tick of these trials.
+        state.SkipWithError((message + ": the tree grew in every steady tick").c_str());
+      } else {
+        fail(state, message);
+      }
       break;
     }
   }

@@ -64,6 +64,13 @@ check "--benchmark_filter runs only the iterate case: $(cat "$tmp/filtered")" \
   test "$(grep -c '^fmt_star/' "$tmp/filtered")" -eq 1 -a \
   "$(grep -c '^fmt_star/iterate/env=wall/samples=200/phase=expansion ' "$tmp/filtered")" -eq 1
 
+# A settled case whose planner's tree grows in every steady tick says so, and is no failure.
+"$rtplan" bench --plugin "$plugin" --planner growing_line --scenario open_field --benchmarks tick \
+  --benchmark_filter=settled --benchmark_min_time=0.01 >"$tmp/out" 2>"$tmp/err"
+code=$?
+check "a settled case without a settled tick exits 0 (exit $code: $(cat "$tmp/err"))" \
+  test $code -eq 0 -a "$(grep -c 'ERROR OCCURRED.*the tree grew in every steady tick' "$tmp/out")" -eq 1
+
 # A case that cannot run (two samples: no path) ends with an error, exit 1.
 "$rtplan" bench --planner rt_fmt --scenario maze --samples 2 --benchmarks iterate \
   --benchmark_min_time=0.01 >"$tmp/out" 2>"$tmp/err"

@@ -81,7 +81,7 @@ TEST_F(PluginLoaderTest, AddsThePluginsEntriesWithTheLoadersProvenance) {
   EXPECT_EQ(plugin.version, "1.2.3");
   EXPECT_EQ(plugin.rtplanVersion, RTPLAN_VERSION_STRING);
   EXPECT_EQ(plugin.library, library);
-  EXPECT_THAT(plugin.planners, ElementsAre("straight_line"));
+  EXPECT_THAT(plugin.planners, ElementsAre("growing_line", "straight_line"));
   EXPECT_THAT(plugin.scenarios, ElementsAre("open_field"));
 
   // The plugin claims "builtin" for its planner; the loader does not believe it.

@@ -1,7 +1,9 @@
 // The test plugin (built as a MODULE by tests/plugins/CMakeLists.txt, with hidden visibility
-// so that only RTPLAN_PLUGIN's symbol is exported): a planner that drives straight to the goal
-// and a generator of empty rectangles. Both factories reject a parameter with a ConfigError
-// thrown from the plugin's own code, which the host must catch as its ConfigError.
+// so that only RTPLAN_PLUGIN's symbol is exported): a planner that drives straight to the goal,
+// its real-time twin whose tree grows by one node in every iteration (for `rtplan bench`'s
+// settled case, which such a tree never gives), and a generator of empty rectangles. Both factories
+// reject a parameter with a ConfigError thrown from the plugin's own code, which the host must
+// catch as its ConfigError.
 #include <memory>
 #include <utility>
 #include <vector>
@@ -16,11 +18,16 @@ namespace {
 
 class StraightLine final : public Planner {
  public:
-  explicit StraightLine(PlanningProblem problem) : problem_(std::move(problem)) {}
+  StraightLine(PlanningProblem problem, bool grows) : problem_(std::move(problem)), grows_(grows) {}
 
   void updateContext(const PlannerContext& /*context*/) override {}  // static worlds only
 
   IterationResult iterate() override {
+    if (grows_ && checked_) {
+      ++counters_.iterations;
+      ++crumbs_;  // one more node at the start: the tree never stops growing
+      return IterationResult::kWorked;
+    }
     if (checked_) {
       return IterationResult::kIdle;
     }
@@ -59,14 +66,21 @@ class StraightLine final : public Planner {
       snapshot.parents.push_back(static_cast<std::int32_t>(i) - 1);
       snapshot.costs.push_back(i == 0 ? 0.0 : (path_[i] - path_[0]).norm());
     }
+    for (std::size_t i = 0; i < crumbs_ && !path_.empty(); ++i) {  // leaves of the root
+      snapshot.positions.push_back(path_[0]);
+      snapshot.parents.push_back(0);
+      snapshot.costs.push_back(0.0);
+    }
     snapshot.root = path_.empty() ? TreeSnapshot::kNoParent : 0;
     return snapshot;
   }
-  std::size_t treeSize() const override { return path_.size(); }
+  std::size_t treeSize() const override { return path_.size() + crumbs_; }
   PlannerCounters counters() const override { return counters_; }
 
  private:
   PlanningProblem problem_;
+  bool grows_ = false;
+  std::size_t crumbs_ = 0;
   bool checked_ = false;
   std::vector<Vec2> path_;
   std::size_t next_ = 0;
@@ -74,13 +88,15 @@ class StraightLine final : public Planner {
   Plan plan_;
 };
 
-PlannerEntry straightLineEntry() {
+PlannerEntry straightLineEntry(bool grows) {
   PlannerEntry e;
-  e.name = "straight_line";
-  e.summary = "drives straight to the goal (the test plugin)";
+  e.name = grows ? "growing_line" : "straight_line";
+  e.summary = grows ? "straight_line, real-time, its tree growing every iteration (the test plugin)"
+                    : "drives straight to the goal (the test plugin)";
+  e.capabilities.realTime = grows;
   e.schema.addReal("max_length", 1e6, 0.0, 1e6,
                    "refuse problems whose start-goal distance is longer");
-  e.factory = [](const PlanningProblem& problem, const ParamSet& params, Rng /*rng*/) {
+  e.factory = [grows](const PlanningProblem& problem, const ParamSet& params, Rng /*rng*/) {
     const double length = (problem.goal - problem.start).norm();
     if (length > params.real("max_length")) {
       throw ConfigError(
@@ -88,7 +104,7 @@ PlannerEntry straightLineEntry() {
                       "the start-goal distance ({})",
                       params.real("max_length"), length));
     }
-    return std::make_unique<StraightLine>(problem);
+    return std::make_unique<StraightLine>(problem, grows);
   };
   // A plugin cannot claim to be built in: the loader overwrites this.
   e.provenance.origin = "builtin";
@@ -123,7 +139,8 @@ EnvironmentEntry openFieldEntry() {
 }
 
 void registerTestPlugin(Registries& registries) {
-  registries.planners.add(straightLineEntry());
+  registries.planners.add(straightLineEntry(false));
+  registries.planners.add(straightLineEntry(true));
   registries.environments.add(openFieldEntry());
 }
 

@@ -70,7 +70,8 @@ const std::vector<std::string>& familyNames();  // {"setup", "iterate", "tick"}
 void registerPlannerBenchmarks(const PlannerBenchCase& c, const std::vector<std::string>& families);
 
 /// How many cases of this process ended with an error (a planner that threw, a plan that never
-/// reached the goal, no tick of the wanted phase in 3 trials in a row).
+/// reached the goal, no tick of the wanted phase in 3 trials in a row). A settled case without
+/// a settled tick is not counted: it shows its message, but the tree's growth is a finding.
 std::size_t failedCases();
 
 }  // namespace rtplan::bench
