@@ -184,7 +184,7 @@ int bench(const Registries& registries, const BenchOptions& options) {
     const auto& known = bench::familyNames();
     if (std::find(known.begin(), known.end(), family) == known.end()) {
       throw ConfigError(
-          fmt::format("--benchmarks: unknown family '{}' (setup, iterate, tick)", family));
+          fmt::format("--benchmarks: unknown family '{}' ({})", family, fmt::join(known, ", ")));
     }
   }
   for (const std::string& flag : options.benchmarkFlags) {

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "rtplan/bench/tick_phases.hpp"
+#include "rtplan/framework/params.hpp"
 #include "rtplan/framework/planner.hpp"
 #include "rtplan/framework/stats.hpp"
 #include "rtplan/framework/trial_simulation.hpp"
@@ -27,17 +28,9 @@ void fail(benchmark::State& state, const std::string& message) {
   state.SkipWithError(message.c_str());
 }
 
-const char* phaseName(Phase phase) {
-  switch (phase) {
-    case Phase::kExpansion:
-      return "expansion";
-    case Phase::kSteady:
-      return "steady";
-    case Phase::kSettled:
-      return "settled";
-  }
-  return "?";
-}
+/// The phases in the order of registration, with the names the cases carry.
+constexpr EnumTable<Phase, 3> kPhaseNames{
+    {{Phase::kExpansion, "expansion"}, {Phase::kSteady, "steady"}, {Phase::kSettled, "settled"}}};
 
 /// Whether a tick belongs to `phase`: `steady` = the plan reached the goal before the tick,
 /// `grew` = the tick added tree nodes.
@@ -215,8 +208,9 @@ void tickBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase) 
       }
     }
     if (trialsWithoutPhase == kTrialsWithoutPhase) {
-      const std::string message = fmt::format("{} trials in a row (seeds up to {}) had no {} tick",
-                                              kTrialsWithoutPhase, config.seed, phaseName(phase));
+      const std::string message =
+          fmt::format("{} trials in a row (seeds up to {}) had no {} tick", kTrialsWithoutPhase,
+                      config.seed, enumName(kPhaseNames, phase));
       if (phase == Phase::kSettled) {
         // A finding, not a failure: the tree grew in every steady tick of these trials.
         state.SkipWithError((message + ": the tree grew in every steady tick").c_str());
@@ -268,22 +262,22 @@ void registerPlannerBenchmarks(const PlannerBenchCase& c,
         ->Unit(benchmark::kMicrosecond);
   }
   const bool keepsPlanning = c.planner.capabilities.realTime || c.planner.capabilities.anytime;
-  for (const Phase phase : {Phase::kExpansion, Phase::kSteady}) {
-    if (wanted("iterate") && (phase == Phase::kExpansion || keepsPlanning)) {
+  for (const auto& [phase, name] : kPhaseNames) {
+    const bool iterated = phase == Phase::kExpansion || (phase == Phase::kSteady && keepsPlanning);
+    if (wanted("iterate") && iterated) {
       benchmark::RegisterBenchmark(
-          fmt::format("{}/iterate/{}/phase={}", c.label, base, phaseName(phase)).c_str(),
-          [c, phase](benchmark::State& state) {
+          fmt::format("{}/iterate/{}/phase={}", c.label, base, name).c_str(),
+          [c, phase = phase](benchmark::State& state) {
             guarded(state, [&] { iterateBench(state, c, phase); });
           });
     }
   }
-  for (const Phase phase : {Phase::kExpansion, Phase::kSteady, Phase::kSettled}) {
+  for (const auto& [phase, name] : kPhaseNames) {
     if (wanted("tick") && (phase != Phase::kSettled || c.planner.capabilities.realTime)) {
-      benchmark::RegisterBenchmark(
-          fmt::format("{}/tick/{}/phase={}", c.label, base, phaseName(phase)).c_str(),
-          [c, phase](benchmark::State& state) {
-            guarded(state, [&] { tickBench(state, c, phase); });
-          })
+      benchmark::RegisterBenchmark(fmt::format("{}/tick/{}/phase={}", c.label, base, name).c_str(),
+                                   [c, phase = phase](benchmark::State& state) {
+                                     guarded(state, [&] { tickBench(state, c, phase); });
+                                   })
           ->UseManualTime()
           ->Unit(benchmark::kMicrosecond);
     }
