@@ -132,6 +132,17 @@ int runCommandLine(int argc, char** argv) {
         ->type_name("LIB");
   };
   addPluginOption(app);
+  // The options that run, compare and bench share, with one set of checks.
+  const auto addSamplesOption = [](CLI::App& command, auto& samples, const std::string& help) {
+    command.add_option("--samples", samples, help)
+        ->check(kUnsigned64)
+        ->check(CLI::Range(1, 10000000));
+  };
+  const auto addTickOptions = [](CLI::App& command, auto& iterationsPerTick, auto& dt) {
+    command.add_option("--n-e", iterationsPerTick, "planner iterations per tick (N_e)")
+        ->check(CLI::Range(1, 1000000));
+    command.add_option("--dt", dt, "tick length [s]")->check(kFinite)->check(CLI::Range(1e-4, 1.0));
+  };
 
   app.add_subcommand("list", "list the registered planners and scenarios");
 
@@ -149,19 +160,13 @@ int runCommandLine(int argc, char** argv) {
   runCmd->add_option("--scenario", run.scenario, "built-in scenario name or scenario file")
       ->required();
   runCmd->add_option("--planner", run.planner, "planner name (see 'rtplan list')")->required();
-  runCmd->add_option("--samples", run.samples, "sample budget")
-      ->check(kUnsigned64)
-      ->check(CLI::Range(1, 10000000));
+  addSamplesOption(*runCmd, run.samples, "sample budget");
   runCmd->add_option("--seed", run.seed, "trial seed")->check(kUnsigned64);
   runCmd->add_option("--experiment", run.experiment, "1, 2 or 3")->check(CLI::Range(1, 3));
   runCmd->add_option("--set", run.plannerSets, "planner parameter key=value (repeatable)");
   runCmd->add_option("--scenario-set", run.scenarioSets,
                      "generator parameter key=value (repeatable)");
-  runCmd->add_option("--n-e", run.iterationsPerTick, "planner iterations per tick (N_e)")
-      ->check(CLI::Range(1, 1000000));
-  runCmd->add_option("--dt", run.dt, "tick length [s]")
-      ->check(kFinite)
-      ->check(CLI::Range(1e-4, 1.0));
+  addTickOptions(*runCmd, run.iterationsPerTick, run.dt);
   runCmd->add_option("--time-limit", run.timeLimitS, "simulated time limit [s]")
       ->check(kFinite)
       ->check(CLI::Range(1e-3, 1e6));
@@ -194,9 +199,7 @@ int runCommandLine(int argc, char** argv) {
       app.add_subcommand("compare", "run planners on scenarios and print a comparison table");
   compareCmd->add_option("--scenarios", compare.scenarios, "scenario names")->delimiter(',');
   compareCmd->add_option("--planners", compare.planners, "planner names")->delimiter(',');
-  compareCmd->add_option("--samples", compare.samples, "sample budget")
-      ->check(kUnsigned64)
-      ->check(CLI::Range(1, 10000000));
+  addSamplesOption(*compareCmd, compare.samples, "sample budget");
   compareCmd->add_option("--experiment", compare.experiment, "1, 2 or 3")->check(CLI::Range(1, 3));
   compareCmd->add_option("--seeds", compare.seeds, "trials per cell (seeds 1..N)")
       ->check(kUnsigned64)
@@ -214,9 +217,7 @@ int runCommandLine(int argc, char** argv) {
       ->required();
   benchCmd->add_option("--scenario", bench.scenarios, "scenario name or file (repeatable)")
       ->required();
-  benchCmd->add_option("--samples", bench.samples, "sample budget (repeatable; default 4500)")
-      ->check(kUnsigned64)
-      ->check(CLI::Range(1, 10000000));
+  addSamplesOption(*benchCmd, bench.samples, "sample budget (repeatable; default 4500)");
   benchCmd
       ->add_option("--experiment", bench.experiment,
                    "experiment of the tick cases, 1, 2 or 3 (default: 3 for real-time planners, "
@@ -229,11 +230,7 @@ int runCommandLine(int argc, char** argv) {
                    "the families to run: setup, iterate, tick (comma-separated; default all)")
       ->delimiter(',');
   benchCmd->add_option("--seed", bench.seed, "first trial seed of every case")->check(kUnsigned64);
-  benchCmd->add_option("--n-e", bench.iterationsPerTick, "planner iterations per tick (N_e)")
-      ->check(CLI::Range(1, 1000000));
-  benchCmd->add_option("--dt", bench.dt, "tick length [s]")
-      ->check(kFinite)
-      ->check(CLI::Range(1e-4, 1.0));
+  addTickOptions(*benchCmd, bench.iterationsPerTick, bench.dt);
   // Google Benchmark's flags stay with the command (which checks them) instead of falling
   // through to the global options, so the global --plugin is repeated here.
   benchCmd->allow_extras()->fallthrough(false);
