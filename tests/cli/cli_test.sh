@@ -5,23 +5,7 @@ set -uo pipefail
 rtplan="$1"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-failures=0
-passed=0
-
-expect_error() {  # expect_error <substring> <args...>
-  local want="$1"
-  shift
-  "$rtplan" "$@" >"$tmp/out" 2>"$tmp/err"
-  local code=$?
-  local lines
-  lines=$(wc -l <"$tmp/err")
-  if [[ $code -ne 2 || $lines -ne 1 ]] || ! grep -q "^rtplan: error: .*$want" "$tmp/err"; then
-    echo "FAIL: rtplan $* -> exit $code, $lines stderr lines: $(cat "$tmp/err")"
-    failures=$((failures + 1))
-  else
-    passed=$((passed + 1))
-  fi
-}
+source "$(dirname "$0")/check_lib.sh"
 
 expect_error "unknown scenario 'nowhere'" run --scenario nowhere --planner fmt_star
 expect_error "unknown planner 'fmt'" run --scenario maze --planner fmt
@@ -150,7 +134,7 @@ fi
 mkdir -p "$tmp/map"
 cp scenarios/maps/office.pgm scenarios/maps/office.json "$tmp/map/"
 sed 's/free_thresh: 0.196/free_thresh: 0.9/' scenarios/maps/office.yaml >"$tmp/map/office.yaml"
-expect_error "office.json: /map/yaml: .*office.yaml: free_thresh: must be below occupied_thresh" \
+expect_error "office.json: /map/yaml: $tmp/map/office.yaml: free_thresh: must be below occupied_thresh" \
   run --scenario "$tmp/map/office.json" --planner rt_fmt
 expect_error "office.yaml: free_thresh" describe "$tmp/map/office.yaml"
 sed 's/image: office.pgm/image: gone.pgm/' scenarios/maps/office.yaml >"$tmp/map/office.yaml"
@@ -183,5 +167,4 @@ else
   failures=$((failures + 1))
 fi
 
-echo "cli: $passed passed, $failures failed"
-[[ $failures -eq 0 ]]
+finish cli

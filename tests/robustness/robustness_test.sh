@@ -11,8 +11,8 @@ cleanup() {
   rm -rf "$tmp"
 }
 trap cleanup EXIT
-failures=0
-passed=0
+# check, expect_error (exit code 2, exactly one stderr line, naming the problem) and finish.
+source "$(dirname "$0")/../cli/check_lib.sh"
 
 pass() { passed=$((passed + 1)); }
 fail() {
@@ -33,21 +33,6 @@ wait_for_first_record() {
   done
 }
 
-# expect_error <substring> <args...>: exit code 2, exactly one stderr line, naming the problem.
-expect_error() {
-  local want="$1"
-  shift
-  timeout 20 "$rtplan" "$@" >"$tmp/out" 2>"$tmp/err" </dev/null
-  local code=$?
-  local lines
-  lines=$(wc -l <"$tmp/err")
-  if [[ $code -ne 2 || $lines -ne 1 ]] || ! grep -qF -- "$want" "$tmp/err" ||
-    ! grep -q "^rtplan: error: " "$tmp/err"; then
-    fail "rtplan $* -> exit $code, $lines stderr lines: $(head -c 400 "$tmp/err")"
-  else
-    pass
-  fi
-}
 
 # The records of trials.jsonl without the CPU-time fields, sorted: what must not change.
 stable_records() {
@@ -318,5 +303,4 @@ else
 fi
 
 # --- end
-echo "robustness: $passed passed, $failures failed"
-[[ $failures -eq 0 ]]
+finish robustness
