@@ -68,9 +68,9 @@ RrtStar::Id RrtStar::addNode(const Vec2& x, Id parent, double cost) {
   positions_.push_back(x);
   parent_.push_back(static_cast<std::int32_t>(parent));
   cost_.push_back(cost);
-  children_.emplace_back();
+  children_.addNode();
   if (id != 0) {
-    children_[parent].push_back(id);
+    children_.append(parent, id);
   }
   const double goalDistance = (x - problem_.goal).norm();
   if (goalDistance <= std::max(params_.goalRadius, kSameState)) {
@@ -96,10 +96,9 @@ bool RrtStar::collisionFree(const Vec2& a, const Vec2& b) {
 }
 
 void RrtStar::reparent(Id node, Id newParent, double newCost) {
-  auto& siblings = children_[static_cast<std::size_t>(parent_[node])];
-  siblings.erase(std::find(siblings.begin(), siblings.end(), node));
+  children_.remove(static_cast<Id>(parent_[node]), node);
   parent_[node] = static_cast<std::int32_t>(newParent);
-  children_[newParent].push_back(node);
+  children_.append(newParent, node);
   // Propagate the cost change to the subtree (an explicit stack: trees can be deep).
   const double delta = newCost - cost_[node];
   std::vector<Id>& stack = stackScratch_;
@@ -109,7 +108,9 @@ void RrtStar::reparent(Id node, Id newParent, double newCost) {
     stack.pop_back();
     cost_[n] += delta;
     ++counters_.nodeUpdates;
-    stack.insert(stack.end(), children_[n].begin(), children_[n].end());
+    for (const Id c : children_.of(n)) {
+      stack.push_back(c);
+    }
   }
 }
 
@@ -199,17 +200,15 @@ void RrtStar::finishWhenBudgetSpent() {
 
 std::vector<std::string> RrtStar::checkInvariants() const {
   std::vector<std::string> errors = checkTreeSnapshot(tree());
-  for (std::size_t i = 0; i < children_.size() && errors.size() < 5; ++i) {
-    for (Id child : children_[i]) {
-      if (parent_[child] != static_cast<std::int32_t>(i)) {
+  std::size_t links = 0;
+  for (Id i = 0; i < children_.size(); ++i) {
+    for (Id child : children_.of(i)) {
+      ++links;
+      if (parent_[child] != static_cast<std::int32_t>(i) && errors.size() < 5) {
         errors.push_back(
             fmt::format("node {} lists child {} whose parent is {}", i, child, parent_[child]));
       }
     }
-  }
-  std::size_t links = 0;
-  for (const auto& list : children_) {
-    links += list.size();
   }
   if (links + 1 != positions_.size() && errors.size() < 5) {
     errors.push_back(fmt::format("{} child links for {} nodes", links, positions_.size()));

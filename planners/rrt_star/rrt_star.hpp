@@ -16,6 +16,7 @@
 #include "rtplan/framework/rng.hpp"
 #include "rtplan/framework/tree_observation.hpp"
 #include "rtplan/planner_kit/batch_planner.hpp"
+#include "rtplan/planner_kit/child_lists.hpp"
 
 namespace rtplan::planners {
 
@@ -62,7 +63,7 @@ class RrtStar final : public planner_kit::BatchPlanner, public TreeObservable {
   std::vector<Vec2> positions_;
   std::vector<std::int32_t> parent_;
   std::vector<double> cost_;
-  std::vector<std::vector<Id>> children_;
+  planner_kit::ChildLists children_;
   std::vector<Id> goalNodes_;
   double range_ = 0.0;
   double gammaRrt_ = 0.0;

@@ -105,7 +105,7 @@ RtFmt::Id RtFmt::addNode(const Vec2& position) {
   position_.push_back(position);
   state_.push_back(State::kUnvisited);
   parent_.push_back(kNone);
-  children_.emplace_back();
+  children_.addNode();
   inTree_.push_back(0);
   obstructed_.push_back(0);
   blocked_.push_back(0);

@@ -26,6 +26,7 @@
 #include "rtplan/framework/registry.hpp"
 #include "rtplan/framework/rng.hpp"
 #include "rtplan/framework/tree_observation.hpp"
+#include "rtplan/planner_kit/child_lists.hpp"
 
 namespace rtplan::planners {
 
@@ -226,7 +227,7 @@ class RtFmt final : public Planner, public TreeObservable {
   bool drawBefore(Id a, Id b) const { return drawId_[a] < drawId_[b]; }
   std::vector<State> state_;
   std::vector<std::int32_t> parent_;
-  std::vector<std::vector<Id>> children_;
+  planner_kit::ChildLists children_;  ///< in the order they were added, as the code keeps them
   std::vector<std::uint8_t> inTree_;
   std::vector<std::uint8_t> obstructed_;   ///< within r_b of a sensed obstacle
   std::vector<std::uint8_t> blocked_;      ///< c = inf (obstructed, or below an obstructed node)

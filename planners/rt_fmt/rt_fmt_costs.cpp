@@ -52,7 +52,7 @@ void RtFmt::refreshSubtreeCosts(Id x) {
   queue.assign(1, x);
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const Id n = queue[head];
-    for (Id c : children_[n]) {
+    for (Id c : children_.of(n)) {
       if (obstructed_[c] != 0 || costStamp_[c] != costEpoch_) {
         continue;
       }
@@ -83,7 +83,7 @@ void RtFmt::blockSubtree(Id x) {
   std::vector<Id>& queue = bfsScratch_;
   queue.assign(1, x);
   for (std::size_t head = 0; head < queue.size(); ++head) {
-    for (Id c : children_[queue[head]]) {
+    for (Id c : children_.of(queue[head])) {
       if (obstructed_[c] != 0) {
         continue;
       }
@@ -109,7 +109,7 @@ void RtFmt::unblockSubtree(Id x) {
       blocked_[n] = 0;
       --blockedCount_;
     }
-    for (Id c : children_[n]) {
+    for (Id c : children_.of(n)) {
       if (obstructed_[c] != 0) {
         continue;
       }

@@ -69,7 +69,7 @@ void RtFmt::expandFmt() {
 
 void RtFmt::connect(Id x, Id parent) {
   parent_[x] = static_cast<std::int32_t>(parent);
-  children_[parent].push_back(x);
+  children_.append(parent, x);
   cost_[x] = cost(parent) + edge(parent, x);  // the parent's cost is current and finite
   costStamp_[x] = costEpoch_;
   ++counters_.nodeUpdates;

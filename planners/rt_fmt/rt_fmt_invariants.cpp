@@ -75,8 +75,8 @@ std::vector<std::string> RtFmt::checkInvariants() const {
     if (inTree_[p] == 0) {
       fail(fmt::format("node {} hangs below {}, which is not in the tree", i, p));
     }
-    if (std::find(children_[p].begin(), children_[p].end(), i) == children_[p].end()) {
-      fail(fmt::format("node {} is missing from the children of {}", i, p));
+    if (children_.count(p, i) != 1) {
+      fail(fmt::format("node {} is not listed once among the children of {}", i, p));
     }
     if (!problem_.world->isSegmentFree(position_[p], position_[i], problem_.robotRadius)) {
       fail(fmt::format("tree edge {} -> {} collides with a static obstacle", p, i));

@@ -28,7 +28,7 @@ std::vector<RtFmt::Id> RtFmt::greedyDescent() {
   for (;;) {
     std::int32_t next = kNone;
     double bestScore = kInf;
-    for (Id c : children_[n]) {
+    for (Id c : children_.of(n)) {
       if (skipFormerRoot && n == root_ && static_cast<std::int32_t>(c) == formerRoot_) {
         continue;  // root_hand_back=global_path_only
       }
@@ -306,7 +306,7 @@ std::int32_t RtFmt::evasionStep(bool fromPredictable) const {
   }
   std::int32_t best = kNone;
   double bestClearance = clearance(here);
-  for (Id c : children_[root_]) {  // in child order: deterministic ties
+  for (Id c : children_.of(root_)) {  // in child order: deterministic ties
     const double gained = clearance(position_[c]);
     if (gained > bestClearance && !segmentIsUnsafe(here, position_[c])) {
       bestClearance = gained;
@@ -408,11 +408,10 @@ void RtFmt::setRoot(Id node) {
     return;
   }
   const Id old = root_;
-  auto& oldChildren = children_[old];
-  oldChildren.erase(std::find(oldChildren.begin(), oldChildren.end(), node));
+  children_.remove(old, node);
   parent_[old] = static_cast<std::int32_t>(node);
   parent_[node] = kNone;
-  children_[node].push_back(old);
+  children_.append(node, old);
   root_ = node;
   travelled_ += edge(old, node);
   ++rootChanges_;

@@ -167,10 +167,9 @@ bool RtFmt::isDescendant(Id candidate, Id ancestor) const {
 
 void RtFmt::reparent(Id x, Id newParent) {
   const auto oldParent = static_cast<Id>(parent_[x]);
-  auto& siblings = children_[oldParent];
-  siblings.erase(std::find(siblings.begin(), siblings.end(), x));
+  children_.remove(oldParent, x);
   parent_[x] = static_cast<std::int32_t>(newParent);
-  children_[newParent].push_back(x);  // also when it is the same parent: x becomes its last child
+  children_.append(newParent, x);  // also when it is the same parent: x becomes its last child
   ++counters_.nodeUpdates;
   noteChange();
   if (oldParent == newParent) {

@@ -202,7 +202,7 @@ std::int32_t RtFmt::findRefuge() {
         legClear(here, here, item.time, std::max(horizon, params_.timeCheckStandS))) {
       return static_cast<std::int32_t>(item.node);
     }
-    for (Id c : children_[item.node]) {
+    for (Id c : children_.of(item.node)) {
       const double arrival = item.time + edge(item.node, c) / speed;
       if (arrival < horizon && legClear(here, position_[c], item.time, arrival)) {
         refugeHeap_.push_back({arrival, c});

@@ -88,7 +88,7 @@ RtRrtStar::Id RtRrtStar::addNode(const Vec2& x, Id parent) {
   point_.push_back({x.x(), x.y()});
   parent_.push_back(parent);
   edge_.push_back(parent == kNone ? 0.0 : dist(x, position_[parent]));
-  children_.emplace_back();
+  children_.addNode();
   cost_.push_back(0.0);
   nodeStamp_.push_back(0);
   blocked_.push_back(0);
@@ -104,7 +104,7 @@ RtRrtStar::Id RtRrtStar::addNode(const Vec2& x, Id parent) {
     blockedList_.insert(std::upper_bound(blockedList_.begin(), blockedList_.end(), id), id);
   }
   if (parent != kNone) {
-    children_[parent].push_back(id);
+    children_.append(parent, id);
     // A new leaf changes no other cost, so it gets its cost now without invalidating others.
     const double c = blocked_[id] ? kInf : cost(parent) + edge_[id];
     cost_[id] = c;
@@ -127,7 +127,7 @@ void RtRrtStar::reserveNodes(std::size_t n) {
   reserveTouched(point_, n);
   reserveTouched(parent_, n);
   reserveTouched(edge_, n);
-  reserveTouched(children_, n);
+  children_.reserveTouched(n);
   reserveTouched(cost_, n);
   reserveTouched(nodeStamp_, n);
   reserveTouched(blocked_, n);
@@ -176,12 +176,11 @@ double RtRrtStar::walkCost(Id node) {
 }
 
 void RtRrtStar::reparent(Id node, Id newParent) {
-  auto& siblings = children_[parent_[node]];
-  siblings.erase(std::find(siblings.begin(), siblings.end(), node));
+  children_.remove(parent_[node], node);
   parent_[node] = newParent;
-  children_[newParent].push_back(node);
+  children_.append(newParent, node);
   edge_[node] = nodeDistance(node, newParent);
-  if (children_[node].empty()) {
+  if (children_.of(node).empty()) {
     const double c = blocked_[node] ? kInf : cost(newParent) + edge_[node];
     cost_[node] = c;
     nodeStamp_[node] = costStamp_;
@@ -214,7 +213,9 @@ void RtRrtStar::staleSubtrees(const std::vector<Id>& nodes) {
       return;
     }
     nodeStamp_[x] = 0;  // never equal to costStamp_, which starts at 1
-    stack.insert(stack.end(), children_[x].begin(), children_[x].end());
+    for (const Id c : children_.of(x)) {
+      stack.push_back(c);
+    }
   }
 }
 

@@ -27,6 +27,7 @@
 #include "rtplan/framework/registry.hpp"
 #include "rtplan/framework/rng.hpp"
 #include "rtplan/framework/tree_observation.hpp"
+#include "rtplan/planner_kit/child_lists.hpp"
 
 namespace rtplan::planners {
 
@@ -135,7 +136,7 @@ class RtRrtStar final : public Planner, public TreeObservable {
   std::vector<Point> point_;
   std::vector<Id> parent_;
   std::vector<double> edge_;
-  std::vector<std::vector<Id>> children_;
+  planner_kit::ChildLists children_;
   Id root_ = 0;
 
   // Lazy costs-to-reach: cost_[x] is valid when costStamp_[x] == costStamp_.

@@ -40,7 +40,7 @@ TreeSnapshot RtRrtStar::tree() const {
   s.costs[root_] = rootCost();
   for (std::size_t i = 0; i < queue.size(); ++i) {
     const Id x = queue[i];
-    for (Id c : children_[x]) {
+    for (Id c : children_.of(x)) {
       s.costs[c] = blocked_[c] ? kInf : s.costs[x] + edge_[c];
       queue.push_back(c);
     }
@@ -70,7 +70,7 @@ std::vector<std::string> RtRrtStar::checkInvariants() const {
       fail(fmt::format("node {} has no parent", x));
       continue;
     }
-    if (std::count(children_[p].begin(), children_[p].end(), x) != 1) {
+    if (children_.count(p, x) != 1) {
       fail(fmt::format("node {} is not listed once among its parent {}'s children", x, p));
     }
     if (std::abs(edge_[x] - nodeDistance(x, p)) > 1e-9) {

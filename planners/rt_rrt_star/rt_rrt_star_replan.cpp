@@ -128,7 +128,7 @@ void RtRrtStar::planPathForKSteps() {
   for (std::int64_t i = 0; i < params_.pathHorizon; ++i) {
     Id best = kNone;
     double bestF = kInf;
-    for (Id c : children_[x]) {
+    for (Id c : children_.of(x)) {
       const double cc = cost(c);
       if (std::isinf(cc) || isDeadEnd(c)) {
         continue;
@@ -145,7 +145,7 @@ void RtRrtStar::planPathForKSteps() {
     }
     x = best;
   }
-  if (stuck && x != root_ && (params_.markLeaves || !children_[x].empty())) {
+  if (stuck && x != root_ && (params_.markLeaves || !children_.of(x).empty())) {
     deadEpoch_[x] = goalEpoch_;
   }
   // Keep the best path so far by how close its end is to the goal.
@@ -221,9 +221,8 @@ void RtRrtStar::handOverRoot(const Vec2& robot) {
     return;
   }
   const Id old = root_;
-  auto& siblings = children_[old];
-  siblings.erase(std::find(siblings.begin(), siblings.end(), next));
-  children_[next].push_back(old);
+  children_.remove(old, next);
+  children_.append(next, old);
   parent_[old] = next;
   edge_[old] = edge_[next];
   parent_[next] = kNone;
