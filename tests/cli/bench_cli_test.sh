@@ -19,7 +19,8 @@ mkdir -p "$TMPDIR"
 "$rtplan" bench --plugin "$plugin" --planner straight_line --planner rt_fmt:preset=safe \
   --scenario open_field --samples 300 --benchmark_min_time=0.01 \
   --benchmark_out="$tmp/bench.json" --benchmark_out_format=json >"$tmp/console" 2>"$tmp/err"
-check "rtplan bench exits 0 ($(cat "$tmp/err"))" test $? -eq 0
+code=$?  # before the description, whose $(...) would reset $?
+check "rtplan bench exits 0 ($(cat "$tmp/err"))" test "$code" -eq 0
 check "the JSON holds every case with sane counters" python3 - "$tmp/bench.json" <<'PY'
 import json, sys
 runs = {b["name"]: b for b in json.load(open(sys.argv[1]))["benchmarks"]}
