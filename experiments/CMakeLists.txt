@@ -12,6 +12,7 @@ add_library(rtplan_experiments SHARED
   src/rt_fmt_paper_claims.cpp
   src/slurm_script.cpp
   src/replays.cpp
+  src/records_diff.cpp
 )
 add_library(rtplan::experiments ALIAS rtplan_experiments)
 rtplan_target_defaults(rtplan_experiments)

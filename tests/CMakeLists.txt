@@ -18,6 +18,9 @@ add_subdirectory(browser)
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rtplan>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.end_to_end PROPERTIES LABELS cli TIMEOUT 120)
+add_test(NAME cli.diff COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/diff_test.sh $<TARGET_FILE:rtplan>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.diff PROPERTIES LABELS cli TIMEOUT 120)
 
 # Every relative link and anchor of the Markdown files resolves (scripts/check-doc-links.py).
 add_test(NAME docs.links COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-doc-links.py

@@ -12,6 +12,7 @@
 
 #include "describe_files.hpp"
 #include "rtplan/environments/scenario_io.hpp"
+#include "rtplan/experiments/records_diff.hpp"
 #include "rtplan/experiments/runner.hpp"
 #include "rtplan/experiments/slurm_script.hpp"
 #include "rtplan/experiments/suite.hpp"
@@ -359,6 +360,40 @@ void merge(const std::vector<std::string>& dirs, const std::string& outDir,
   options.progress = &std::cerr;
   const std::size_t n = experiments::mergeShards(dirs, outDir, options);
   fmt::print("merged {} trials from {} directories into {}\n", n, dirs.size(), outDir);
+}
+
+int diff(const std::string& before, const std::string& after,
+         const std::vector<std::string>& ignoredFields, std::ostream& out) {
+  experiments::RecordsDiffOptions options;
+  options.ignoredFields = ignoredFields;
+  const experiments::RecordsDiff d = experiments::diffRecords(before, after, options);
+  fmt::print(out, "{}: {} records; {}: {} records\n", before, d.before, after, d.after);
+  fmt::print(out,
+             "{} trials identical, {} differ, {} only in the first file, {} only in the second "
+             "(CPU-time fields aside{})\n",
+             d.identical, d.differing, d.onlyBefore.size(), d.onlyAfter.size(),
+             ignoredFields.empty() ? "" : fmt::format(", and {}", fmt::join(ignoredFields, ", ")));
+  for (const experiments::TrialDifference& trial : d.shown) {
+    fmt::print(out, "differs: {} ({} fields)\n", trial.trial, trial.fieldsDiffering);
+    for (const experiments::FieldDifference& field : trial.fields) {
+      fmt::print(out, "  {}: {} -> {}\n", field.pointer, field.before, field.after);
+    }
+  }
+  if (d.differing > d.shown.size()) {
+    fmt::print(out, "... and {} more that differ\n", d.differing - d.shown.size());
+  }
+  constexpr std::size_t kKeysShown = 10;
+  const auto listKeys = [&](const std::vector<std::string>& keys, const std::string& where) {
+    for (std::size_t i = 0; i < keys.size() && i < kKeysShown; ++i) {
+      fmt::print(out, "only in {}: {}\n", where, keys[i]);
+    }
+    if (keys.size() > kKeysShown) {
+      fmt::print(out, "... and {} more only in {}\n", keys.size() - kKeysShown, where);
+    }
+  };
+  listKeys(d.onlyBefore, before);
+  listKeys(d.onlyAfter, after);
+  return d.same() ? 0 : 1;
 }
 
 }  // namespace rtplan::cli

@@ -59,5 +59,9 @@ void emitSlurm(const Registries& registries, const std::string& suitePath,
                const std::vector<std::string>& plugins, std::ostream& out);
 void merge(const std::vector<std::string>& dirs, const std::string& outDir,
            const std::string& reportScript);
+/// `rtplan diff`: the trials of two record files compared, measurements aside; returns the exit
+/// code (0 the same trials with the same records, 1 not).
+int diff(const std::string& before, const std::string& after,
+         const std::vector<std::string>& ignoredFields, std::ostream& out);
 
 }  // namespace rtplan::cli

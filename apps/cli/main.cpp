@@ -279,6 +279,18 @@ int runCommandLine(int argc, char** argv) {
   mergeCmd->add_option("--out", mergeOut, "output directory")->required();
   mergeCmd->add_option("dirs", mergeInputs, "shard output directories")->required();
 
+  std::string diffBefore;
+  std::string diffAfter;
+  std::vector<std::string> diffIgnored;
+  auto* diffCmd = app.add_subcommand(
+      "diff",
+      "compare the trials of two record files (trials.jsonl, or rtplan run --json lines), "
+      "CPU-time fields aside: exit 0 the same, 1 different (docs/cli.md)");
+  diffCmd->add_option("before", diffBefore, "records before the change")->required();
+  diffCmd->add_option("after", diffAfter, "records after it")->required();
+  diffCmd->add_option("--ignore", diffIgnored,
+                      "also leave out this top-level field (repeatable), e.g. planner_version");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -294,7 +306,7 @@ int runCommandLine(int argc, char** argv) {
   try {
     rtplan::Registries registries = rtplan::makeBuiltinRegistries();
     rtplan::PluginLoader loader(registries);
-    if (!mergeCmd->parsed()) {  // merge reads records only
+    if (!mergeCmd->parsed() && !diffCmd->parsed()) {  // merge and diff read records only
       loadPlugins(loader, plugins, experimentCmd->parsed() ? suitePath : std::string());
     }
     // The renderer ships in share/rtplan; the runner is told where, nothing is compiled in.
@@ -325,6 +337,15 @@ int runCommandLine(int argc, char** argv) {
                               !noReplays, experimentTickClock);
     } else if (mergeCmd->parsed()) {
       rtplan::cli::merge(mergeInputs, mergeOut, reportScript);
+    } else if (diffCmd->parsed()) {
+      const int code = rtplan::cli::diff(diffBefore, diffAfter, diffIgnored, std::cout);
+      std::cout.flush();
+      if (!std::cout) {
+        return fail("cannot write the standard output");
+      }
+      if (code != 0) {
+        return code;
+      }
     } else if (benchCmd->parsed()) {
       bench.benchmarkFlags = benchCmd->remaining();
       const int code = rtplan::cli::bench(registries, bench);
