@@ -6,22 +6,6 @@
 
 namespace rtplan {
 
-std::string_view toString(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::kPlanning:
-      return "planning";
-    case PlanStatus::kLocalPath:
-      return "local_path";
-    case PlanStatus::kGlobalPath:
-      return "global_path";
-    case PlanStatus::kSolved:
-      return "solved";
-    case PlanStatus::kFailed:
-      return "failed";
-  }
-  return "unknown";
-}
-
 std::vector<std::string> checkTreeSnapshot(const TreeSnapshot& tree, double tolerance,
                                            std::size_t maxMessages) {
   std::vector<std::string> errors;

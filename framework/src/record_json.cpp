@@ -1,7 +1,9 @@
 #include "rtplan/framework/record_json.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -25,15 +27,15 @@ using detail::RecordReader;
 
 TrialStatus parseStatus(const RecordReader& in) {
   const std::string text = in.string("status");
-  for (const TrialStatus s : {TrialStatus::kReachedGoal, TrialStatus::kCollision,
-                              TrialStatus::kPlannerFailed, TrialStatus::kTimeout}) {
-    if (text == toString(s)) {
-      return s;
-    }
+  if (const std::optional<TrialStatus> status = findEnum(kTrialStatusNames, text)) {
+    return *status;
   }
-  in.fail("status", fmt::format("unknown status '{}'; expected reached_goal, collision, "
-                                "planner_failed or timeout",
-                                text));
+  std::vector<std::string_view> names;
+  for (const auto& entry : kTrialStatusNames) {
+    names.push_back(entry.name);
+  }
+  in.fail("status",
+          fmt::format("unknown status '{}'; expected one of {}", text, fmt::join(names, ", ")));
 }
 
 /// A parameter value keeps its JSON type: boolean, integer, number (a real, even when it is

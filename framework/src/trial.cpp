@@ -17,37 +17,6 @@ Experiment parseExperiment(std::int64_t number) {
   return static_cast<Experiment>(number);
 }
 
-std::string_view toString(TrialStatus status) {
-  switch (status) {
-    case TrialStatus::kReachedGoal:
-      return "reached_goal";
-    case TrialStatus::kCollision:
-      return "collision";
-    case TrialStatus::kPlannerFailed:
-      return "planner_failed";
-    case TrialStatus::kTimeout:
-      return "timeout";
-  }
-  return "unknown";
-}
-
-std::string_view toString(BudgetMode mode) {
-  return mode == BudgetMode::kIterations ? "iterations" : "wall_clock";
-}
-
-std::string_view toString(TickClock clock) {
-  return clock == TickClock::kThreadCpu ? "thread_cpu" : "monotonic";
-}
-
-std::optional<TickClock> parseTickClock(std::string_view name) {
-  for (const TickClock clock : {TickClock::kThreadCpu, TickClock::kMonotonic}) {
-    if (name == toString(clock)) {
-      return clock;
-    }
-  }
-  return std::nullopt;
-}
-
 std::uint64_t plannerStreamSeed(std::uint64_t trialSeed) {
   return deriveSeed(trialSeed, "planner");
 }

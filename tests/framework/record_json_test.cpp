@@ -286,8 +286,8 @@ TEST(RecordJson, BadValuesNameTheFieldAndTheProblem) {
     return readError(j);
   };
   EXPECT_EQ(with("status", "crashed"),
-            "trials.jsonl:9: /status: unknown status 'crashed'; expected reached_goal, "
-            "collision, planner_failed or timeout");
+            "trials.jsonl:9: /status: unknown status 'crashed'; expected one of reached_goal, "
+            "collision, planner_failed, timeout");
   EXPECT_EQ(with("tick_clock", "tsc"),
             "trials.jsonl:9: /tick_clock: expected \"thread_cpu\" or \"monotonic\", found "
             "\"tsc\"");

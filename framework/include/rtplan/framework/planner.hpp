@@ -23,6 +23,7 @@
 
 #include "rtplan/framework/geometry.hpp"
 #include "rtplan/framework/obstacles.hpp"
+#include "rtplan/framework/params.hpp"
 #include "rtplan/framework/world.hpp"
 
 namespace rtplan {
@@ -63,7 +64,14 @@ enum class PlanStatus : std::uint8_t {
                 ///< and the planned cost and planning time are taken, at the first such tick
   kFailed,      ///< the planner gave up; the trial ends as planner_failed
 };
-std::string_view toString(PlanStatus status);
+inline constexpr EnumTable<PlanStatus, 5> kPlanStatusNames{{
+    {PlanStatus::kPlanning, "planning"},
+    {PlanStatus::kLocalPath, "local_path"},
+    {PlanStatus::kGlobalPath, "global_path"},
+    {PlanStatus::kSolved, "solved"},
+    {PlanStatus::kFailed, "failed"},
+}};
+inline std::string_view toString(PlanStatus status) { return enumName(kPlanStatusNames, status); }
 /// The plan's path ends at the goal.
 inline bool reachesGoal(PlanStatus status) {
   return status == PlanStatus::kGlobalPath || status == PlanStatus::kSolved;

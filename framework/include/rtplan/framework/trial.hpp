@@ -38,11 +38,26 @@ enum class TickClock {
 };
 
 enum class TrialStatus { kReachedGoal, kCollision, kPlannerFailed, kTimeout };
-std::string_view toString(TrialStatus status);
-std::string_view toString(BudgetMode mode);
-std::string_view toString(TickClock clock);
+
+/// The names records and command lines use (docs/trial-record.md).
+inline constexpr EnumTable<TrialStatus, 4> kTrialStatusNames{{
+    {TrialStatus::kReachedGoal, "reached_goal"},
+    {TrialStatus::kCollision, "collision"},
+    {TrialStatus::kPlannerFailed, "planner_failed"},
+    {TrialStatus::kTimeout, "timeout"},
+}};
+inline constexpr EnumTable<BudgetMode, 2> kBudgetModeNames{
+    {{BudgetMode::kIterations, "iterations"}, {BudgetMode::kWallClock, "wall_clock"}}};
+inline constexpr EnumTable<TickClock, 2> kTickClockNames{
+    {{TickClock::kThreadCpu, "thread_cpu"}, {TickClock::kMonotonic, "monotonic"}}};
+
+inline std::string_view toString(TrialStatus status) { return enumName(kTrialStatusNames, status); }
+inline std::string_view toString(BudgetMode mode) { return enumName(kBudgetModeNames, mode); }
+inline std::string_view toString(TickClock clock) { return enumName(kTickClockNames, clock); }
 /// "thread_cpu" or "monotonic"; nullopt for anything else.
-std::optional<TickClock> parseTickClock(std::string_view name);
+inline std::optional<TickClock> parseTickClock(std::string_view name) {
+  return findEnum(kTickClockNames, name);
+}
 
 struct TrialConfig {
   Experiment experiment = Experiment::kWaitForGlobalPath;
