@@ -2,8 +2,10 @@
 #include "rtplan/experiments/records_diff.hpp"
 
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <map>
+#include <system_error>
 #include <utility>
 
 #include <fmt/format.h>
@@ -50,6 +52,16 @@ std::string labelOf(const Json& record, const std::string& key, std::size_t line
 }
 
 Keyed readRecords(const std::string& path, const RecordsDiffOptions& options) {
+  // A regular file or a pipe (`<(...)`); a directory or a device (/dev/zero: one endless
+  // line) is refused before it is read.
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (!error && std::filesystem::is_directory(status)) {
+    throw ConfigError(fmt::format("{}: a directory, not a file of trial records", path));
+  }
+  if (!error && !std::filesystem::is_regular_file(status) && !std::filesystem::is_fifo(status)) {
+    throw ConfigError(fmt::format("{}: not a regular file or a pipe", path));
+  }
   std::ifstream file(path, std::ios::binary);
   if (!file) {
     throw ConfigError(fmt::format("{}: cannot open the file", path));

@@ -89,5 +89,9 @@ expect_error "partial.jsonl:1: /scenario: missing" diff "$tmp/partial.jsonl" "$t
 cat "$tmp/run1.jsonl" "$tmp/run1.jsonl" >"$tmp/twice.jsonl"
 expect_error "twice.jsonl:3: the trial of line 1 again" diff "$tmp/run1.jsonl" "$tmp/twice.jsonl"
 expect_error "after is required" diff "$tmp/run1.jsonl"
+expect_error "a directory, not a file of trial records" diff "$tmp" "$tmp/run1.jsonl"
+expect_error "/dev/zero: not a regular file or a pipe" diff "$tmp/run1.jsonl" /dev/zero
+"$rtplan" diff <(cat "$tmp/run1.jsonl") "$tmp/run2.jsonl" >"$tmp/pipe.txt"
+check "a pipe is read: exit 0" test $? -eq 0
 
 finish cli.diff
