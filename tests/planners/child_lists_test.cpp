@@ -102,5 +102,17 @@ TEST(ChildLists, ReserveTouchedKeepsTheLists) {
   EXPECT_EQ(listOf(lists, 3), (std::vector<ChildId>{0}));
 }
 
+#ifndef NDEBUG  // RTPLAN_ASSERT is compiled out of Release builds
+TEST(ChildListsDeathTest, RemovingAChildFromAParentWhoseListItIsNotInIsAnInternalError) {
+  ChildLists lists;
+  for (int i = 0; i < 4; ++i) {
+    lists.addNode();
+  }
+  lists.append(0, 1);
+  lists.append(2, 3);
+  EXPECT_DEATH(lists.remove(2, 1), "not in that parent's list");  // 1 is the only child of 0
+}
+#endif
+
 }  // namespace
 }  // namespace rtplan

@@ -12,6 +12,7 @@
 #include <limits>
 #include <vector>
 
+#include "rtplan/framework/errors.hpp"
 #include "rtplan/planner_kit/reserve.hpp"
 
 namespace rtplan::planner_kit {
@@ -56,6 +57,9 @@ class ChildLists {
   void remove(Id parent, Id child) {
     const Id before = prev_[child];
     const Id after = next_[child];
+    RTPLAN_ASSERT((before == kEnd ? first_[parent] : next_[before]) == child &&
+                      (after == kEnd ? last_[parent] : prev_[after]) == child,
+                  "ChildLists::remove: the child is not in that parent's list");
     (before == kEnd ? first_[parent] : next_[before]) = after;
     (after == kEnd ? last_[parent] : prev_[after]) = before;
     prev_[child] = kEnd;
