@@ -3,7 +3,6 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
-#include <vector>
 
 #include <fmt/format.h>
 
@@ -30,12 +29,8 @@ TrialStatus parseStatus(const RecordReader& in) {
   if (const std::optional<TrialStatus> status = findEnum(kTrialStatusNames, text)) {
     return *status;
   }
-  std::vector<std::string_view> names;
-  for (const auto& entry : kTrialStatusNames) {
-    names.push_back(entry.name);
-  }
-  in.fail("status",
-          fmt::format("unknown status '{}'; expected one of {}", text, fmt::join(names, ", ")));
+  in.fail("status", fmt::format("unknown status '{}'; expected one of {}", text,
+                                fmt::join(enumChoices(kTrialStatusNames), ", ")));
 }
 
 /// A parameter value keeps its JSON type: boolean, integer, number (a real, even when it is
