@@ -303,6 +303,7 @@ int runCommandLine(int argc, char** argv) {
     return fail(e.what());
   }
 
+  int exitCode = 0;  // diff and bench may end with 1 (docs/cli.md, "Exit codes")
   try {
     rtplan::Registries registries = rtplan::makeBuiltinRegistries();
     rtplan::PluginLoader loader(registries);
@@ -338,20 +339,10 @@ int runCommandLine(int argc, char** argv) {
     } else if (mergeCmd->parsed()) {
       rtplan::cli::merge(mergeInputs, mergeOut, reportScript);
     } else if (diffCmd->parsed()) {
-      const int code = rtplan::cli::diff(diffBefore, diffAfter, diffIgnored, std::cout);
-      std::cout.flush();
-      if (!std::cout) {
-        return fail("cannot write the standard output");
-      }
-      if (code != 0) {
-        return code;
-      }
+      exitCode = rtplan::cli::diff(diffBefore, diffAfter, diffIgnored, std::cout);
     } else if (benchCmd->parsed()) {
       bench.benchmarkFlags = benchCmd->remaining();
-      const int code = rtplan::cli::bench(registries, bench);
-      if (code != 0) {
-        return code;
-      }
+      exitCode = rtplan::cli::bench(registries, bench);
     }
   } catch (const std::exception& e) {
     return fail(e.what());
@@ -362,7 +353,7 @@ int runCommandLine(int argc, char** argv) {
   if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
     return fail("cannot write the standard output");
   }
-  return 0;
+  return exitCode;
 }
 
 }  // namespace

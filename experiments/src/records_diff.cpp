@@ -33,10 +33,15 @@ Json comparable(const Json& record, const std::vector<std::string>& ignored) {
   return out;
 }
 
+struct Entry {
+  Json record;        ///< as compared
+  std::string label;  ///< what the output calls the trial
+  std::size_t line;
+};
+
 struct Keyed {
-  std::vector<std::string> order;             ///< keys in file order
-  std::map<std::string, Json> records;        ///< comparable record per key
-  std::map<std::string, std::string> labels;  ///< what the output calls each key
+  std::vector<std::string> order;  ///< trial keys in file order
+  std::map<std::string, Entry> entries;
 };
 
 /// A suite record's key, or scenario/planner/experiment/samples/seed and the line (the
@@ -67,7 +72,6 @@ Keyed readRecords(const std::string& path, const RecordsDiffOptions& options) {
     throw ConfigError(fmt::format("{}: cannot open the file", path));
   }
   Keyed keyed;
-  std::map<std::string, std::size_t> lineOfKey;
   std::string line;
   std::size_t number = 0;
   while (std::getline(file, line)) {
@@ -85,14 +89,14 @@ Keyed readRecords(const std::string& path, const RecordsDiffOptions& options) {
     }
     (void)fromJson(record, source);  // a trial record, every field of the right type
     const std::string key = recordKey(record);
-    const auto [it, fresh] = lineOfKey.emplace(key, number);
+    const auto [it, fresh] = keyed.entries.emplace(
+        key,
+        Entry{comparable(record, options.ignoredFields), labelOf(record, key, number), number});
     if (!fresh) {
-      throw ConfigError(fmt::format("{}: the trial of line {} again ({})", source, it->second,
-                                    labelOf(record, key, it->second)));
+      throw ConfigError(fmt::format("{}: the trial of line {} again ({})", source, it->second.line,
+                                    it->second.label));
     }
     keyed.order.push_back(key);
-    keyed.labels.emplace(key, labelOf(record, key, number));
-    keyed.records.emplace(key, comparable(record, options.ignoredFields));
   }
   if (file.bad()) {
     throw ConfigError(fmt::format("{}: read error", path));
@@ -128,13 +132,14 @@ RecordsDiff diffRecords(const std::string& beforePath, const std::string& afterP
   diff.before = before.order.size();
   diff.after = after.order.size();
   for (const std::string& key : before.order) {
-    const auto other = after.records.find(key);
-    if (other == after.records.end()) {
-      diff.onlyBefore.push_back(before.labels.at(key));
+    const Entry& mine = before.entries.at(key);
+    const auto other = after.entries.find(key);
+    if (other == after.entries.end()) {
+      diff.onlyBefore.push_back(mine.label);
       continue;
     }
-    const Json& a = before.records.at(key);
-    const Json& b = other->second;
+    const Json& a = mine.record;
+    const Json& b = other->second.record;
     if (a == b) {
       ++diff.identical;
       continue;
@@ -142,7 +147,7 @@ RecordsDiff diffRecords(const std::string& beforePath, const std::string& afterP
     ++diff.differing;
     if (diff.shown.size() < options.maxTrialsShown) {
       const Json patch = Json::diff(a, b);
-      TrialDifference trial{before.labels.at(key), patch.size(), {}};
+      TrialDifference trial{mine.label, patch.size(), {}};
       for (const Json& op : patch) {
         if (trial.fields.size() == options.maxFieldsShown) {
           break;
@@ -154,8 +159,8 @@ RecordsDiff diffRecords(const std::string& beforePath, const std::string& afterP
     }
   }
   for (const std::string& key : after.order) {
-    if (before.records.find(key) == before.records.end()) {
-      diff.onlyAfter.push_back(after.labels.at(key));
+    if (before.entries.count(key) == 0) {
+      diff.onlyAfter.push_back(after.entries.at(key).label);
     }
   }
   return diff;

@@ -91,6 +91,10 @@ expect_error "twice.jsonl:3: the trial of line 1 again" diff "$tmp/run1.jsonl" "
 expect_error "after is required" diff "$tmp/run1.jsonl"
 expect_error "a directory, not a file of trial records" diff "$tmp" "$tmp/run1.jsonl"
 expect_error "/dev/zero: not a regular file or a pipe" diff "$tmp/run1.jsonl" /dev/zero
+"$rtplan" diff "$tmp/run1.jsonl" "$tmp/changed.jsonl" >/dev/full 2>"$tmp/full.err"
+code=$?  # a report that cannot be written is an error, even when the files differ
+check "a full disk: exit 2 ($(cat "$tmp/full.err"))" test "$code" -eq 2
+check "a full disk: the message says so" grep -q 'cannot write the standard output' "$tmp/full.err"
 "$rtplan" diff <(cat "$tmp/run1.jsonl") "$tmp/run2.jsonl" >"$tmp/pipe.txt"
 check "a pipe is read: exit 0" test $? -eq 0
 
