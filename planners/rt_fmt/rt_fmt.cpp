@@ -4,6 +4,7 @@
 #include "rt_fmt/rt_fmt.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <utility>
@@ -90,6 +91,13 @@ void RtFmt::setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete
   for (const Vec2& p : samples) {
     addNode(p);
   }
+  // Room for every neighbour list: n pi r_n^2 / mu(X_free) entries per node on average (fewer
+  // along walls), claimed now rather than grown while the trial runs.
+  const double perNode =
+      std::ceil(static_cast<double>(n) * kPi * radius_ * radius_ / std::max(freeMeasure_, 1e-9));
+  near_.reserveTouched(
+      samples.size(),
+      static_cast<std::size_t>(std::min(perNode, static_cast<double>(n) + 1.0)) * samples.size());
   root_ = static_cast<Id>(n);
   goal_ = static_cast<Id>(n + 1);
   goalPosition_ = problem_.goal;
@@ -110,9 +118,7 @@ RtFmt::Id RtFmt::addNode(const Vec2& position) {
   obstructed_.push_back(0);
   blocked_.push_back(0);
   checkedPath_.push_back(0);
-  neighborsKnown_.push_back(0);
-  near_.emplace_back();
-  nearFree_.emplace_back();
+  near_.addNode();
   addedInContext_.push_back(0);
   cost_.push_back(0.0);  // never read while the node is outside the tree
   costStamp_.push_back(0);
@@ -141,9 +147,8 @@ RtFmt::Id RtFmt::addGoalNode(const Vec2& goal) {
     if (other == id) {
       continue;
     }
-    if (neighborsKnown_[other] != 0) {
-      near_[other].push_back(id);
-      nearFree_[other].push_back(EdgeFlag::kUnknown);
+    if (near_.known(other)) {
+      near_.append(other, id);
     }
     // A closed tree node next to the new goal must be expanded again to reach it.
     if (state_[other] == State::kClosed &&
@@ -154,8 +159,8 @@ RtFmt::Id RtFmt::addGoalNode(const Vec2& goal) {
   return id;
 }
 
-const std::vector<RtFmt::Id>& RtFmt::near(Id x) {
-  if (neighborsKnown_[x] == 0) {
+RtFmt::NeighborRange RtFmt::near(Id x) {
+  if (!near_.known(x)) {
     // The same set as the shared index's withinRadius (the same strict squared-distance
     // test), in the authors' order: by draw id.
     ++counters_.neighborQueries;
@@ -172,19 +177,17 @@ const std::vector<RtFmt::Id>& RtFmt::near(Id x) {
     for (Id& y : nearScratch_) {
       y = nodeOfDraw_[y];
     }
-    near_[x].assign(nearScratch_.begin(), nearScratch_.end());  // one allocation per list
-    nearFree_[x].assign(nearScratch_.size(), EdgeFlag::kUnknown);
-    neighborsKnown_[x] = 1;
+    near_.assign(x, nearScratch_.begin(), nearScratch_.end());
   }
-  return near_[x];
+  return near_.of(x);
 }
 
 bool RtFmt::edgeFree(Id from, std::size_t nearIndex) {
-  EdgeFlag& flag = nearFree_[from][nearIndex];
+  EdgeFlag& flag = near_.flag(from, nearIndex);
   if (flag == EdgeFlag::kUnknown) {
     ++counters_.collisionChecks;
     const bool free = problem_.world->isSegmentFree(
-        position_[from], position_[near_[from][nearIndex]], problem_.robotRadius);
+        position_[from], position_[near_.of(from)[nearIndex]], problem_.robotRadius);
     flag = free ? EdgeFlag::kFree : EdgeFlag::kBlocked;
   }
   return flag == EdgeFlag::kFree;

@@ -27,6 +27,7 @@
 #include "rtplan/framework/rng.hpp"
 #include "rtplan/framework/tree_observation.hpp"
 #include "rtplan/planner_kit/child_lists.hpp"
+#include "rtplan/planner_kit/neighbor_lists.hpp"
 
 namespace rtplan::planners {
 
@@ -91,12 +92,15 @@ class RtFmt final : public Planner, public TreeObservable {
   /// Unvisited, Open, Closed as in FMT*; kUndefined is V_open,new (in the tree but not yet a
   /// candidate parent), as in the authors' code.
   enum class State : std::uint8_t { kUnvisited, kOpen, kUndefined, kClosed };
-  enum class EdgeFlag : std::uint8_t { kUnknown, kFree, kBlocked };
+  enum class EdgeFlag : std::uint8_t { kUnknown, kFree, kBlocked };  // kUnknown: EdgeFlag{}
+  using NeighborRange = planner_kit::NeighborLists<EdgeFlag>::Range;
 
   void setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete);
   Id addNode(const Vec2& position);
   Id addGoalNode(const Vec2& goal);
-  const std::vector<Id>& near(Id x);
+  /// x's neighbours (every node closer than r_n, in draw order), computed on first use.
+  /// Valid until the next near() of a node whose list is not known yet.
+  NeighborRange near(Id x);
   bool edgeFree(Id from, std::size_t nearIndex);
   double edge(Id a, Id b) const { return (position_[a] - position_[b]).norm(); }
   bool inOpenOrClosed(Id y) const {
@@ -232,10 +236,10 @@ class RtFmt final : public Planner, public TreeObservable {
   std::vector<std::uint8_t> obstructed_;   ///< within r_b of a sensed obstacle
   std::vector<std::uint8_t> blocked_;      ///< c = inf (obstructed, or below an obstructed node)
   std::vector<std::uint8_t> checkedPath_;  ///< greedy descent already ended here
-  std::vector<std::uint8_t> neighborsKnown_;
-  std::vector<std::vector<Id>> near_;            ///< every node closer than r_n, by id
-  std::vector<std::vector<EdgeFlag>> nearFree_;  ///< static check of x -> near_[x][i], cached
-  std::vector<std::int64_t> addedInContext_;     ///< updateContext count when it joined T
+  /// Every node closer than r_n, in draw order, with the static check of x -> near(x)[i]
+  /// cached as the entry's flag.
+  planner_kit::NeighborLists<EdgeFlag> near_;
+  std::vector<std::int64_t> addedInContext_;  ///< updateContext count when it joined T
   mutable std::vector<double> cost_;
   mutable std::vector<std::uint32_t> costStamp_;
   mutable std::uint32_t costEpoch_ = 1;

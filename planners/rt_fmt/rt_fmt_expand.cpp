@@ -33,7 +33,7 @@ void RtFmt::expandFmt() {
     xNear_.pop_back();
     if (state_[x] == State::kUnvisited) {
       // y_min <- argmin over Near(x, V_open) of c(y) + Cost(y, x); ties go to the last.
-      const std::vector<Id>& candidates = near(x);
+      const NeighborRange candidates = near(x);
       std::int32_t yMin = kNone;
       std::size_t yIndex = 0;
       double best = kInf;
@@ -96,7 +96,7 @@ void RtFmt::closeZ() {
   // Record z for reopening when it still has an unvisited neighbour with a free edge.
   const bool mayRecord = params_.reopenRule == ReopenRule::kAnyUnvisited || blockedCount() > 0;
   if (mayRecord) {
-    const std::vector<Id>& list = near(z);
+    const NeighborRange list = near(z);
     for (std::size_t i = 0; i < list.size(); ++i) {
       if (state_[list[i]] == State::kUnvisited && edgeFree(z, i)) {
         toOpen_.push_back(z);

@@ -132,7 +132,7 @@ void RtFmt::rewireFromObstacles() {
     return;  // x_b ∈ X_Dobs, or the root: never rewired
   }
   // y_min <- argmin over the collision-free Near(x_b, V_open ∪ V_closed) of c(y) + Cost.
-  const std::vector<Id>& candidates = near(xb);
+  const NeighborRange candidates = near(xb);
   std::int32_t yMin = kNone;
   double best = kInf;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -196,7 +196,7 @@ void RtFmt::rewireFromRoot() {
     ++sweep_;  // clears the visited set in O(1)
   }
   const Id xc = qRoot_[qRootHead_++];
-  const std::vector<Id>& candidates = near(xc);
+  const NeighborRange candidates = near(xc);
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const Id y = candidates[i];
     if (!inOpenOrClosed(y)) {

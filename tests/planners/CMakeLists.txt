@@ -6,6 +6,7 @@ rtplan_add_test(rtplan_planners_test LIBS rtplan::conformance SOURCES
   small_sort_test.cpp
   morton_order_test.cpp
   child_lists_test.cpp
+  neighbor_lists_test.cpp
   reserve_test.cpp
   goal_sequence_planners_test.cpp
   rt_fmt_fidelity_test.cpp
