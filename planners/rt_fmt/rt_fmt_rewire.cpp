@@ -157,9 +157,21 @@ void RtFmt::rewireFromObstacles() {
 }
 
 bool RtFmt::isDescendant(Id candidate, Id ancestor) const {
+  // Up from the candidate towards the root. Costs never increase on the way up (c(child) =
+  // c(parent) + edge, inf at and below an obstructed node), so once a node's current cost is
+  // below the ancestor's, neither it nor anything above it is the ancestor: the walk stops
+  // there, a few edges up, instead of at the root. Only current costs are read; a stale one is
+  // walked past, so no cost is computed here (and with a stale ancestor the walk goes all the
+  // way up).
+  const double ancestorCost =
+      costCurrent(ancestor) ? cost_[ancestor] : -std::numeric_limits<double>::infinity();
   for (auto a = static_cast<std::int32_t>(candidate); a != kNone; a = parent_[static_cast<Id>(a)]) {
-    if (static_cast<Id>(a) == ancestor) {
+    const auto node = static_cast<Id>(a);
+    if (node == ancestor) {
       return true;
+    }
+    if (costCurrent(node) && cost_[node] < ancestorCost) {
+      return false;
     }
   }
   return false;
