@@ -159,7 +159,7 @@ void GridTreeIndex::appendHits(const std::vector<Id>& nodes, const Point& query,
 }
 
 void GridTreeIndex::appendInBall(std::int32_t cell, double qx, double qy, double radius,
-                                 std::vector<Id>& out) const {
+                                 std::vector<Id>& out, bool idOrder) const {
   // A node in the ball has |x - qx| < radius and |y - qy| < radius, also in floating point
   // (squaring and adding are monotone), and a box of nodes lies no nearer than its sides: so
   // a box wholly at >= radius on one axis holds no hit (empty boxes are infinite: skipped).
@@ -201,7 +201,7 @@ void GridTreeIndex::appendInBall(std::int32_t cell, double qx, double qy, double
       runs += out.size() > before ? 1 : 0;
     }
   }
-  if (runs > 1) {  // the whole cell scanned in id order would give the few hits in id order
+  if (idOrder && runs > 1) {  // the whole cell scanned in id order would give the hits so
     planner_kit::insertionSort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
   }
 }
@@ -308,7 +308,7 @@ void GridTreeIndex::nodesInRegion(const BlockRegion& region, const Vec2& center,
     return;
   }
   for (std::int32_t cell : region.cells) {
-    appendInBall(cell, c.x, c.y, radius, out);
+    appendInBall(cell, c.x, c.y, radius, out, /*idOrder=*/false);
   }
 }
 

@@ -46,7 +46,8 @@ class TreeIndex {
   virtual BlockRegion blockRegion(const Vec2& center) const = 0;
   /// Whether node `id` lies in the region.
   virtual bool inRegion(const BlockRegion& region, Id id) const = 0;
-  /// The nodes of the region at distance strictly below `radius` from `center`.
+  /// The nodes of the region at distance strictly below `radius` from `center`, in no
+  /// particular order (the caller's blocking pass does not depend on it).
   virtual void nodesInRegion(const BlockRegion& region, const Vec2& center, double radius,
                              std::vector<Id>& out) const = 0;
   /// Neighbour queries issued (closest, near and region scans), for the planner counters.
@@ -100,9 +101,10 @@ class GridTreeIndex final : public TreeIndex {
   };
   SubRange subRange(std::int32_t cell, double qx, double qy, double radius) const;
   std::int32_t subIndex(double offset) const;
-  /// Appends the nodes of `cell` within the open ball, in id order.
-  void appendInBall(std::int32_t cell, double qx, double qy, double radius,
-                    std::vector<Id>& out) const;
+  /// Appends the nodes of `cell` within the open ball, in id order (or, with `idOrder` false,
+  /// in the order of the cell's sub-cells, without sorting the hits).
+  void appendInBall(std::int32_t cell, double qx, double qy, double radius, std::vector<Id>& out,
+                    bool idOrder = true) const;
 
   struct Point {  // plain doubles: the scans below are the hot loop, also in Debug builds
     double x;
