@@ -2,6 +2,7 @@
 // for goal changes and obstacle blocking. Iteration budgets and fixed seeds only.
 #include "rt_rrt_star/rt_rrt_star.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -447,7 +448,8 @@ TEST(GridTreeIndex, WindowIsTheCellAndTheNearestPopulatedCellInEachDirection) {
 
 TEST(GridTreeIndex, SubCellsGiveWholeCellScanResultsWithAFractionOfTheScans) {
   // The same nodes into a grid of whole cells (1 sub-cell) and one of 4 x 4 sub-cells: every
-  // query must give the same ids in the same order; the sub-cells scan far fewer nodes.
+  // query must give the same ids in the same order (the region scan: the same ids, in no
+  // particular order); the sub-cells scan far fewer nodes.
   const Box bounds{Vec2(0.0, 0.0), Vec2(30.0, 30.0)};
   GridTreeIndex whole(bounds, 2.0, 1);
   GridTreeIndex sub(bounds, 2.0, 4);
@@ -479,7 +481,10 @@ TEST(GridTreeIndex, SubCellsGiveWholeCellScanResultsWithAFractionOfTheScans) {
     ASSERT_EQ(region.cells, sub.blockRegion(query).cells);
     whole.nodesInRegion(region, query, radius, a);
     sub.nodesInRegion(region, query, radius, b);
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
     ASSERT_EQ(a, b) << "query " << q;
+    ASSERT_TRUE(std::adjacent_find(b.begin(), b.end()) == b.end()) << "query " << q;
   }
   // A closest-node tie between two cells of the window goes to the earlier window cell.
   GridTreeIndex tieWhole(bounds, 2.0, 1);
