@@ -92,12 +92,16 @@ void RtFmt::setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete
     addNode(p);
   }
   // Room for every neighbour list: n pi r_n^2 / mu(X_free) entries per node on average (fewer
-  // along walls), claimed now rather than grown while the trial runs.
+  // along walls), claimed now rather than grown while the trial runs; at most
+  // kReservedNeighborEntries, so that a radius far beyond eq. (1) costs no huge allocation
+  // before the first tick (its lists grow as they are computed).
+  constexpr double kReservedNeighborEntries = 1 << 26;
   const double perNode =
       std::ceil(static_cast<double>(n) * kPi * radius_ * radius_ / std::max(freeMeasure_, 1e-9));
-  near_.reserveTouched(
-      samples.size(),
-      static_cast<std::size_t>(std::min(perNode, static_cast<double>(n) + 1.0)) * samples.size());
+  const double entries =
+      std::min(perNode, static_cast<double>(n) + 1.0) * static_cast<double>(samples.size());
+  near_.reserveTouched(samples.size(),
+                       static_cast<std::size_t>(std::min(entries, kReservedNeighborEntries)));
   root_ = static_cast<Id>(n);
   goal_ = static_cast<Id>(n + 1);
   goalPosition_ = problem_.goal;

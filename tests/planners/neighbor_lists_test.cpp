@@ -6,8 +6,10 @@
 #include <cstdint>
 #include <vector>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/rng.hpp"
 
 namespace rtplan {
@@ -108,6 +110,32 @@ TEST(NeighborLists, AppendsToTheArenasLastListInPlaceAndMovesAnyOtherOnce) {
   lists.assign(2, none.begin(), none.end());
   EXPECT_TRUE(lists.known(2));
   EXPECT_TRUE(lists.of(2).empty());
+}
+
+TEST(NeighborLists, MoreEntriesThanTheArenaCanAddressAreAClearErrorAndChangeNothing) {
+  Lists lists(5);  // room for 5 entries in all (32-bit offsets in use: about 4.3 billion)
+  for (int i = 0; i < 3; ++i) {
+    lists.addNode();
+  }
+  const std::vector<NodeId> three{1, 2, 0};
+  lists.assign(0, three.begin(), three.end());
+  lists.assign(1, three.begin(), three.begin() + 1);
+  EXPECT_THROW(
+      {
+        try {
+          lists.assign(2, three.begin(), three.end());
+        } catch (const ConfigError& e) {
+          EXPECT_THAT(e.what(), ::testing::HasSubstr("more than 5 entries"));
+          throw;
+        }
+      },
+      ConfigError);
+  EXPECT_FALSE(lists.known(2));
+  lists.append(1, 2);                             // the arena's last list: one entry more fits
+  EXPECT_THROW(lists.append(0, 1), ConfigError);  // moving list 0 would need 4 more
+  EXPECT_EQ(idsOf(lists, 0), three);
+  EXPECT_EQ(idsOf(lists, 1), (std::vector<NodeId>{1, 2}));
+  EXPECT_EQ(lists.arenaSize(), 5U);
 }
 
 #ifndef NDEBUG  // RTPLAN_ASSERT is compiled out of Release builds

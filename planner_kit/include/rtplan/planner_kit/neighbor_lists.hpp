@@ -12,9 +12,12 @@
 // around it) extends the last list of the arena in place and moves any other list to the end
 // first, leaving its old entries unused: rare, and bounded by the list's length.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "rtplan/framework/errors.hpp"
@@ -26,6 +29,12 @@ template <class Flag>
 class NeighborLists {
  public:
   using Id = std::uint32_t;
+  /// The most entries the arena can address (offsets are 32-bit; the largest marks "unknown").
+  static constexpr std::size_t kMaxEntries = std::numeric_limits<std::uint32_t>::max() - 1;
+
+  /// At most `maxEntries` entries in all (kMaxEntries; less in tests).
+  explicit NeighborLists(std::size_t maxEntries = kMaxEntries)
+      : maxEntries_(std::min(maxEntries, kMaxEntries)) {}
 
   /// A list's entries, valid until the next assign() or append() (the arena may move).
   class Range {
@@ -62,6 +71,7 @@ class NeighborLists {
   void assign(Id x, It first, It last) {
     RTPLAN_ASSERT(!known(x), "NeighborLists::assign: the list is known already");
     const std::size_t offset = ids_.size();
+    checkRoom(static_cast<std::size_t>(std::distance(first, last)));
     ids_.insert(ids_.end(), first, last);
     flags_.resize(ids_.size(), Flag{});
     spans_[x] = {static_cast<std::uint32_t>(offset),
@@ -72,7 +82,9 @@ class NeighborLists {
   void append(Id x, Id id) {
     RTPLAN_ASSERT(known(x), "NeighborLists::append: the list is not known");
     Span& span = spans_[x];
-    if (span.offset + span.size != ids_.size()) {  // not the arena's last list: move it there
+    const bool last = span.offset + span.size == ids_.size();
+    checkRoom(last ? 1 : std::size_t{span.size} + 1);
+    if (!last) {  // not the arena's last list: move it there
       const std::size_t offset = ids_.size();
       for (std::uint32_t i = 0; i < span.size; ++i) {
         ids_.push_back(ids_[span.offset + i]);
@@ -104,6 +116,15 @@ class NeighborLists {
     std::uint32_t offset;
     std::uint32_t size;
   };
+  /// Before adding n entries: a clear error where the 32-bit offsets would wrap.
+  void checkRoom(std::size_t n) const {
+    if (n > maxEntries_ - ids_.size()) {
+      throw ConfigError("neighbour lists: more than " + std::to_string(maxEntries_) +
+                        " entries in all (a neighbour radius too large for this many samples?)");
+    }
+  }
+
+  std::size_t maxEntries_;
   std::vector<Span> spans_;
   std::vector<Id> ids_;
   std::vector<Flag> flags_;
