@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>  // close
 
+#include "bench_growth.hpp"
 #include "commands.hpp"
 #include "rtplan/bench/planner_benchmarks.hpp"
 #include "rtplan/environments/scenario_io.hpp"
@@ -249,9 +250,20 @@ int bench(const Registries& registries, const BenchOptions& options) {
     throw ConfigError(fmt::format("bench: Google Benchmark does not know '{}'", argv[1]));
   }
   std::fflush(stdout);
-  benchmark::RunSpecifiedBenchmarks();
+  GrowthCollector collector;  // shows what the default display reporter would
+  benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::Shutdown();
   output.finish();
+  // The growth table follows the console table only: JSON or CSV on stdout stays parseable.
+  const bool console = std::none_of(flags.begin(), flags.end(), [](const std::string& flag) {
+    return flag.rfind("--benchmark_format=", 0) == 0 && flag != "--benchmark_format=console";
+  });
+  if (console) {
+    for (const std::string& line : growthLines(collector.values())) {
+      std::cout << line << '\n';
+    }
+    std::cout.flush();
+  }
   if (bench::failedCases() != 0) {
     std::cerr << fmt::format(
         "rtplan: error: {} benchmark case(s) ended with an error (ERROR "

@@ -72,6 +72,53 @@ code=$?
 check "a settled case without a settled tick exits 0 (exit $code: $(cat "$tmp/err"))" \
   test $code -eq 0 -a "$(grep -c 'ERROR OCCURRED.*the tree grew in every steady tick' "$tmp/out")" -eq 1
 
+# Two sample budgets: after its table, the console shows each case's growth from the smaller
+# budget to the larger, computed from the same runs as the JSON (the median tick for a tick
+# case, the time per iteration for the others). One budget, or JSON on stdout: no growth lines.
+"$rtplan" bench --planner rt_fmt --scenario wall --samples 200 --samples 400 \
+  --benchmarks setup,tick --benchmark_filter='setup|settled' --benchmark_min_time=0.01 \
+  --benchmark_out="$tmp/growth.json" --benchmark_out_format=json >"$tmp/growth" 2>"$tmp/err"
+code=$?
+check "rtplan bench with two budgets exits 0 ($(cat "$tmp/err"))" test "$code" -eq 0
+check "the growth lines match the JSON: $(cat "$tmp/growth")" python3 - "$tmp/growth" \
+  "$tmp/growth.json" <<'PY'
+import json, re, sys
+lines = open(sys.argv[1]).read().splitlines()
+head = [i for i, line in enumerate(lines) if line.startswith("Growth from the smallest")]
+if len(head) != 1:
+    sys.exit("no growth header, or more than one")
+rows = {}
+for line in lines[head[0] + 1:]:
+    m = re.fullmatch(r"  (\S+) +200 -> 400 +(\S+) -> (\S+) us  (\S+)x", line)
+    if not m:
+        sys.exit(f"not a growth line: {line!r}")
+    rows[m.group(1)] = tuple(float(g) for g in m.group(2, 3, 4))
+scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}
+runs = {b["name"]: b for b in json.load(open(sys.argv[2]))["benchmarks"]}
+want = {"rt_fmt/setup/env=wall/samples=*": "rt_fmt/setup/env=wall/samples={}",
+        "rt_fmt/tick/env=wall/samples=*/phase=settled/manual_time":
+            "rt_fmt/tick/env=wall/samples={}/phase=settled/manual_time"}
+if sorted(rows) != sorted(want):
+    sys.exit(f"groups {sorted(rows)}, wanted {sorted(want)}")
+for group, pattern in want.items():
+    a, b = (runs[pattern.format(n)] for n in (200, 400))
+    value = (lambda r: r["tick_p50_us"]) if "/tick/" in group else \
+        (lambda r: r["real_time"] * scale[r["time_unit"]])
+    frm, to, ratio = rows[group]
+    for shown, exact in ((frm, value(a)), (to, value(b))):
+        if abs(shown - exact) > 5e-4 * exact:
+            sys.exit(f"{group}: shows {shown}, the JSON says {exact}")
+    if abs(ratio - value(b) / value(a)) > 0.006:
+        sys.exit(f"{group}: ratio {ratio}, the JSON gives {value(b) / value(a)}")
+PY
+"$rtplan" bench --planner fmt_star --scenario wall --samples 200 --benchmarks setup \
+  --benchmark_min_time=0.01 >"$tmp/one" 2>"$tmp/err"
+check "one budget: no growth lines: $(cat "$tmp/one")" test "$(grep -c '^Growth' "$tmp/one")" -eq 0
+"$rtplan" bench --planner fmt_star --scenario wall --samples 200 --samples 400 --benchmarks setup \
+  --benchmark_min_time=0.01 --benchmark_format=json >"$tmp/stdout.json" 2>"$tmp/err"
+check "--benchmark_format=json: stdout is the JSON alone" python3 -c \
+  "import json, sys; assert len(json.load(open(sys.argv[1]))['benchmarks']) == 2" "$tmp/stdout.json"
+
 # A case that cannot run (two samples: no path) ends with an error, exit 1.
 "$rtplan" bench --planner rt_fmt --scenario maze --samples 2 --benchmarks iterate \
   --benchmark_min_time=0.01 >"$tmp/out" 2>"$tmp/err"
