@@ -1,5 +1,5 @@
-add_executable(rtplan cli/main.cpp cli/bench_command.cpp cli/bench_growth.cpp cli/commands.cpp cli/data_dir.cpp
-                      cli/describe_files.cpp)
+add_executable(rtplan cli/main.cpp cli/bench_command.cpp cli/bench_growth.cpp cli/commands.cpp
+                      cli/data_dir.cpp cli/describe_files.cpp)
 rtplan_target_defaults(rtplan)
 rtplan_executable(rtplan)
 target_link_libraries(rtplan PRIVATE rtplan::builtin rtplan::metrics rtplan::experiments

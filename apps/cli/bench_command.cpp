@@ -5,6 +5,8 @@
 #include <cstdlib>  // mkstemp
 #include <filesystem>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
@@ -188,10 +190,24 @@ int bench(const Registries& registries, const BenchOptions& options) {
           fmt::format("--benchmarks: unknown family '{}' ({})", family, fmt::join(known, ", ")));
     }
   }
+  // Google Benchmark answers a bad value of these with its usage text and exit code 0.
+  const std::vector<std::pair<std::string, std::vector<std::string>>> choices = {
+      {"--benchmark_format", {"console", "json", "csv"}},
+      {"--benchmark_out_format", {"console", "json", "csv"}},
+      {"--benchmark_time_unit", {"ns", "us", "ms", "s"}}};
   for (const std::string& flag : options.benchmarkFlags) {
     if (flag.rfind("--benchmark_", 0) != 0) {
       throw ConfigError(fmt::format(
           "bench: unknown option '{}' (Google Benchmark's flags start with --benchmark_)", flag));
+    }
+    for (const auto& [name, values] : choices) {
+      if (flag.rfind(name + "=", 0) == 0) {
+        const std::string value = flag.substr(name.size() + 1);
+        if (std::find(values.begin(), values.end(), value) == values.end()) {
+          throw ConfigError(
+              fmt::format("{}: '{}' is not one of {}", name, value, fmt::join(values, ", ")));
+        }
+      }
     }
   }
   std::vector<PlannerSpec> specs;

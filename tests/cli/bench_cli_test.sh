@@ -139,6 +139,12 @@ expect_error "unknown option '--frobnicate'" bench --planner rt_fmt --scenario m
 expect_error "does not know '--benchmark_frob=1'" bench --planner rt_fmt --scenario maze \
   --benchmark_frob=1
 expect_error "--samples" bench --planner rt_fmt --scenario maze --samples 0
+expect_error "--benchmark_format: 'xml' is not one of console, json, csv" bench \
+  --planner rt_fmt --scenario maze --benchmark_format=xml
+expect_error "--benchmark_out_format: 'yaml' is not one of console, json, csv" bench \
+  --planner rt_fmt --scenario maze --benchmark_out_format=yaml
+expect_error "--benchmark_time_unit: 'min' is not one of ns, us, ms, s" bench \
+  --planner rt_fmt --scenario maze --benchmark_time_unit=min
 expect_error "max_length" bench --plugin "$plugin" --planner straight_line:max_length=1 \
   --scenario open_field --benchmarks setup
 expect_error "no-such.so" bench --plugin "$tmp/no-such.so" --planner rt_fmt --scenario maze
