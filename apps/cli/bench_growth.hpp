@@ -13,14 +13,18 @@
 namespace rtplan::cli {
 
 /// One measured case: its name, and the value the growth compares (a tick case's median tick
-/// in µs, or any other case's real time per iteration in µs).
+/// in µs, or any other case's real time per iteration in µs); for a tick case also the
+/// planner's node updates per tick (its own count of cost bookkeeping, which does not depend
+/// on the machine), negative for the other cases.
 struct BenchValue {
   std::string name;
   double microseconds = 0.0;
+  double nodeUpdatesPerTick = -1.0;
 };
 
 /// The lines of the growth table (empty when no case ran at two sample budgets). Cases are
 /// grouped by their name without its `samples=N` part; repetitions of a case give their median.
+/// A tick case's line ends with the growth of its node updates per tick.
 std::vector<std::string> growthLines(const std::vector<BenchValue>& values);
 
 /// A display reporter that shows what Google Benchmark's default one would (console, JSON or

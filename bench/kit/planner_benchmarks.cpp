@@ -174,6 +174,7 @@ void tickBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase) 
   std::uint64_t maxUpdates = 0;
   std::size_t maxAdded = 0;
   bench::PhaseTotals phases;
+  PlannerCounters work;  // summed over the measured ticks
   int trialsWithoutPhase = 0;
   bool measuredThisTrial = false;
   for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the loop variable
@@ -191,7 +192,7 @@ void tickBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase) 
         simulation->setPhaseTiming(true);
       }
       const bool steady = reachesGoal(simulation->planner().currentPlan().status);
-      const std::uint64_t updatesBefore = simulation->planner().counters().nodeUpdates;
+      const PlannerCounters before = simulation->planner().counters();
       const std::size_t treeBefore = simulation->planner().treeSize();
       simulation->step();
       const std::size_t treeAfter = simulation->planner().treeSize();
@@ -199,8 +200,12 @@ void tickBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase) 
         const double seconds = simulation->lastTickCpuS();
         state.SetIterationTime(seconds);
         tickUs.push_back(seconds * 1e6);
-        maxUpdates =
-            std::max(maxUpdates, simulation->planner().counters().nodeUpdates - updatesBefore);
+        const PlannerCounters after = simulation->planner().counters();
+        maxUpdates = std::max(maxUpdates, after.nodeUpdates - before.nodeUpdates);
+        work.iterations += after.iterations - before.iterations;
+        work.collisionChecks += after.collisionChecks - before.collisionChecks;
+        work.neighborQueries += after.neighborQueries - before.neighborQueries;
+        work.nodeUpdates += after.nodeUpdates - before.nodeUpdates;
         maxAdded = std::max(maxAdded, treeAfter > treeBefore ? treeAfter - treeBefore : 0);
         phases.add(simulation->lastTickPhases());
         measuredThisTrial = true;
@@ -224,6 +229,14 @@ void tickBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase) 
   state.counters["tick_p99_us"] = quantile(tickUs, 0.99);
   state.counters["tick_max_us"] = quantile(tickUs, 1.0);
   state.counters["node_updates_per_tick_max"] = static_cast<double>(maxUpdates);
+  // The planner's own counts, per measured tick: work that does not depend on the machine.
+  const auto perTick = [&](std::uint64_t total) {
+    return tickUs.empty() ? 0.0 : static_cast<double>(total) / static_cast<double>(tickUs.size());
+  };
+  state.counters["iterations_per_tick"] = perTick(work.iterations);
+  state.counters["collision_checks_per_tick"] = perTick(work.collisionChecks);
+  state.counters["neighbor_queries_per_tick"] = perTick(work.neighborQueries);
+  state.counters["node_updates_per_tick"] = perTick(work.nodeUpdates);
   state.counters["tree_nodes_added_per_tick_max"] = static_cast<double>(maxAdded);
   phases.report(state, "");
   state.counters["tree_nodes"] = static_cast<double>(simulation->planner().treeSize());

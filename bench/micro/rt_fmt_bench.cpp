@@ -13,7 +13,9 @@
 // one measured tick: a count that does not depend on the machine's load, but on which ticks
 // were measured; Google Benchmark runs for a fixed time, so a faster build measures more
 // ticks and reaches later seeds (compare builds with a short --benchmark_min_time, which
-// covers the first seed only). handover_us,
+// covers the first seed only); iterations_per_tick, collision_checks_per_tick,
+// neighbor_queries_per_tick and node_updates_per_tick, the planner's counters per measured
+// tick (means). handover_us,
 // context_us, iterations_us and path_us: the mean time of each planner call of a measured
 // tick (TrialSimulation::setPhaseTiming, monotonic clock), where a tick's time goes.
 // The cases are the benchmark kit's tick family (rtplan/bench/planner_benchmarks.hpp), the

@@ -46,6 +46,15 @@ for name in want:
             sys.exit(f"{name}: tick percentiles out of order: {run}")
         if run["trials"] < 1 or run["tree_nodes"] < 1 or "iterations_us" not in run:
             sys.exit(f"{name}: counters: {run}")
+        # The planner's counts per measured tick: N_e = 32 iterations at most (RT-FMT is never
+        # idle; the batch planner is once its path is done), and the mean node updates no more
+        # than the largest.
+        busy = name.startswith("rt_fmt")
+        if not ((0 < run["iterations_per_tick"] if busy else 0 <= run["iterations_per_tick"])
+                and run["iterations_per_tick"] <= 32 and run["collision_checks_per_tick"] >= 0
+                and run["neighbor_queries_per_tick"] >= 0
+                and 0 <= run["node_updates_per_tick"] <= run["node_updates_per_tick_max"]):
+            sys.exit(f"{name}: counts per tick: {run}")
         added = run["tree_nodes_added_per_tick_max"]
         if ("phase=settled" in name and added != 0) or ("phase=expansion" in name and added < 1):
             sys.exit(f"{name}: tree nodes added in a measured tick: {added}")
@@ -87,12 +96,15 @@ lines = open(sys.argv[1]).read().splitlines()
 head = [i for i, line in enumerate(lines) if line.startswith("Growth from the smallest")]
 if len(head) != 1:
     sys.exit("no growth header, or more than one")
-rows = {}
+rows, work = {}, {}
 for line in lines[head[0] + 1:]:
-    m = re.fullmatch(r"  (\S+) +200 -> 400 +(\S+) -> (\S+) us  (\S+)x", line)
+    m = re.fullmatch(r"  (\S+) +200 -> 400 +(\S+) -> (\S+) us +(\S+)x"
+                     r"(?:  node updates/tick (\S+) -> (\S+)  (\S+)x)?", line)
     if not m:
         sys.exit(f"not a growth line: {line!r}")
     rows[m.group(1)] = tuple(float(g) for g in m.group(2, 3, 4))
+    if m.group(5):
+        work[m.group(1)] = tuple(float(g) for g in m.group(5, 6, 7))
 scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}
 runs = {b["name"]: b for b in json.load(open(sys.argv[2]))["benchmarks"]}
 want = {"rt_fmt/setup/env=wall/samples=*": "rt_fmt/setup/env=wall/samples={}",
@@ -110,6 +122,17 @@ for group, pattern in want.items():
             sys.exit(f"{group}: shows {shown}, the JSON says {exact}")
     if abs(ratio - value(b) / value(a)) > 0.006:
         sys.exit(f"{group}: ratio {ratio}, the JSON gives {value(b) / value(a)}")
+    # A tick case's line ends with its node updates per tick, from the same runs.
+    if ("/tick/" in group) != (group in work):
+        sys.exit(f"{group}: node updates shown only for tick cases: {work}")
+    if group in work:
+        frm, to, ratio = work[group]
+        exact = (a["node_updates_per_tick"], b["node_updates_per_tick"])
+        for shown, want_value in zip((frm, to), exact):
+            if abs(shown - want_value) > 5e-4 * max(want_value, 1.0):
+                sys.exit(f"{group}: node updates {shown}, the JSON says {want_value}")
+        if exact[0] > 0 and abs(ratio - exact[1] / exact[0]) > 0.006:
+            sys.exit(f"{group}: node updates ratio {ratio}, the JSON gives {exact[1] / exact[0]}")
 PY
 "$rtplan" bench --planner fmt_star --scenario wall --samples 200 --benchmarks setup \
   --benchmark_min_time=0.01 >"$tmp/one" 2>"$tmp/err"

@@ -56,7 +56,9 @@ void setupBench(benchmark::State& state, const PlannerBenchCase& c);
 void iterateBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase);
 /// Counters: tick_p50_us, tick_p99_us, tick_max_us over the measured ticks (quantiles as the
 /// trial records' tick_cpu_* fields take them);
-/// node_updates_per_tick_max; tree_nodes_added_per_tick_max (0 in the settled case);
+/// node_updates_per_tick_max; iterations_per_tick, collision_checks_per_tick,
+/// neighbor_queries_per_tick and node_updates_per_tick (the planner's PlannerCounters, the mean
+/// over the measured ticks); tree_nodes_added_per_tick_max (0 in the settled case);
 /// handover_us, context_us, iterations_us, path_us (the mean time
 /// of each planner call of a measured tick, TrialSimulation::setPhaseTiming); tree_nodes;
 /// trials (how many seeds were started).
