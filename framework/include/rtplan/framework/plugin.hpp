@@ -18,7 +18,8 @@
 
 namespace rtplan {
 
-/// The plugin ABI this rtplan loads (planner contract v2, ABI 3: docs/packaging.md).
+/// The plugin ABI this rtplan loads (RTPLAN_PLUGIN_ABI_VERSION; its history and when it changes:
+/// docs/packaging.md).
 inline constexpr std::uint32_t kPluginAbiVersion = RTPLAN_PLUGIN_ABI_VERSION;
 
 /// What a plugin exports under the C name `rtplan_plugin_info`. `abiVersion` is the first
