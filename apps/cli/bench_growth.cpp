@@ -4,19 +4,13 @@
 #include <cstddef>
 #include <map>
 #include <regex>
+#include <utility>
 
 #include <fmt/format.h>
 
+#include "rtplan/framework/stats.hpp"
+
 namespace rtplan::cli {
-namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-}  // namespace
 
 std::vector<std::string> growthLines(const std::vector<BenchValue>& values) {
   // Case names are <planner>/<family>/env=<scenario>/samples=<n>[/...]: the same name with
@@ -52,7 +46,7 @@ std::vector<std::string> growthLines(const std::vector<BenchValue>& values) {
     for (const BenchValue& run : runs) {
       v.push_back(run.*field);
     }
-    return median(v);
+    return quantile(std::move(v), 0.5);  // the median
   };
   std::vector<Row> rows;
   for (const std::string& group : order) {

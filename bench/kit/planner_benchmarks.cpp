@@ -202,10 +202,7 @@ void tickBench(benchmark::State& state, const PlannerBenchCase& c, Phase phase) 
         tickUs.push_back(seconds * 1e6);
         const PlannerCounters after = simulation->planner().counters();
         maxUpdates = std::max(maxUpdates, after.nodeUpdates - before.nodeUpdates);
-        work.iterations += after.iterations - before.iterations;
-        work.collisionChecks += after.collisionChecks - before.collisionChecks;
-        work.neighborQueries += after.neighborQueries - before.neighborQueries;
-        work.nodeUpdates += after.nodeUpdates - before.nodeUpdates;
+        addCounters(work, after, before);
         maxAdded = std::max(maxAdded, treeAfter > treeBefore ? treeAfter - treeBefore : 0);
         phases.add(simulation->lastTickPhases());
         measuredThisTrial = true;
