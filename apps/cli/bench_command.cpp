@@ -5,6 +5,7 @@
 #include <cstdlib>  // mkstemp
 #include <filesystem>
 #include <iostream>
+#include <regex>
 #include <utility>
 #include <vector>
 
@@ -140,6 +141,15 @@ class BenchmarkOutput {
   BenchmarkOutput(const BenchmarkOutput&) = delete;
   BenchmarkOutput& operator=(const BenchmarkOutput&) = delete;
 
+  /// Google Benchmark writes a value that is not finite as NaN, Infinity or -Infinity (the
+  /// coefficient of variation of a counter whose mean is 0, with --benchmark_repetitions),
+  /// which is not JSON. For the completeness check only, such values read as null; the file
+  /// is copied as Google Benchmark wrote it.
+  static std::string withoutNonFinite(const std::string& content) {
+    static const std::regex kNonFinite(R"((:\s*)-?(NaN|Infinity)(\s*[,}\]]))");
+    return std::regex_replace(content, kNonFinite, "$1null$3");
+  }
+
   /// A new, empty file of ours (mkstemp: created exclusively, mode 0600), so that no other
   /// user's file or link can stand at the name Google Benchmark then opens.
   static std::string makeTemporaryFile() {
@@ -164,8 +174,8 @@ class BenchmarkOutput {
     } catch (const ConfigError& e) {
       throw ConfigError(fmt::format("--benchmark_out: {}: {}", target_, e.what()));
     }
-    const bool complete =
-        json_ ? nlohmann::json::accept(content) : !content.empty() && content.back() == '\n';
+    const bool complete = json_ ? nlohmann::json::accept(withoutNonFinite(content))
+                                : !content.empty() && content.back() == '\n';
     if (!complete) {
       throw ConfigError(fmt::format(
           "--benchmark_out: {}: Google Benchmark's output is incomplete (a full disk in {}?)",

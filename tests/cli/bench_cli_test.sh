@@ -134,6 +134,28 @@ for group, pattern in want.items():
         if exact[0] > 0 and abs(ratio - exact[1] / exact[0]) > 0.006:
             sys.exit(f"{group}: node updates ratio {ratio}, the JSON gives {exact[1] / exact[0]}")
 PY
+# With repetitions, a growth line compares the medians of each budget's repetitions.
+"$rtplan" bench --planner rt_fmt --scenario wall --samples 200 --samples 400 --benchmarks tick \
+  --benchmark_filter=settled --benchmark_min_time=0.01 --benchmark_repetitions=3 \
+  --benchmark_out="$tmp/reps.json" --benchmark_out_format=json >"$tmp/reps" 2>"$tmp/err"
+check "the growth of repeated cases is that of their medians: $(cat "$tmp/reps" "$tmp/err")" \
+  python3 - "$tmp/reps" "$tmp/reps.json" <<'PY'
+import json, re, statistics, sys
+line = [l for l in open(sys.argv[1]).read().splitlines() if "/samples=*/" in l]
+m = re.fullmatch(r"  \S+ +200 -> 400 +(\S+) -> (\S+) us +\S+x  node updates/tick (\S+) -> (\S+)  \S+x",
+                 line[0] if len(line) == 1 else "")
+if not m:
+    sys.exit(f"not one growth line: {line}")
+runs = [b for b in json.load(open(sys.argv[2]))["benchmarks"] if b["run_type"] == "iteration"]
+for n, (tick, work) in ((200, m.group(1, 3)), (400, m.group(2, 4))):
+    mine = [r for r in runs if f"/samples={n}/" in r["name"]]
+    if len(mine) != 3:
+        sys.exit(f"{n}: {len(mine)} repetitions in the JSON")
+    for shown, key in ((float(tick), "tick_p50_us"), (float(work), "node_updates_per_tick")):
+        want = statistics.median(r[key] for r in mine)
+        if abs(shown - want) > 5e-4 * max(want, 1.0):
+            sys.exit(f"{n} {key}: shows {shown}, the median of the JSON's is {want}")
+PY
 "$rtplan" bench --planner fmt_star --scenario wall --samples 200 --benchmarks setup \
   --benchmark_min_time=0.01 >"$tmp/one" 2>"$tmp/err"
 check "one budget: no growth lines: $(cat "$tmp/one")" test "$(grep -c '^Growth' "$tmp/one")" -eq 0
