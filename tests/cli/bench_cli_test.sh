@@ -204,6 +204,17 @@ code=$?
 check "--benchmark_out=/dev/full is exit 2 with the error last (exit $code: $(cat "$tmp/err"))" \
   test $code -eq 2 -a "$(tail -1 "$tmp/err")" = \
   "rtplan: error: /dev/full: cannot write: No space left on device"
+# Google Benchmark does not check its writes: a file cut short (here by a file-size limit of
+# 1 KiB, with SIGXFSZ ignored so that the write fails with EFBIG, as on a full disk) must be
+# refused, not copied. stdout and stderr go through pipes, which the limit does not cover.
+( trap '' XFSZ; ulimit -f 1; exec "$rtplan" bench --planner fmt_star --scenario wall \
+  --samples 200 --benchmark_min_time=0.01 --benchmark_out="$tmp/cut.json" ) 2>&1 >/dev/null \
+  | cat >"$tmp/err"
+code=${PIPESTATUS[0]}
+check "a truncated --benchmark_out is exit 2 (exit $code: $(cat "$tmp/err"))" \
+  test "$code" -eq 2 -a "$(tail -1 "$tmp/err")" = \
+  "rtplan: error: --benchmark_out: $tmp/cut.json: Google Benchmark's output is incomplete (a full disk in $TMPDIR?)"
+check "nothing is written to a truncated --benchmark_out's file" test ! -e "$tmp/cut.json"
 expect_error "--planner is required" bench --scenario maze
 expect_error "'rt_fmt:preset=safe' is given twice" bench --planner rt_fmt:preset=safe \
   --planner rt_fmt:preset=safe --scenario maze
