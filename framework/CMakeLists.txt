@@ -14,6 +14,7 @@ add_library(rtplan_framework SHARED
   src/obstacles.cpp
   src/kd_tree_index.cpp
   src/cell_ordered_points.cpp
+  src/scratch_vector.cpp
   src/planner.cpp
   src/robot_motion.cpp
   src/trial_simulation.cpp

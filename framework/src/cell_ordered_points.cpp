@@ -86,6 +86,16 @@ std::int32_t CellOrderedPoints::rowOf(double y) const {
 
 void CellOrderedPoints::appendWithinRadius(const Vec2& query, double radius, std::vector<Id>& out,
                                            Id exclude) const {
+  append(query, radius, out, exclude);
+}
+
+void CellOrderedPoints::appendWithinRadius(const Vec2& query, double radius, ScratchVector<Id>& out,
+                                           Id exclude) const {
+  append(query, radius, out, exclude);
+}
+
+template <class Vector>
+void CellOrderedPoints::append(const Vec2& query, double radius, Vector& out, Id exclude) const {
   if (xs_.empty() || !(radius > 0.0)) {
     return;
   }

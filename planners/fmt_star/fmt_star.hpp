@@ -18,6 +18,7 @@
 #include "rtplan/framework/planner.hpp"
 #include "rtplan/framework/registry.hpp"
 #include "rtplan/framework/rng.hpp"
+#include "rtplan/framework/scratch_vector.hpp"
 #include "rtplan/framework/tree_observation.hpp"
 #include "rtplan/planner_kit/batch_planner.hpp"
 
@@ -90,7 +91,7 @@ class FmtStar final : public planner_kit::BatchPlanner, public TreeObservable {
   std::vector<std::int32_t> parent_;
   // Near(v) of every queried node, packed: neighborStart_[v] into neighborArena_, and
   // neighborCount_[v] = kUnknown until queried (no per-node allocation).
-  std::vector<Id> neighborArena_;
+  ScratchVector<Id> neighborArena_;  // on huge pages, grown without zero-filling (9 MB at 45k)
   std::vector<std::uint32_t> neighborStart_;
   std::vector<std::uint32_t> neighborCount_;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open_;

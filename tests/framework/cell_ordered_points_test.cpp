@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "rtplan/framework/neighbor_index.hpp"
 #include "rtplan/framework/rng.hpp"
+#include "rtplan/framework/scratch_vector.hpp"
 
 namespace rtplan {
 namespace {
@@ -91,6 +93,44 @@ TEST(CellOrderedPoints, HalfRadiusCellsScanAboutTwiceTheBallsPoints) {
   const double ratio = static_cast<double>(grid.pointsScanned()) / static_cast<double>(found);
   EXPECT_GT(ratio, 1.0);
   EXPECT_LT(ratio, 2.6);
+}
+
+TEST(CellOrderedPoints, AScratchVectorGetsTheSameHitsAsAStdVector) {
+  // FMT*'s arena: one ScratchVector that every query appends to; a std::vector as the oracle.
+  Rng rng(11);
+  const std::vector<Vec2> points = mixedPoints(rng, 3000);
+  const CellOrderedPoints grid(points, 0.25);
+  ScratchVector<CellOrderedPoints::Id> arena;
+  std::vector<CellOrderedPoints::Id> oracle;
+  for (int q = 0; q < 2000; ++q) {
+    const auto at = static_cast<CellOrderedPoints::Id>(rng.uniformInt(0, 2999));
+    const double radius = rng.uniform(0.0, 1.5);
+    grid.appendWithinRadius(grid.point(at), radius, arena, at);
+    grid.appendWithinRadius(grid.point(at), radius, oracle, at);
+  }
+  ASSERT_GT(oracle.size(), 100000U);  // past the large-block size: huge-page blocks too
+  ASSERT_TRUE(std::equal(arena.begin(), arena.end(), oracle.begin(), oracle.end()));
+}
+
+TEST(ScratchVector, KeepsItsContentsAcrossSmallAndLargeBlocks) {
+  // Grown from operator new's blocks into huge-page blocks and shrunk back: every element
+  // written stays, as in a std::vector. A large block starts on a huge-page boundary.
+  ScratchVector<std::uint32_t> v;
+  std::vector<std::uint32_t> oracle;
+  for (std::uint32_t i = 0; i < 400000; ++i) {  // 1.6 MB: several reallocations
+    v.push_back(i * 2654435761U);
+    oracle.push_back(i * 2654435761U);
+  }
+  ASSERT_GE(v.capacity() * sizeof(std::uint32_t), detail::kLargeBlock);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(v.data()) % detail::kHugePage, 0U);
+  EXPECT_EQ(v.size(), oracle.size());
+  EXPECT_TRUE(std::equal(v.begin(), v.end(), oracle.begin()));
+  v.resize(1000);
+  v.shrink_to_fit();
+  EXPECT_LT(v.capacity() * sizeof(std::uint32_t), detail::kLargeBlock);
+  EXPECT_TRUE(std::equal(v.begin(), v.end(), oracle.begin()));
+  ScratchVector<std::uint32_t> copy = v;
+  EXPECT_EQ(copy, v);
 }
 
 TEST(CellOrderedPoints, RejectsABadCellSizeAndHandlesNoPoints) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "rtplan/framework/geometry.hpp"
+#include "rtplan/framework/scratch_vector.hpp"
 
 namespace rtplan {
 
@@ -38,6 +39,10 @@ class CellOrderedPoints {
   /// `out` to keep it from reallocating.
   void appendWithinRadius(const Vec2& query, double radius, std::vector<Id>& out,
                           Id exclude = kNoId) const;
+  /// The same into a scratch buffer (scratch_vector.hpp), which grows without zero-filling
+  /// the candidates' slots.
+  void appendWithinRadius(const Vec2& query, double radius, ScratchVector<Id>& out,
+                          Id exclude = kNoId) const;
 
   /// Points whose distance was computed by the queries so far (the work measure).
   std::uint64_t pointsScanned() const { return pointsScanned_; }
@@ -45,6 +50,8 @@ class CellOrderedPoints {
   std::int32_t rows() const { return rows_; }
 
  private:
+  template <class Vector>
+  void append(const Vec2& query, double radius, Vector& out, Id exclude) const;
   std::int32_t columnOf(double x) const;
   std::int32_t rowOf(double y) const;
 
