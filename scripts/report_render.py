@@ -19,11 +19,16 @@ def md_escape(text: str) -> str:
     return re.sub(r"([\\*_|<>])", r"\\\1", str(text)).replace("\n", " ")
 
 
+# A link to an anchor or a replay page, [text](#x) or [text](replays/x.html). The text may hold
+# balanced brackets, as a variant scene's name does ("Scene maze[walk_rate_hz=200]").
+LINK_TEXT = r"(?:[^\[\]]|\[[^\[\]]*\])*"
+LINK_TARGET = r"(?:#|replays/)[^)]*"
+
+
 def md_inline(text: str) -> str:
-    """Escapes text outside `code` spans and [links](#x) or [links](replays/x.html), which
-    pass through."""
-    parts = re.split(r"(`[^`]*`|\[[^\]]*\]\((?:#|replays/)[^)]*\))", text)
-    return "".join(p if p.startswith(("`", "[")) else md_escape(p) for p in parts)
+    """Escapes text outside `code` spans and links, which pass through."""
+    parts = re.split(rf"(`[^`]*`|\[{LINK_TEXT}\]\({LINK_TARGET}\))", text)
+    return "".join(p if i % 2 else md_escape(p) for i, p in enumerate(parts))  # odd: matches
 
 
 def md_table(table: Table) -> list[str]:
@@ -89,7 +94,7 @@ def html_inline(text: str) -> str:
     replay pages ([text](replays/x.html)) become <a>."""
     out = html.escape(text, quote=False)
     out = re.sub(r"`([^`]*)`", r"<code>\1</code>", out)
-    return re.sub(r"\[([^\]]*)\]\(((?:#|replays/)[^)]*)\)", r'<a href="\2">\1</a>', out)
+    return re.sub(rf"\[({LINK_TEXT})\]\(({LINK_TARGET})\)", r'<a href="\2">\1</a>', out)
 
 
 def html_table(table: Table) -> str:

@@ -438,6 +438,13 @@ def check_walk_rate_section(ctx: dict) -> None:
     assert "Scenes run in Exp 3 without walk-rate variants in this sweep: wall." in rates
     variant = section(md, "## Scene maze[walk\\_rate\\_hz=200]")
     assert "(#walk-rate)" in variant and "### Figures" not in variant, variant
+    # The contents link to a variant's section, whose name has brackets, in both formats.
+    contents = next(line for line in md.splitlines() if line.startswith("Contents: "))
+    assert "[Scene maze[walk_rate_hz=200]](#scene-maze_walk_rate_hz_200)" in contents, contents
+    html_text = (out / "report.html").read_text()
+    assert ('<a href="#scene-maze_walk_rate_hz_200">Scene maze[walk_rate_hz=200]</a>'
+            in html_text)
+    assert 'id="scene-maze_walk_rate_hz_200"' in html_text
     figures = sorted(p.name for p in (out / "figures").iterdir())
     assert figures == ["maze_success.svg", "mine_success.svg", "wall_success.svg"], figures
 
