@@ -56,13 +56,16 @@ Summary summarize(const std::vector<double>& values, std::uint64_t seed, int res
     s.bootstrap95 = {kNaN, kNaN};
     return s;
   }
-  s.mean = mean(values);
-  s.median = quantile(values, 0.5);
-  if (values.size() < 2) {
-    // One value: no spread to estimate, and every resample would repeat it anyway.
+  if (std::all_of(values.begin(), values.end(), [&](double v) { return v == values.front(); })) {
+    // One value, or the same value every time (RT-RRT*'s planning time in a sweep, say): no
+    // spread, and every resample repeats it. Said exactly: summing and dividing would leave
+    // the mean an ulp off the value and a spread of 1e-16 instead of 0.
+    s.mean = s.median = values.front();
     s.bootstrap95 = {s.mean, s.mean};
     return s;
   }
+  s.mean = mean(values);
+  s.median = quantile(values, 0.5);
   double squares = 0.0;
   for (const double v : values) {
     squares += (v - s.mean) * (v - s.mean);

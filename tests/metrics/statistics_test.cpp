@@ -61,6 +61,16 @@ TEST(Summarize, SmallSamples) {
   EXPECT_DOUBLE_EQ(one.bootstrap95.lo, 3.5);
   EXPECT_DOUBLE_EQ(one.bootstrap95.hi, 3.5);
 
+  // The same value 50 times: exactly that value, no spread, a zero-width interval (a sum
+  // and a division would leave 2.82 an ulp off and the sd at about 1e-15).
+  const Summary same = summarize(std::vector<double>(50, 2.82), 7);
+  EXPECT_EQ(same.n, 50U);
+  EXPECT_EQ(same.mean, 2.82);
+  EXPECT_EQ(same.median, 2.82);
+  EXPECT_EQ(same.sd, 0.0);
+  EXPECT_EQ(same.bootstrap95.lo, 2.82);
+  EXPECT_EQ(same.bootstrap95.hi, 2.82);
+
   const Summary none = summarize({}, 7);
   EXPECT_EQ(none.n, 0U);
   EXPECT_TRUE(std::isnan(none.mean));
