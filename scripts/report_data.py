@@ -198,6 +198,15 @@ def group_from_trials(key: tuple, members: list[dict]) -> dict:
             "planning_time_vs_cost": None, "from_trials_only": True}
 
 
+def group_sort_key(data: Dataset):
+    """Orders group keys (scenario, experiment, config, samples) as the report's sections do:
+    scenes and configurations in the data's order, experiments and sample counts by number."""
+    scenes = {s: i for i, s in enumerate(data.scenarios)}
+    configs = {c: i for i, c in enumerate(data.configs)}
+    return lambda k: (scenes.get(k[0], len(scenes)), str(k[0]), k[1] or 0,
+                      configs.get(k[2], len(configs)), str(k[2]), k[3] or 0)
+
+
 def groups_of(data: Dataset, scenario: str, experiment: int) -> list[dict]:
     """The groups of one scene and experiment, ordered by config then samples."""
     found = [g for (s, e, _, _), g in data.groups.items() if s == scenario and e == experiment]

@@ -12,7 +12,8 @@ from pathlib import Path
 from typing import Any, Optional
 
 from report_data import (STATUSES, SUCCESS_STATUS, Dataset, describe_key, experiments_of,
-                         finite, group_key, groups_of, interval, metric_stats, slug, unique)
+                         finite, group_key, group_sort_key, groups_of, interval, metric_stats,
+                         slug, unique)
 
 EXPERIMENT_NAMES = {
     1: "Exp 1 (non-real-time baseline)",
@@ -381,7 +382,7 @@ def scene_blocks(data: Dataset, scenario: str, figures: list[Figure]) -> list:
 def collision_blocks(data: Dataset) -> list:
     """Collisions per group by class (summary.json's `collisions`); nothing without any."""
     rows = []
-    for key in sorted(data.groups, key=lambda k: tuple(str(x) for x in k)):
+    for key in sorted(data.groups, key=group_sort_key(data)):
         counts = data.groups[key].get("collisions") or {}
         avoidable, unavoidable = counts.get("avoidable", 0), counts.get("unavoidable", 0)
         if avoidable or unavoidable:
@@ -472,7 +473,7 @@ def leg_blocks(data: Dataset) -> list:
     """Goal sequences: planning time per leg (summary.json's `legs`); the second leg against
     the first shows tree reuse. Nothing when no group has more than one leg."""
     rows = []
-    for key in sorted(data.groups, key=lambda k: tuple(str(x) for x in k)):
+    for key in sorted(data.groups, key=group_sort_key(data)):
         legs = data.groups[key].get("legs") or []
         if len(legs) < 2:
             continue

@@ -406,6 +406,26 @@ def check_traffic_sections(ctx: dict) -> None:
     assert "(#walk-rate)" in md and "(#collisions)" in md and "(#legs)" in md
 
 
+def check_collision_rows_in_order(ctx: dict) -> None:
+    """The collisions table orders sample counts by number (500 before 1500), as the scene
+    tables do; it once sorted them as text."""
+    trials, groups = [], []
+    for samples in (1500, 500):
+        members = [make_trial("maze", 3, CONFIGS[0], samples, r) for r in range(REPS)]
+        group = make_group(("maze", 3, CONFIGS[0][0], samples), members)
+        group["collisions"] = {"avoidable": 1, "unavoidable": samples // 500}
+        trials += members
+        groups.append(group)
+    summary = {"format": "rtplan-summary/2", "groups": groups, "comparisons": [],
+               "configs": [], "claim_sets": [], "claims": []}
+    out = write_dir(ctx["tmp"] / "collision_order", trials, summary)
+    result = run_report(out)
+    assert result.returncode == 0, result.stderr
+    collisions = section((out / "report.md").read_text(), "## Collisions")
+    rows = [line.split(" | ")[3] for line in collisions.splitlines() if line.startswith("| maze")]
+    assert rows == ["500", "1500"], rows
+
+
 def check_walk_rate_section(ctx: dict) -> None:
     """The paper suite's shape: maze and mine in Exp 3 at two sample counts, the maze's
     walk-rate variants at one (RT-FMT only), and one more scene. The table has one row per
@@ -516,7 +536,8 @@ CHECKS = [check_full_report, check_header, check_config_table, check_group_rows,
           check_error_visible, check_comparisons, check_claims_last, check_figures,
           check_ellipses_from_summary, check_html_tables, check_partial_dir, check_empty_dir,
           check_truncated_last_line, check_bad_inputs, check_deterministic,
-          check_traffic_sections, check_walk_rate_section, check_replay_links,
+          check_traffic_sections, check_collision_rows_in_order, check_walk_rate_section,
+          check_replay_links,
           check_realtime_overview, check_tick_clock_note]
 
 
