@@ -177,7 +177,7 @@ RtFmt::NeighborRange RtFmt::near(Id x) {
     for (Id& y : nearScratch_) {
       y = drawId_[y];
     }
-    planner_kit::insertionSort(nearScratch_.begin(), nearScratch_.end());
+    planner_kit::sortIds(nearScratch_.begin(), nearScratch_.end());
     for (Id& y : nearScratch_) {
       y = nodeOfDraw_[y];
     }

@@ -202,7 +202,7 @@ void GridTreeIndex::appendInBall(std::int32_t cell, double qx, double qy, double
     }
   }
   if (idOrder && runs > 1) {  // the whole cell scanned in id order would give the hits so
-    planner_kit::insertionSort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+    planner_kit::sortIds(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
   }
 }
 
