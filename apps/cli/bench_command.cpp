@@ -25,47 +25,6 @@
 namespace rtplan::cli {
 namespace {
 
-struct PlannerSpec {
-  std::string name;
-  ParamOverrides params;
-  std::string label;  ///< NAME, or NAME:key=value,... with the keys in order
-};
-
-/// "NAME" or "NAME:key=value,key=value", merged with the --set assignments.
-PlannerSpec parsePlannerSpec(const std::string& text, const std::vector<std::string>& sets) {
-  PlannerSpec spec;
-  const std::size_t colon = text.find(':');
-  spec.name = text.substr(0, colon);
-  std::vector<std::string> assignments = sets;
-  if (colon != std::string::npos) {
-    const std::string list = text.substr(colon + 1);
-    if (list.empty()) {
-      throw ConfigError(fmt::format("--planner '{}': no parameters after ':'", text));
-    }
-    std::size_t begin = 0;
-    for (;;) {
-      const std::size_t comma = list.find(',', begin);
-      assignments.push_back(list.substr(begin, comma - begin));
-      if (comma == std::string::npos) {
-        break;
-      }
-      begin = comma + 1;
-    }
-  }
-  try {
-    spec.params = parseSets(assignments);
-  } catch (const ConfigError& e) {
-    throw ConfigError(fmt::format("--planner '{}': {}", text, e.what()));
-  }
-  spec.label = spec.name;
-  const char* separator = ":";
-  for (const auto& [key, value] : spec.params) {
-    spec.label += fmt::format("{}{}={}", separator, key, value);
-    separator = ",";
-  }
-  return spec;
-}
-
 /// Builds one case and checks it as a trial would: the planner's set-up on this scene with these
 /// parameters, as a whole trial's set-up (experiment included) when the tick cases run.
 bench::PlannerBenchCase makeCase(const Registries& registries, const PlannerSpec& spec,

@@ -72,6 +72,41 @@ ParamOverrides parseSets(const std::vector<std::string>& sets) {
   return overrides;
 }
 
+/// "NAME" or "NAME:key=value,key=value", merged with the --set assignments.
+PlannerSpec parsePlannerSpec(const std::string& text, const std::vector<std::string>& sets) {
+  PlannerSpec spec;
+  const std::size_t colon = text.find(':');
+  spec.name = text.substr(0, colon);
+  std::vector<std::string> assignments = sets;
+  if (colon != std::string::npos) {
+    const std::string list = text.substr(colon + 1);
+    if (list.empty()) {
+      throw ConfigError(fmt::format("--planner '{}': no parameters after ':'", text));
+    }
+    std::size_t begin = 0;
+    for (;;) {
+      const std::size_t comma = list.find(',', begin);
+      assignments.push_back(list.substr(begin, comma - begin));
+      if (comma == std::string::npos) {
+        break;
+      }
+      begin = comma + 1;
+    }
+  }
+  try {
+    spec.params = parseSets(assignments);
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("--planner '{}': {}", text, e.what()));
+  }
+  spec.label = spec.name;
+  const char* separator = ":";
+  for (const auto& [key, value] : spec.params) {
+    spec.label += fmt::format("{}{}={}", separator, key, value);
+    separator = ",";
+  }
+  return spec;
+}
+
 namespace {
 
 /// "builtin 0.1.0" or "plugin <name> <version>, <library>".
@@ -243,28 +278,51 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
 }
 
 void compare(const Registries& registries, const CompareOptions& options, std::ostream& out) {
-  // Resolve every name before printing anything, so a typo fails at once.
+  // Resolve every scene, planner and parameter before printing anything, so a typo fails at
+  // once.
   std::vector<Scenario> scenarios;
   for (const std::string& name : options.scenarios) {
     scenarios.push_back(environments::resolveScenario(registries.environments, name));
   }
-  for (const std::string& name : options.planners) {
-    registries.planners.get(name);
+  std::vector<PlannerSpec> specs;
+  for (const std::string& text : options.planners) {
+    specs.push_back(parsePlannerSpec(text, {}));
+    for (std::size_t j = 0; j + 1 < specs.size(); ++j) {
+      if (specs[j].label == specs.back().label) {
+        throw ConfigError(fmt::format("--planner: '{}' is given twice", specs.back().label));
+      }
+    }
+    const PlannerEntry& entry = registries.planners.get(specs.back().name);
+    for (const Scenario& scenario : scenarios) {
+      try {
+        makePlanner(entry, scenario, options.samples, 1, specs.back().params);
+      } catch (const ConfigError& e) {
+        throw ConfigError(fmt::format("{} on {}: {}", specs.back().label, scenario.name, e.what()));
+      }
+    }
   }
   const Experiment experiment = parseExperiment(options.experiment);
+  std::size_t sceneWidth = 8;
+  for (const std::string& name : options.scenarios) {
+    sceneWidth = std::max(sceneWidth, name.size());
+  }
+  std::size_t plannerWidth = 10;
+  for (const PlannerSpec& spec : specs) {
+    plannerWidth = std::max(plannerWidth, spec.label.size());
+  }
   fmt::print(out,
              "experiment {}, {} samples, seeds 1..{} (costs in m, times in s; means as in "
              "summary.json: executed cost over the trials that reached the goal, planned cost and "
              "planning times over the trials that found a complete path)\n\n",
              options.experiment, options.samples, options.seeds);
-  fmt::print(out, "| {:<8} | {:<10} | {:>7} | {:>12} | {:>13} | {:>13} | {:>12} | {:>15} |\n",
-             "scenario", "planner", "reached", "planned cost", "executed cost", "planning time",
-             "planning cpu", "tick cpu p99 us");
-  fmt::print(out, "|{:-<10}|{:-<12}|{:->9}|{:->14}|{:->15}|{:->15}|{:->14}|{:->17}|\n", "", "", "",
-             "", "", "", "", "");
+  fmt::print(out, "| {:<{}} | {:<{}} | {:>7} | {:>12} | {:>13} | {:>13} | {:>12} | {:>15} |\n",
+             "scenario", sceneWidth, "planner", plannerWidth, "reached", "planned cost",
+             "executed cost", "planning time", "planning cpu", "tick cpu p99 us");
+  fmt::print(out, "|{:-<{}}|{:-<{}}|{:->9}|{:->14}|{:->15}|{:->15}|{:->14}|{:->17}|\n", "",
+             sceneWidth + 2, "", plannerWidth + 2, "", "", "", "", "", "");
   for (std::size_t s = 0; s < scenarios.size(); ++s) {
-    for (const std::string& plannerName : options.planners) {
-      const PlannerEntry& planner = registries.planners.get(plannerName);
+    for (const PlannerSpec& spec : specs) {
+      const PlannerEntry& planner = registries.planners.get(spec.name);
       // One cell is one summary group: the trials go through the summary code of
       // summary.json, as standalone records (the planner is the configuration).
       std::vector<metrics::SuiteTrial> trials;
@@ -273,6 +331,7 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
         config.experiment = experiment;
         config.samples = options.samples;
         config.seed = seed;
+        config.plannerParams = spec.params;
         metrics::SuiteTrial trial;
         trial.record = runTrial(scenarios[s], planner, config).record;
         trials.push_back(std::move(trial));
@@ -283,11 +342,12 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
         const metrics::Summary& m = g.metrics.at(metric);
         return m.n == 0 ? std::string("-") : fmt::format("{:.3f}", m.mean);
       };
-      fmt::print(
-          out, "| {:<8} | {:<10} | {:>7} | {:>12} | {:>13} | {:>13} | {:>12} | {:>15.1f} |\n",
-          options.scenarios[s], plannerName, fmt::format("{}/{}", g.successes, g.trials.size()),
-          mean("planned_cost"), mean("executed_cost"), mean("planning_time_s"),
-          mean("planning_cpu_s"), g.metrics.at("tick_cpu_p99_us").median);
+      fmt::print(out,
+                 "| {:<{}} | {:<{}} | {:>7} | {:>12} | {:>13} | {:>13} | {:>12} | {:>15.1f} |\n",
+                 options.scenarios[s], sceneWidth, spec.label, plannerWidth,
+                 fmt::format("{}/{}", g.successes, g.trials.size()), mean("planned_cost"),
+                 mean("executed_cost"), mean("planning_time_s"), mean("planning_cpu_s"),
+                 g.metrics.at("tick_cpu_p99_us").median);
     }
   }
   out << "\ntick cpu p99: the median over trials of each trial's 99th-percentile tick CPU time.\n";

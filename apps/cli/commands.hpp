@@ -34,6 +34,7 @@ struct RunOptions {
 
 struct CompareOptions {
   std::vector<std::string> scenarios{"maze", "mine", "wall"};
+  /// Planner specs (parsePlannerSpec): "NAME" or "NAME:key=value,key=value".
   std::vector<std::string> planners{"fmt_star", "rrt_star"};
   std::size_t samples = 1500;
   int experiment = 1;
@@ -42,6 +43,15 @@ struct CompareOptions {
 
 /// key=value assignments (--set, --scenario-set); a key given twice is a ConfigError.
 ParamOverrides parseSets(const std::vector<std::string>& sets);
+
+/// A planner with parameters, as `bench --planner` and `compare --planner` take it.
+struct PlannerSpec {
+  std::string name;
+  ParamOverrides params;
+  std::string label;  ///< NAME, or NAME:key=value,... with the keys in order
+};
+/// "NAME" or "NAME:key=value,key=value", merged with the --set assignments `sets`.
+PlannerSpec parsePlannerSpec(const std::string& text, const std::vector<std::string>& sets);
 
 void listPlugins(const Registries& registries, const std::vector<LoadedPlugin>& plugins,
                  std::ostream& out);

@@ -199,6 +199,14 @@ int runCommandLine(int argc, char** argv) {
       app.add_subcommand("compare", "run planners on scenarios and print a comparison table");
   compareCmd->add_option("--scenarios", compare.scenarios, "scenario names")->delimiter(',');
   compareCmd->add_option("--planners", compare.planners, "planner names")->delimiter(',');
+  // As bench takes them: one per flag, so that a planner's parameters may hold commas.
+  std::vector<std::string> comparePlanners;
+  std::vector<std::string> compareScenarios;
+  compareCmd->add_option("--planner", comparePlanners,
+                         "planner, or planner:key=value,key=value (repeatable; with --planners: "
+                         "after them)");
+  compareCmd->add_option("--scenario", compareScenarios,
+                         "scenario name or file (repeatable; with --scenarios: after them)");
   addSamplesOption(*compareCmd, compare.samples, "sample budget");
   compareCmd->add_option("--experiment", compare.experiment, "1, 2 or 3")->check(CLI::Range(1, 3));
   compareCmd->add_option("--seeds", compare.seeds, "trials per cell (seeds 1..N)")
@@ -319,6 +327,16 @@ int runCommandLine(int argc, char** argv) {
     } else if (runCmd->parsed()) {
       rtplan::cli::run(registries, run, std::cout);
     } else if (compareCmd->parsed()) {
+      // --planner and --scenario add to --planners and --scenarios, or replace the defaults.
+      const auto merge = [&](const char* listFlag, std::vector<std::string>& list,
+                             const std::vector<std::string>& more) {
+        if (!more.empty() && compareCmd->count(listFlag) == 0) {
+          list.clear();
+        }
+        list.insert(list.end(), more.begin(), more.end());
+      };
+      merge("--planners", compare.planners, comparePlanners);
+      merge("--scenarios", compare.scenarios, compareScenarios);
       rtplan::cli::compare(registries, compare, std::cout);
     } else if (experimentCmd->parsed() && !emit.empty()) {
       if (experimentCmd->count("--shard") != 0) {

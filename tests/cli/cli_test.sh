@@ -167,4 +167,26 @@ else
   failures=$((failures + 1))
 fi
 
+# compare: one row per scene and planner spec, in the given order; a spec's parameters reach
+# its trials (the safe preset drives the narrow passage that the authors' RT-FMT does not);
+# --planner and --scenario add to --planners and --scenarios.
+"$rtplan" compare --planner rt_fmt --planner rt_fmt:preset=safe,gamma_s=1.3 \
+  --scenario narrow_passage --experiment 3 --samples 1500 --seeds 2 >"$tmp/compare" 2>"$tmp/err"
+code=$?
+check "compare with planner specs exits 0 ($(cat "$tmp/err"))" test "$code" -eq 0
+rows=$(grep '^| narrow_passage ' "$tmp/compare" | awk -F'|' '{gsub(/ /, "", $3); print $3 ":" $4}' |
+  tr -d ' ' | paste -sd' ')
+check "compare prints one row per spec, its label and its successes: $rows" \
+  test "$rows" = "rt_fmt:0/2 rt_fmt:gamma_s=1.3,preset=safe:2/2"
+"$rtplan" compare --planners fmt_star --planner rrt_star --scenarios wall --scenario maze \
+  --samples 500 --seeds 1 >"$tmp/compare2" 2>"$tmp/err"
+rows=$(grep -E '^\| (wall|maze) ' "$tmp/compare2" | awk -F'|' '{print $2 $3}' | tr -s ' ' |
+  paste -sd',')
+check "--planner and --scenario come after --planners and --scenarios: $rows" \
+  test "$rows" = " wall fmt_star , wall rrt_star , maze fmt_star , maze rrt_star "
+expect_error "parameter 'preset': expected one of" compare --planner rt_fmt:preset=nope \
+  --scenario maze
+expect_error "'rt_fmt' is given twice" compare --planner rt_fmt --planner rt_fmt --scenario maze
+expect_error "unknown scenario 'nowhere'" compare --planner rt_fmt --scenario nowhere
+
 finish cli
