@@ -179,29 +179,8 @@ int bench(const Registries& registries, const BenchOptions& options) {
       }
     }
   }
-  std::vector<PlannerSpec> specs;
-  for (const std::string& text : options.planners) {
-    specs.push_back(parsePlannerSpec(text, options.plannerSets));
-  }
-  std::vector<Scenario> scenarios;
-  for (const std::string& name : options.scenarios) {
-    scenarios.push_back(environments::resolveScenario(registries.environments, name));
-  }
-  // Two equal cases would get one name.
-  for (std::size_t i = 0; i < specs.size(); ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      if (specs[i].label == specs[j].label) {
-        throw ConfigError(fmt::format("--planner: '{}' is given twice", specs[i].label));
-      }
-    }
-  }
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      if (scenarios[i].name == scenarios[j].name) {
-        throw ConfigError(fmt::format("--scenario: '{}' is given twice", scenarios[i].name));
-      }
-    }
-  }
+  const std::vector<PlannerSpec> specs = parsePlannerSpecs(options.planners, options.plannerSets);
+  const std::vector<Scenario> scenarios = resolveScenarios(registries, options.scenarios);
   std::vector<std::size_t> budgets = options.samples;
   std::sort(budgets.begin(), budgets.end());
   if (std::adjacent_find(budgets.begin(), budgets.end()) != budgets.end()) {

@@ -107,6 +107,34 @@ PlannerSpec parsePlannerSpec(const std::string& text, const std::vector<std::str
   return spec;
 }
 
+std::vector<PlannerSpec> parsePlannerSpecs(const std::vector<std::string>& texts,
+                                           const std::vector<std::string>& sets) {
+  std::vector<PlannerSpec> specs;
+  for (const std::string& text : texts) {
+    specs.push_back(parsePlannerSpec(text, sets));
+    for (std::size_t j = 0; j + 1 < specs.size(); ++j) {
+      if (specs[j].label == specs.back().label) {
+        throw ConfigError(fmt::format("--planner: '{}' is given twice", specs.back().label));
+      }
+    }
+  }
+  return specs;
+}
+
+std::vector<Scenario> resolveScenarios(const Registries& registries,
+                                       const std::vector<std::string>& names) {
+  std::vector<Scenario> scenarios;
+  for (const std::string& name : names) {
+    scenarios.push_back(environments::resolveScenario(registries.environments, name));
+    for (std::size_t j = 0; j + 1 < scenarios.size(); ++j) {
+      if (scenarios[j].name == scenarios.back().name) {
+        throw ConfigError(fmt::format("--scenario: '{}' is given twice", scenarios.back().name));
+      }
+    }
+  }
+  return scenarios;
+}
+
 namespace {
 
 /// "builtin 0.1.0" or "plugin <name> <version>, <library>".
@@ -280,24 +308,15 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
 void compare(const Registries& registries, const CompareOptions& options, std::ostream& out) {
   // Resolve every scene, planner and parameter before printing anything, so a typo fails at
   // once.
-  std::vector<Scenario> scenarios;
-  for (const std::string& name : options.scenarios) {
-    scenarios.push_back(environments::resolveScenario(registries.environments, name));
-  }
-  std::vector<PlannerSpec> specs;
-  for (const std::string& text : options.planners) {
-    specs.push_back(parsePlannerSpec(text, {}));
-    for (std::size_t j = 0; j + 1 < specs.size(); ++j) {
-      if (specs[j].label == specs.back().label) {
-        throw ConfigError(fmt::format("--planner: '{}' is given twice", specs.back().label));
-      }
-    }
-    const PlannerEntry& entry = registries.planners.get(specs.back().name);
+  const std::vector<Scenario> scenarios = resolveScenarios(registries, options.scenarios);
+  const std::vector<PlannerSpec> specs = parsePlannerSpecs(options.planners, {});
+  for (const PlannerSpec& spec : specs) {
+    const PlannerEntry& entry = registries.planners.get(spec.name);
     for (const Scenario& scenario : scenarios) {
       try {
-        makePlanner(entry, scenario, options.samples, 1, specs.back().params);
+        makePlanner(entry, scenario, options.samples, 1, spec.params);
       } catch (const ConfigError& e) {
-        throw ConfigError(fmt::format("{} on {}: {}", specs.back().label, scenario.name, e.what()));
+        throw ConfigError(fmt::format("{} on {}: {}", spec.label, scenario.name, e.what()));
       }
     }
   }

@@ -8,6 +8,7 @@
 #include "rtplan/framework/params.hpp"
 #include "rtplan/framework/plugin_loader.hpp"
 #include "rtplan/framework/registry.hpp"
+#include "rtplan/framework/scenario.hpp"
 
 namespace rtplan::cli {
 
@@ -52,6 +53,13 @@ struct PlannerSpec {
 };
 /// "NAME" or "NAME:key=value,key=value", merged with the --set assignments `sets`.
 PlannerSpec parsePlannerSpec(const std::string& text, const std::vector<std::string>& sets);
+/// Every --planner of a command; two specs with the same label are a ConfigError (their
+/// results would carry one name).
+std::vector<PlannerSpec> parsePlannerSpecs(const std::vector<std::string>& texts,
+                                           const std::vector<std::string>& sets);
+/// Every --scenario of a command, resolved; a scene named twice is a ConfigError.
+std::vector<Scenario> resolveScenarios(const Registries& registries,
+                                       const std::vector<std::string>& names);
 
 void listPlugins(const Registries& registries, const std::vector<LoadedPlugin>& plugins,
                  std::ostream& out);

@@ -187,6 +187,8 @@ check "--planner and --scenario come after --planners and --scenarios: $rows" \
 expect_error "parameter 'preset': expected one of" compare --planner rt_fmt:preset=nope \
   --scenario maze
 expect_error "'rt_fmt' is given twice" compare --planner rt_fmt --planner rt_fmt --scenario maze
+expect_error "--scenario: 'maze' is given twice" compare --planner rt_fmt --scenarios maze \
+  --scenario maze
 expect_error "unknown scenario 'nowhere'" compare --planner rt_fmt --scenario nowhere
 
 finish cli
