@@ -209,9 +209,8 @@ def group_sort_key(data: Dataset):
 
 def groups_of(data: Dataset, scenario: str, experiment: int) -> list[dict]:
     """The groups of one scene and experiment, ordered by config then samples."""
-    found = [g for (s, e, _, _), g in data.groups.items() if s == scenario and e == experiment]
-    order = {c: i for i, c in enumerate(data.configs)}
-    return sorted(found, key=lambda g: (order.get(g["config"], len(order)), g["samples"] or 0))
+    keys = [k for k in data.groups if k[0] == scenario and k[1] == experiment]
+    return [data.groups[k] for k in sorted(keys, key=group_sort_key(data))]
 
 
 def experiments_of(data: Dataset, scenario: str) -> list[int]:
