@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "rtplan/planner_kit/morton_order.hpp"
+#include "rtplan/planner_kit/reserve.hpp"
 #include "rtplan/planner_kit/sampling.hpp"
 #include "rtplan/planner_kit/small_sort.hpp"
 
@@ -102,6 +103,13 @@ void RtFmt::setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete
       std::min(perNode, static_cast<double>(n) + 1.0) * static_cast<double>(samples.size());
   near_.reserveTouched(samples.size(),
                        static_cast<std::size_t>(std::min(entries, kReservedNeighborEntries)));
+  // The buffers that blocking and the rewiring queues fill, claimed and touched now for
+  // every node: growing one inside a tick (a large subtree blocked at once) first touched its
+  // new pages there, 10-20 page faults of about 9 us each, and made the trial's largest ticks.
+  planner_kit::reserveTouched(bfsScratch_, samples.size());
+  planner_kit::reserveTouched(blockedList_, samples.size());
+  planner_kit::reserveTouched(qObstacles_, samples.size());
+  planner_kit::reserveTouched(qRoot_, samples.size());
   root_ = static_cast<Id>(n);
   goal_ = static_cast<Id>(n + 1);
   goalPosition_ = problem_.goal;
@@ -127,7 +135,7 @@ RtFmt::Id RtFmt::addNode(const Vec2& position) {
   cost_.push_back(0.0);  // never read while the node is outside the tree
   costStamp_.push_back(0);
   visitedSweep_.push_back(0);
-  refilled_.push_back(0);
+  listed_.push_back(0);
   sensedStamp_.push_back(0);
   openSeq_.push_back(0);
   return id;

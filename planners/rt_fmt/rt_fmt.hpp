@@ -292,9 +292,12 @@ class RtFmt final : public Planner, public TreeObservable {
   std::size_t qRootHead_ = 0;
   std::vector<std::uint32_t> visitedSweep_;
   std::uint32_t sweep_ = 1;
-  std::vector<std::uint32_t> refilled_;
-  std::uint32_t refillStamp_ = 0;
-  std::vector<Id> blockedList_;  ///< blocked nodes in blocking order (may hold stale ids)
+  /// == listStamp_: in blockedList_ (the stamp moves on at each of Q_o's refills).
+  std::vector<std::uint32_t> listed_;
+  std::uint32_t listStamp_ = 1;
+  /// The nodes blocked since Q_o's last refill, in blocking order, each once (with stale ids
+  /// of nodes unblocked since).
+  std::vector<Id> blockedList_;
   std::size_t blockedCount_ = 0;
 
   // Context and path.

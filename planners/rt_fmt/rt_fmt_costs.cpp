@@ -68,7 +68,14 @@ void RtFmt::markBlocked(Id x) {
   if (blocked_[x] == 0) {
     blocked_[x] = 1;
     ++blockedCount_;
-    blockedList_.push_back(x);
+    // Q_o's refill takes the blocked nodes in the order they were first listed, so a node
+    // listed since the last refill (blocked, unblocked, now blocked again) keeps its place:
+    // the code appends it again, and the refill skipped the copy. The list then holds each
+    // node once, not one entry per blocking (18 000 entries for 4502 nodes in a maze trial).
+    if (listed_[x] != listStamp_) {
+      listed_[x] = listStamp_;
+      blockedList_.push_back(x);
+    }
   }
 }
 

@@ -87,6 +87,22 @@ std::vector<std::string> RtFmt::checkInvariants() const {
   if (blocked != blockedCount_) {
     fail(fmt::format("{} nodes are blocked but the count says {}", blocked, blockedCount_));
   }
+  // Q_o's refill list: every blocked node in it, each node once, the marks saying which.
+  std::vector<std::uint8_t> listed(blocked_.size(), 0);
+  for (const Id x : blockedList_) {
+    if (listed[x]++ != 0) {
+      fail(fmt::format("node {} is in the blocked list more than once", x));
+    }
+  }
+  for (std::size_t i = 0; i < blocked_.size(); ++i) {
+    if ((listed[i] != 0) != (listed_[i] == listStamp_)) {
+      fail(fmt::format("node {}: in the blocked list {} but marked {}", i, listed[i] != 0,
+                       listed_[i] == listStamp_));
+    }
+    if (blocked_[i] != 0 && listed[i] == 0) {
+      fail(fmt::format("node {} is blocked but not in the blocked list", i));
+    }
+  }
   if (inTree != treeSize_) {
     fail(fmt::format("tree size {} but {} nodes are in the tree", treeSize_, inTree));
   }

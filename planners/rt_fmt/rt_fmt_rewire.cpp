@@ -117,10 +117,10 @@ void RtFmt::rewireFromObstacles() {
   if (qObstaclesHead_ == qObstacles_.size()) {  // Q_o <- N_b
     qObstacles_.clear();
     qObstaclesHead_ = 0;
-    ++refillStamp_;
-    for (Id x : blockedList_) {  // the blocked ones, once each, in blocking order
-      if (blocked_[x] != 0 && refilled_[x] != refillStamp_) {
-        refilled_[x] = refillStamp_;
+    ++listStamp_;
+    for (Id x : blockedList_) {  // the blocked ones, in blocking order (each is listed once)
+      if (blocked_[x] != 0) {
+        listed_[x] = listStamp_;
         qObstacles_.push_back(x);
       }
     }

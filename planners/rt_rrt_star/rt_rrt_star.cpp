@@ -272,13 +272,12 @@ bool RtRrtStar::collisionFree(const Vec2& a, const Vec2& b) {
   return problem_.world->isSegmentFree(a, b, robotRadius_);
 }
 
-std::vector<RtRrtStar::Id> RtRrtStar::treePath(Id to) const {
-  std::vector<Id> path;
+void RtRrtStar::treePath(Id to, std::vector<Id>& path) const {
+  path.clear();
   for (Id y = to; y != kNone; y = parent_[y]) {
     path.push_back(y);
   }
   std::reverse(path.begin(), path.end());
-  return path;
 }
 
 // ---------------------------------------------------------------------------------------------

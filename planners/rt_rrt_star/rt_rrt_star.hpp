@@ -77,7 +77,8 @@ class RtRrtStar final : public Planner, public TreeObservable {
   void restartRootRewiring();
   // Algorithm 6.
   void planPathForKSteps();
-  std::vector<Id> treePath(Id to) const;
+  /// The tree path from the root to `to`, into `path` (its room reused).
+  void treePath(Id to, std::vector<Id>& path) const;
   void reserveNodes(std::size_t n);
   /// Most nodes reserved up front (about 34 MB of per-node arrays); a larger tree grows.
   static constexpr std::size_t kReservedNodesCap = std::size_t{1} << 18;

@@ -152,7 +152,8 @@ void RtRrtStar::planPathForKSteps() {
   if (h(x) < h(bestEnd_)) {
     bestEnd_ = x;
   }
-  std::vector<Id> path = treePath(bestEnd_);
+  std::vector<Id>& path = planNodes_;
+  treePath(bestEnd_, path);
   const auto firstBlocked =
       std::find_if(path.begin() + 1, path.end(), [this](Id y) { return std::isinf(cost(y)); });
   path.erase(firstBlocked, path.end());
@@ -160,7 +161,6 @@ void RtRrtStar::planPathForKSteps() {
   if (h(path.back()) >= h(root_)) {
     path.resize(1);
   }
-  planNodes_ = std::move(path);
 }
 
 void RtRrtStar::generatePath() {
@@ -170,13 +170,18 @@ void RtRrtStar::generatePath() {
     growthFinishedChecked_ = true;
     failed_ = goalNode_ == kNone;
   }
+  // A new plan in the old one's room: no allocation per tick (and no fresh pages when the
+  // path grows, only when it grows past its longest so far).
+  std::vector<Vec2> waypoints = std::move(plan_.waypoints);
+  waypoints.clear();
   plan_ = Plan{};
+  plan_.waypoints = std::move(waypoints);
   bool reachesGoal = false;
   planNodes_.clear();
   if (goalNode_ != kNone) {
     // The goal is in the tree: the tree path, cut at the last unblocked node when blocked (the
     // robot waits there for rewiring or for the obstacle to leave).
-    planNodes_ = treePath(goalNode_);
+    treePath(goalNode_, planNodes_);
     const auto firstBlocked = std::find_if(planNodes_.begin(), planNodes_.end(),
                                            [this](Id y) { return std::isinf(cost(y)); });
     reachesGoal = firstBlocked == planNodes_.end();
