@@ -23,6 +23,7 @@ add_library(rtplan_framework SHARED
   src/cpu_clock.cpp
   src/stats.cpp
   src/trial.cpp
+  src/trial_runs.cpp
   src/record_json.cpp
   src/file_io.cpp
   src/record_json_parts.cpp

@@ -236,6 +236,7 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
   ticks.tickBudgetUs = options.tickBudgetUs;
   ticks.tickClock = parseTickClock(options.tickClock).value();  // CLI11 checked the name
   ticks.wallClockCapS = options.wallClockCapS;
+  ticks.cpuRuns = options.cpuRuns;
   TrialConfig config = trialConfigWith(ticks);
   config.experiment = parseExperiment(options.experiment);
   config.samples = options.samples;
@@ -254,6 +255,9 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
       throw ConfigError(fmt::format("--replay: {}", e.what()));
     }
     result = std::move(replayed.result);
+    if (config.cpuRuns > 1) {
+      result = runTrial(scenario, planner, config);  // the record's runs, after the replay's
+    }
   }
   if (!options.svgPath.empty() || !options.pngPath.empty()) {
     const std::string svg = metrics::renderTrialSvg(scenario, result);

@@ -26,6 +26,7 @@ struct RunOptions {
   double tickBudgetUs = 0.0;             ///< > 0 selects real-time (wall-clock) mode
   std::string tickClock = "thread_cpu";  ///< TickClock name
   double wallClockCapS = 0.0;  ///< > 0: end the trial as timeout after this wall-clock time
+  std::int64_t cpuRuns = 1;    ///< > 1: the least CPU times of this many runs (TrialConfig)
   bool json = false;
   std::string svgPath;
   std::string replayPath;     ///< --replay: the trial's replay page (docs/replay.md)

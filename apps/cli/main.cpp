@@ -185,6 +185,11 @@ int runCommandLine(int argc, char** argv) {
                    "end the trial as timeout after this much wall-clock time (not reproducible)")
       ->check(kFinite)
       ->check(CLI::Range(0.0, 1e7));
+  runCmd
+      ->add_option("--cpu-runs", run.cpuRuns,
+                   "run the trial N times and keep the least CPU times (each tick's least for "
+                   "the tick percentiles); the runs' records must agree otherwise (docs/cli.md)")
+      ->check(CLI::Range(1, 1000));
   runCmd->add_flag("--json", run.json, "print the trial record as one JSON object");
   runCmd->add_option("--svg", run.svgPath, "draw the trial to this SVG file");
   runCmd->add_option("--replay", run.replayPath,

@@ -44,10 +44,13 @@ std::string scopeOf(const std::string& field, const Json& record) {
 }
 
 /// A stored fingerprint with the fields that records written before them lack, at the value
-/// those records had: their CPU times were all thread CPU time.
+/// those records had: their CPU times were all thread CPU time, of one run.
 Json withOlderDefaults(Json fingerprint) {
   if (!fingerprint.contains("tick_clock")) {
     fingerprint["tick_clock"] = toString(TickClock::kThreadCpu);
+  }
+  if (!fingerprint.contains("min_cpu_of_runs")) {
+    fingerprint["min_cpu_of_runs"] = 1;
   }
   return fingerprint;
 }
@@ -98,6 +101,7 @@ Json trialFingerprint(const Suite& suite, const Registries& registries, const Tr
       {"tick_budget_us", wallClock ? suite.trial.tickBudgetUs : 0.0},
       {"wall_clock_cap_s", suite.trial.wallClockCapS},
       {"tick_clock", toString(suite.trial.tickClock)},
+      {"min_cpu_of_runs", suite.trial.cpuRuns},
   };
   return fingerprint;
 }

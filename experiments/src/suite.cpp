@@ -424,7 +424,8 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
   if (doc.contains("trial")) {
     const Json& t = doc["trial"];
     in.keys(t, "/trial",
-            {"dt", "n_e", "time_limit_s", "tick_budget_us", "wall_clock_cap_s", "tick_clock"});
+            {"dt", "n_e", "time_limit_s", "tick_budget_us", "wall_clock_cap_s", "tick_clock",
+             "cpu_runs"});
     if (t.contains("dt")) suite.trial.dt = in.number(t["dt"], "/trial/dt", 1e-4, 1.0);
     if (t.contains("n_e"))
       suite.trial.iterationsPerTick = in.integer(t["n_e"], "/trial/n_e", 1, 1000000);
@@ -446,6 +447,15 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
     if (t.contains("wall_clock_cap_s")) {
       suite.trial.wallClockCapS =
           in.number(t["wall_clock_cap_s"], "/trial/wall_clock_cap_s", 0.0, 1e7);
+    }
+    if (t.contains("cpu_runs")) {
+      suite.trial.cpuRuns = in.integer(t["cpu_runs"], "/trial/cpu_runs", 1, 1000);
+      if (suite.trial.cpuRuns > 1 &&
+          (suite.trial.tickBudgetUs > 0.0 || suite.trial.wallClockCapS > 0.0)) {
+        in.fail("/trial/cpu_runs",
+                "more than one run needs the iterations budget and no wall-clock cap (no "
+                "tick_budget_us, no wall_clock_cap_s): their runs would not do the same work");
+      }
     }
     const double ticks = std::ceil(suite.trial.timeLimitS / suite.trial.dt);
     if (ticks > static_cast<double>(kMaxTicks)) {

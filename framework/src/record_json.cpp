@@ -106,6 +106,7 @@ nlohmann::json toJson(const TrialRecord& r) {
       {"tick_cpu_max_us", r.tickCpuMaxUs},
       {"tick_clock", r.tickClock},
       {"thread_cpu_share", r.threadCpuShare},
+      {"min_cpu_of_runs", r.minCpuOfRuns},
       {"min_clearance", orNull(r.minClearance)},
       {"legs", detail::legsJson(r.legs)},
       {"collision", detail::collisionJson(r.collision)},
@@ -162,6 +163,9 @@ TrialRecord fromJson(const json& object, std::string_view source) {
             fmt::format(R"(expected "thread_cpu" or "monotonic", found "{}")", r.tickClock));
   }
   r.threadCpuShare = object.contains("thread_cpu_share") ? in.number("thread_cpu_share") : 1.0;
+  // Optional when read: records written before a trial could be run more than once.
+  r.minCpuOfRuns =
+      object.contains("min_cpu_of_runs") ? in.integer("min_cpu_of_runs", 1, INT64_MAX) : 1;
   r.minClearance = in.numberOrNull("min_clearance");
   r.legs = detail::legsFromJson(object, source);
   r.collision = detail::collisionFromJson(object, source);

@@ -49,6 +49,13 @@ void validate(const TrialConfig& config) {
           "time_limit_s / dt must be at most 1e7 ticks");
   require(std::isfinite(config.wallClockCapS) && config.wallClockCapS >= 0.0, "wall_clock_cap_s",
           "must be >= 0 seconds");
+  require(config.cpuRuns >= 1 && config.cpuRuns <= 1000, "cpu_runs", "must be in [1, 1000]");
+  // Least times over runs only mean something when every run does the same work.
+  require(config.cpuRuns == 1 ||
+              (config.budgetMode == BudgetMode::kIterations && config.wallClockCapS == 0.0),
+          "cpu_runs",
+          "more than one run needs the iterations budget and no wall-clock cap (their runs "
+          "would not do the same work)");
 }
 
 std::vector<GoalStop> goalSequence(const Scenario& scenario) {
@@ -76,6 +83,7 @@ TrialConfig trialConfigWith(const TickSettings& settings) {
   config.timeLimitS = settings.timeLimitS;
   config.wallClockCapS = settings.wallClockCapS;
   config.tickClock = settings.tickClock;
+  config.cpuRuns = settings.cpuRuns;
   if (settings.tickBudgetUs > 0.0) {
     config.budgetMode = BudgetMode::kWallClock;
     config.tickBudgetUs = settings.tickBudgetUs;

@@ -87,6 +87,9 @@ TrialSimulation::TrialSimulation(const Scenario& scenario, const PlannerEntry& p
 TrialSimulation::~TrialSimulation() = default;
 
 double TrialSimulation::clockSeconds() const {
+  if (config_.cpuClock) {
+    return config_.cpuClock();
+  }
   return config_.tickClock == TickClock::kThreadCpu ? threadCpuSeconds() : wallSeconds();
 }
 
@@ -373,14 +376,6 @@ TrialResult TrialSimulation::result() const {
   result.finalTree = planner_->tree();
   result.tickCpuUs = tickCpuUs_;
   return result;
-}
-
-TrialResult runTrial(const Scenario& scenario, const PlannerEntry& planner,
-                     const TrialConfig& config) {
-  TrialSimulation simulation(scenario, planner, config);
-  while (simulation.step()) {
-  }
-  return simulation.result();
 }
 
 }  // namespace rtplan

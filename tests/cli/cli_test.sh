@@ -75,6 +75,32 @@ else
   echo "FAIL: --tick-trace wrote no row per tick, or rows that disagree with the record"
   failures=$((failures + 1))
 fi
+# --cpu-runs 3 runs the trial three times: the same record but for the CPU-time fields, which
+# say so, and a tick trace of each tick's least time, whose maximum is the record's.
+"$rtplan" run --scenario maze --planner rt_fmt --samples 500 --seed 3 --experiment 3 --json \
+  --time-limit 5 --cpu-runs 3 --tick-trace "$tmp/ticks3.csv" >"$tmp/runs3.json"
+if python3 - "$tmp/traced.json" "$tmp/runs3.json" "$tmp/ticks3.csv" <<'PY'
+import csv, json, sys
+one, three = (json.load(open(p)) for p in sys.argv[1:3])
+rows = list(csv.DictReader(open(sys.argv[3])))
+def strip(r):  # as rtplan::withoutCpuFields: every "_cpu_" key, nested ones (legs) too
+    if isinstance(r, dict):
+        return {k: strip(v) for k, v in r.items() if "_cpu_" not in k}
+    return [strip(v) for v in r] if isinstance(r, list) else r
+assert strip(one) == strip(three)
+assert one["min_cpu_of_runs"] == 1 and three["min_cpu_of_runs"] == 3, three["min_cpu_of_runs"]
+assert len(rows) == three["ticks"]
+assert abs(max(float(r["cpu_us"]) for r in rows) - three["tick_cpu_max_us"]) < 1e-3
+PY
+then
+  passed=$((passed + 1))
+else
+  echo "FAIL: --cpu-runs 3 changed the record beyond its CPU times, or did not say it ran 3 times"
+  failures=$((failures + 1))
+fi
+expect_error "cpu_runs: more than one run needs the iterations budget" run --scenario wall \
+  --planner rt_fmt --samples 300 --cpu-runs 2 --tick-budget-us 200
+expect_error "--cpu-runs: Value 0 not in range" run --scenario wall --planner rt_fmt --cpu-runs 0
 # Whole outputs, not pipes into grep -q: grep stops reading at the first match, and with
 # pipefail rtplan's failed write to the closed pipe (a long list) would fail the check.
 if grep -q "fmt_star" <<<"$("$rtplan" list)" && grep -q "gamma_s" <<<"$("$rtplan" describe fmt_star)"; then

@@ -196,6 +196,38 @@ TEST(Runner, TheTickClockIsASuiteSettingAndPartOfTheFingerprint) {
               HasSubstr(R"(/trial/tick_clock: expected "thread_cpu" or "monotonic", found "tsc")"));
 }
 
+TEST(Runner, CpuRunsAreASuiteSettingAndPartOfTheFingerprint) {
+  std::string text = kSmallSuite;
+  text.replace(text.find(R"("time_limit_s": 60)"), 18, R"("time_limit_s": 60, "cpu_runs": 2)");
+  const Suite twice = parseSuite(text, "small.json", testing::builtins());
+  EXPECT_EQ(twice.trial.cpuRuns, 2);
+  EXPECT_EQ(smallSuite().trial.cpuRuns, 1);
+  const fs::path dir = freshTempDir("rtplan_test_cpu_runs");
+  runSuite(twice, testing::builtins(), dir.string(), quietOptions(2));
+  const fs::path onceDir = freshTempDir("rtplan_test_cpu_runs_once");
+  runSuite(smallSuite(), testing::builtins(), onceDir.string(), quietOptions(2));
+  const std::vector<StoredTrial> trials = readTrials((dir / "trials.jsonl").string());
+  ASSERT_EQ(trials.size(), 12U);
+  for (const StoredTrial& t : trials) {
+    EXPECT_EQ(t.json.at("min_cpu_of_runs"), 2);
+    EXPECT_EQ(t.json.at("fingerprint").at("min_cpu_of_runs"), 2);
+  }
+  EXPECT_EQ(readTrials((onceDir / "trials.jsonl").string()).front().json.at("min_cpu_of_runs"), 1);
+  // The same trials, CPU times aside (the fingerprint's run count is one of them).
+  EXPECT_EQ(comparable(dir), comparable(onceDir));
+  // Least times of two runs must not be mixed with single runs' times in one sweep.
+  EXPECT_THAT([&] { runSuite(smallSuite(), testing::builtins(), dir.string(), quietOptions(2)); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("min_cpu_of_runs was 2, now 1")));
+  std::string zero = kSmallSuite;
+  zero.replace(zero.find(R"("time_limit_s": 60)"), 18, R"("time_limit_s": 60, "cpu_runs": 0)");
+  EXPECT_THAT(suiteError(zero), HasSubstr("/trial/cpu_runs"));
+  std::string wall = kSmallSuite;
+  wall.replace(wall.find(R"("time_limit_s": 60)"), 18,
+               R"("time_limit_s": 60, "cpu_runs": 3, "tick_budget_us": 500)");
+  EXPECT_THAT(suiteError(wall), HasSubstr("/trial/cpu_runs: more than one run needs the "
+                                          "iterations budget"));
+}
+
 TEST(Runner, ResultsDoNotDependOnTheNumberOfJobs) {
   const Suite suite = smallSuite();
   const fs::path one = freshTempDir("rtplan_test_jobs1");

@@ -9,6 +9,7 @@ rtplan_add_test(rtplan_framework_test SOURCES
   free_space_test.cpp
   stats_test.cpp
   trial_test.cpp
+  trial_runs_test.cpp
   goal_sequence_test.cpp
   world_index_test.cpp
 )

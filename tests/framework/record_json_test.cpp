@@ -232,7 +232,8 @@ TEST(RecordJson, EveryFieldIsReadAndTypeChecked) {
     EXPECT_THAT(readError(bad), HasSubstr("trials.jsonl:9: /" + key + ": expected")) << key;
     bad.erase(key);
     if (key == "planner_origin" || key == "planner_version" || key == "legs" ||
-        key == "collision" || key == "tick_clock" || key == "thread_cpu_share") {
+        key == "collision" || key == "tick_clock" || key == "thread_cpu_share" ||
+        key == "min_cpu_of_runs") {
       EXPECT_EQ(readError(bad), "") << key;  // optional: records from before they existed
     } else {
       EXPECT_EQ(readError(bad), "trials.jsonl:9: /" + key + ": missing") << key;

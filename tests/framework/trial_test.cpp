@@ -349,11 +349,12 @@ TEST(TrialRecord, JsonHasEveryDocumentedFieldAndCpuFieldsCanBeStripped) {
   EXPECT_EQ(j["status"], "reached_goal");
   EXPECT_TRUE(j["min_clearance"].is_null());
   const nlohmann::json stripped = withoutCpuFields(j);
-  for (const char* key : {"planning_cpu_s", "setup_cpu_s", "total_cpu_s", "tick_cpu_p50_us",
-                          "tick_cpu_p99_us", "tick_cpu_max_us", "thread_cpu_share"}) {
+  for (const char* key :
+       {"planning_cpu_s", "setup_cpu_s", "total_cpu_s", "tick_cpu_p50_us", "tick_cpu_p99_us",
+        "tick_cpu_max_us", "thread_cpu_share", "min_cpu_of_runs"}) {
     EXPECT_FALSE(stripped.contains(key)) << key;
   }
-  EXPECT_EQ(stripped.size(), j.size() - 7);
+  EXPECT_EQ(stripped.size(), j.size() - 8);
   EXPECT_EQ(stripped.at("tick_clock"), "thread_cpu");
 }
 

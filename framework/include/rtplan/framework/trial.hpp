@@ -73,10 +73,18 @@ struct TrialConfig {
   /// each tick). Only a guard against runaway trials: where such a trial stops depends on the
   /// machine, so its record is not reproducible. 0 = no cap.
   double wallClockCapS = 0.0;
+  /// > 1: run the trial this many times and keep each CPU-time field's least value (each
+  /// tick's least time for the tick percentiles). The runs' records must otherwise be
+  /// identical; iterations mode only. Filters out what the machine adds to a tick (a stalled
+  /// virtual CPU is charged to the thread), since the planner's work is the same every run.
+  std::int64_t cpuRuns = 1;
   ParamOverrides plannerParams;
   /// The clock of wall-clock mode [s]; empty = the monotonic wall clock. Tests inject a fake
   /// clock to check the budget logic deterministically.
   std::function<double()> wallClock;
+  /// The clock of the CPU-time fields [s]; empty = `tickClock`. Tests inject a fake clock to
+  /// check the rules on CPU times (cpuRuns) deterministically.
+  std::function<double()> cpuClock;
 };
 
 /// How the trials of a sweep tick and end: a suite's "trial" object, or `rtplan run`'s
@@ -91,6 +99,7 @@ struct TickSettings {
   /// > 0: a trial still running after this much wall-clock time ends as `timeout`; the wall
   /// clock then decides where it stops, so its record is not reproducible.
   double wallClockCapS = 0.0;
+  std::int64_t cpuRuns = 1;  ///< TrialConfig::cpuRuns
 };
 
 /// A TrialConfig that ticks by `settings`; the experiment, task and parameters are the
@@ -173,6 +182,9 @@ struct TrialRecord {
   /// the thread had a core to itself, less when it waited for one (with the monotonic clock
   /// the CPU-time fields then include the wait).
   double threadCpuShare = 1.0;
+  /// The number of runs whose least CPU times the CPU-time fields are (TrialConfig::cpuRuns);
+  /// 1 for a single run.
+  std::int64_t minCpuOfRuns = 1;
   std::optional<double> minClearance;  ///< to active dynamic obstacles [m]; null without any
   /// One entry per goal given so far (one for a single-goal scene).
   std::vector<LegRecord> legs;
@@ -220,7 +232,9 @@ std::unique_ptr<Planner> makePlanner(const PlannerEntry& planner, const Scenario
                                      const ParamOverrides& overrides = {});
 
 /// Runs one trial of `planner` on `scenario` to its end: TrialSimulation stepped until it
-/// finishes. Throws ConfigError for bad configuration; every other outcome is in the record.
+/// finishes (config.cpuRuns times, keeping the least CPU times). Throws ConfigError for bad
+/// configuration, std::runtime_error when two of the runs' records differ beyond their CPU
+/// times; every other outcome is in the record.
 TrialResult runTrial(const Scenario& scenario, const PlannerEntry& planner,
                      const TrialConfig& config);
 
