@@ -378,11 +378,21 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
 
 void experiment(const Registries& registries, const std::string& suitePath,
                 const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet,
-                const std::string& reportScript, bool replays, const std::string& tickClock) {
+                const std::string& reportScript, bool replays, const TrialOverrides& overrides) {
   experiments::Suite suite = experiments::loadSuiteFile(suitePath, registries);
-  if (!tickClock.empty()) {
-    // Before the sweep: the records' fingerprints carry it, so a resume notices a change.
-    suite.trial.tickClock = parseTickClock(tickClock).value();  // CLI11 checked the name
+  // Before the sweep: the records' fingerprints carry both, so a resume notices a change.
+  if (!overrides.tickClock.empty()) {
+    suite.trial.tickClock = parseTickClock(overrides.tickClock).value();  // CLI11 checked it
+  }
+  if (overrides.cpuRuns > 0) {
+    if (overrides.cpuRuns > 1 &&
+        (suite.trial.tickBudgetUs > 0.0 || suite.trial.wallClockCapS > 0.0)) {
+      throw ConfigError(fmt::format(
+          "--cpu-runs: {}: the suite's trials have a wall-clock budget or cap, so their runs "
+          "would not do the same work",
+          suitePath));
+    }
+    suite.trial.cpuRuns = overrides.cpuRuns;
   }
   experiments::RunOptions options;
   options.reportScript = reportScript;

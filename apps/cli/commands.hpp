@@ -67,10 +67,14 @@ void listPlugins(const Registries& registries, const std::vector<LoadedPlugin>& 
 void describe(const Registries& registries, const std::string& name, std::ostream& out);
 void run(const Registries& registries, const RunOptions& options, std::ostream& out);
 void compare(const Registries& registries, const CompareOptions& options, std::ostream& out);
-/// `tickClock` non-empty overrides the suite's trial.tick_clock ("thread_cpu"/"monotonic").
+/// `rtplan experiment`'s overrides of the suite's trial settings (empty / 0: the suite's).
+struct TrialOverrides {
+  std::string tickClock;     ///< trial.tick_clock: "thread_cpu" or "monotonic"
+  std::int64_t cpuRuns = 0;  ///< trial.cpu_runs
+};
 void experiment(const Registries& registries, const std::string& suitePath,
                 const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet,
-                const std::string& reportScript, bool replays, const std::string& tickClock);
+                const std::string& reportScript, bool replays, const TrialOverrides& overrides);
 /// `experiment --emit slurm`: the Slurm job array, merge job and submit script of a sharded
 /// sweep (experiments/slurm_script.hpp), written into outDir; `shards` 0 = min(8, trials).
 void emitSlurm(const Registries& registries, const std::string& suitePath,

@@ -269,11 +269,16 @@ int runCommandLine(int argc, char** argv) {
   experimentCmd->add_flag("--no-replays", noReplays,
                           "write no replay pages (replays/: failed trials and one success per "
                           "group, docs/reports.md)");
-  std::string experimentTickClock;
+  rtplan::cli::TrialOverrides experimentOverrides;
   experimentCmd
-      ->add_option("--tick-clock", experimentTickClock,
+      ->add_option("--tick-clock", experimentOverrides.tickClock,
                    "override the suite's trial.tick_clock: thread_cpu or monotonic")
       ->check(CLI::IsMember({"thread_cpu", "monotonic"}));
+  experimentCmd
+      ->add_option("--cpu-runs", experimentOverrides.cpuRuns,
+                   "override the suite's trial.cpu_runs: run each trial N times and keep the "
+                   "least CPU times (docs/trial-record.md)")
+      ->check(CLI::Range(1, 1000));
   std::string emit;
   std::size_t emitShards = 0;
   experimentCmd
@@ -347,9 +352,13 @@ int runCommandLine(int argc, char** argv) {
       if (experimentCmd->count("--shard") != 0) {
         throw rtplan::ConfigError("--emit writes a script for every shard; drop --shard");
       }
-      if (!experimentTickClock.empty()) {  // every shard must measure with the same clock
+      if (!experimentOverrides.tickClock.empty()) {  // every shard must measure alike
         throw rtplan::ConfigError(
             "--tick-clock does not reach the shards of --emit; set trial.tick_clock in the suite");
+      }
+      if (experimentOverrides.cpuRuns > 0) {
+        throw rtplan::ConfigError(
+            "--cpu-runs does not reach the shards of --emit; set trial.cpu_runs in the suite");
       }
       rtplan::cli::emitSlurm(registries, suitePath, outDir, emitShards,
                              experimentCmd->count("--jobs") != 0 ? jobs : 1, plugins, std::cout);
@@ -358,7 +367,7 @@ int runCommandLine(int argc, char** argv) {
         throw rtplan::ConfigError("--shards goes with --emit; to run one shard use --shard I/N");
       }
       rtplan::cli::experiment(registries, suitePath, outDir, jobs, shard, quiet, reportScript,
-                              !noReplays, experimentTickClock);
+                              !noReplays, experimentOverrides);
     } else if (mergeCmd->parsed()) {
       rtplan::cli::merge(mergeInputs, mergeOut, reportScript);
     } else if (diffCmd->parsed()) {

@@ -144,6 +144,24 @@ if [[ -x /usr/bin/python3 ]]; then  # the runner needs it to run any report scri
   expect_error "tsc not in" experiment "$tmp/tiny.json" --out "$tmp/tiny_x" --tick-clock tsc
   expect_error "does not reach the shards" experiment "$tmp/tiny.json" --out "$tmp/tiny_x" \
     --emit slurm --tick-clock monotonic
+  # --cpu-runs overrides the suite's trial.cpu_runs the same way.
+  RTPLAN_DATA_DIR="$tmp/data" "$rtplan" experiment "$tmp/tiny.json" --out "$tmp/tiny_runs" \
+    --quiet --jobs 1 --no-replays --cpu-runs 2 >/dev/null
+  if grep -q '"min_cpu_of_runs":2' "$tmp/tiny_runs/trials.jsonl"; then
+    passed=$((passed + 1))
+  else
+    echo "FAIL: experiment --cpu-runs 2: the record does not say so"
+    failures=$((failures + 1))
+  fi
+  expect_error "min_cpu_of_runs was 2, now 1" experiment "$tmp/tiny.json" --out "$tmp/tiny_runs" \
+    --quiet --jobs 1 --no-replays
+  printf '{"format": "rtplan-suite/1", "name": "tinyw", "scenarios": ["wall"], "experiments": [2],
+    "samples": [200], "repetitions": 1, "planners": [{"planner": "rt_fmt"}],
+    "trial": {"tick_budget_us": 300}}' >"$tmp/tinyw.json"
+  expect_error "tinyw.json: the suite's trials have a wall-clock budget" \
+    experiment "$tmp/tinyw.json" --out "$tmp/tiny_w" --cpu-runs 3
+  expect_error "--cpu-runs does not reach the shards" experiment "$tmp/tiny.json" \
+    --out "$tmp/tiny_x" --emit slurm --cpu-runs 2
   # The one trial reached the goal: its group's success example is replayed, unless --no-replays.
   if RTPLAN_DATA_DIR="$tmp/data" "$rtplan" --version | grep -qF "data $tmp/data)" &&
     grep -qx "from RTPLAN_DATA_DIR" "$tmp/tiny/report.html" &&

@@ -114,7 +114,7 @@ TEST(TrialRuns, EachTickKeepsItsLeastCpuTimeOverTheRuns) {
   EXPECT_EQ(r.minCpuOfRuns, 3);
   EXPECT_NEAR(r.setupCpuS, 3e-6, 1e-12);
   // Each total is its own least over the runs: run 3's (no stall, the smallest tick 7).
-  const double ticks = static_cast<double>(r.ticks);
+  const auto ticks = static_cast<double>(r.ticks);
   EXPECT_NEAR(r.totalCpuS, 3e-6 + ticks * 10e-6 + 1.2e-3, 1e-9);
 
   // One run: the stall is in the record.
