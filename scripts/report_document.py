@@ -210,6 +210,11 @@ def clock_blocks(trials: list[dict]) -> list:
             + " and ".join({"thread_cpu": "the thread's CPU clock",
                             "monotonic": "the monotonic clock"}.get(c, f"`{c}`") for c in clocks)
             + " (docs/trial-record.md, Tick clock).")
+    runs = sorted({t.get("min_cpu_of_runs", 1) for t in trials})
+    if runs != [1]:  # --cpu-runs / trial.cpu_runs
+        text += (" Each is the least over " + " or ".join(map(str, runs)) + " runs of its trial"
+                 " (each tick's least for the tick percentiles; docs/trial-record.md, Least of"
+                 " several runs).")
     monotonic = [t for t in trials if t.get("tick_clock") == "monotonic"]
     shared = [t for t in monotonic if (t.get("thread_cpu_share") or 1.0) < 0.9]
     if monotonic:

@@ -529,6 +529,9 @@ def check_tick_clock_note(ctx: dict) -> None:
     assert "include time spent waiting" in text, text
     calm = " ".join(b.text for b in REPORT_DOCUMENT.clock_blocks(trials[:1]))
     assert "0 of the 1 monotonic-clock trials" in calm and "waiting" not in calm, calm
+    assert "least over" not in text, text  # single runs
+    least = " ".join(b.text for b in REPORT_DOCUMENT.clock_blocks([{"min_cpu_of_runs": 3}]))
+    assert "Each is the least over 3 runs of its trial" in least, least
 
 
 CHECKS = [check_full_report, check_header, check_config_table, check_group_rows,
