@@ -73,7 +73,7 @@ PlannerEntry clockedEntry(const std::shared_ptr<Script>& script) {
   return entry;
 }
 
-Scenario openRoom() {
+Scenario emptyRoom() {
   Scenario s;
   s.name = "room";
   s.world = std::make_shared<StaticWorld>(Box{{-10, -10}, {10, 10}}, std::vector<Box>{},
@@ -101,7 +101,7 @@ TEST(TrialRuns, EachTickKeepsItsLeastCpuTimeOverTheRuns) {
   script->extraPerTick = {{0, 0, 5e-3, 0, 0, 0, 0, 1e-3},
                           {0, 0, 0, 0, 0, 2e-3, 0, 1.5e-3},
                           {0, 0, 0, 0, 0, 0, 0, 1.2e-3}};
-  const TrialResult result = runTrial(openRoom(), clockedEntry(script), clockedConfig(script, 3));
+  const TrialResult result = runTrial(emptyRoom(), clockedEntry(script), clockedConfig(script, 3));
   EXPECT_EQ(script->runs, 3);
   const TrialRecord& r = result.record;
   ASSERT_EQ(r.status, TrialStatus::kReachedGoal);
@@ -120,7 +120,7 @@ TEST(TrialRuns, EachTickKeepsItsLeastCpuTimeOverTheRuns) {
   // One run: the stall is in the record.
   auto single = std::make_shared<Script>();
   single->extraPerTick = script->extraPerTick;
-  const TrialResult one = runTrial(openRoom(), clockedEntry(single), clockedConfig(single, 1));
+  const TrialResult one = runTrial(emptyRoom(), clockedEntry(single), clockedConfig(single, 1));
   EXPECT_EQ(single->runs, 1);
   EXPECT_NEAR(one.record.tickCpuMaxUs, 5010.0, 1e-6);
   EXPECT_EQ(one.record.minCpuOfRuns, 1);
@@ -132,7 +132,7 @@ TEST(TrialRuns, EachTickKeepsItsLeastCpuTimeOverTheRuns) {
 TEST(TrialRuns, RunsThatDifferBeyondTheirCpuTimesAreRefused) {
   auto script = std::make_shared<Script>();
   script->planCost = {1.0, 1.0, 2.5};  // run 3 plans another cost: not deterministic
-  EXPECT_THAT([&] { runTrial(openRoom(), clockedEntry(script), clockedConfig(script, 3)); },
+  EXPECT_THAT([&] { runTrial(emptyRoom(), clockedEntry(script), clockedConfig(script, 3)); },
               ::testing::ThrowsMessage<std::runtime_error>(
                   AllOf(HasSubstr("run 3 of clocked on room"), HasSubstr("'planned_cost'"),
                         HasSubstr("not deterministic"))));
@@ -142,13 +142,13 @@ TEST(TrialRuns, MoreThanOneRunNeedsTheIterationsBudget) {
   auto script = std::make_shared<Script>();
   TrialConfig wall = clockedConfig(script, 2);
   wall.budgetMode = BudgetMode::kWallClock;
-  EXPECT_THAT([&] { runTrial(openRoom(), clockedEntry(script), wall); },
+  EXPECT_THAT([&] { runTrial(emptyRoom(), clockedEntry(script), wall); },
               ::testing::ThrowsMessage<ConfigError>(HasSubstr("cpu_runs: more than one run")));
   TrialConfig capped = clockedConfig(script, 2);
   capped.wallClockCapS = 10.0;
-  EXPECT_THAT([&] { runTrial(openRoom(), clockedEntry(script), capped); },
+  EXPECT_THAT([&] { runTrial(emptyRoom(), clockedEntry(script), capped); },
               ::testing::ThrowsMessage<ConfigError>(HasSubstr("cpu_runs")));
-  EXPECT_THAT([&] { runTrial(openRoom(), clockedEntry(script), clockedConfig(script, 0)); },
+  EXPECT_THAT([&] { runTrial(emptyRoom(), clockedEntry(script), clockedConfig(script, 0)); },
               ::testing::ThrowsMessage<ConfigError>(HasSubstr("cpu_runs: must be in [1, 1000]")));
   EXPECT_EQ(script->runs, 0);  // refused before any planner is set up
 }
@@ -156,7 +156,7 @@ TEST(TrialRuns, MoreThanOneRunNeedsTheIterationsBudget) {
 TEST(TrialRuns, RecordsWithoutTheFieldReadAsOneRun) {
   auto script = std::make_shared<Script>();
   nlohmann::json j =
-      toJson(runTrial(openRoom(), clockedEntry(script), clockedConfig(script, 2)).record);
+      toJson(runTrial(emptyRoom(), clockedEntry(script), clockedConfig(script, 2)).record);
   EXPECT_EQ(fromJson(j, "test").minCpuOfRuns, 2);
   j.erase("min_cpu_of_runs");
   EXPECT_EQ(fromJson(j, "test").minCpuOfRuns, 1);
