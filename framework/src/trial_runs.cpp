@@ -2,7 +2,8 @@
 // times. A trial in iterations mode does the same work in every run (the seed decides
 // everything but the clock), so what one run's tick has on top of another's is the machine's:
 // another process, an interrupt, or a virtual CPU stalled by its host, which the guest charges
-// to the thread as CPU time. Each tick's least time over the runs is the planner's own.
+// to the thread as CPU time. Each tick's least time over the runs is the planner's own work,
+// on memory that the first run touched (so the least also hides page faults in ticks).
 #include <algorithm>
 #include <cstddef>
 #include <stdexcept>
