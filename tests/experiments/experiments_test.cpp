@@ -218,6 +218,12 @@ TEST(Runner, CpuRunsAreASuiteSettingAndPartOfTheFingerprint) {
   // Least times of two runs must not be mixed with single runs' times in one sweep.
   EXPECT_THAT([&] { runSuite(smallSuite(), testing::builtins(), dir.string(), quietOptions(2)); },
               ::testing::ThrowsMessage<ConfigError>(HasSubstr("min_cpu_of_runs was 2, now 1")));
+  EXPECT_THAT(
+      [&] {
+        mergeShards({dir.string(), onceDir.string()},
+                    freshTempDir("rtplan_test_cpu_runs_merged").string(), quietOptions(1));
+      },
+      ::testing::ThrowsMessage<ConfigError>(HasSubstr("disagree on min_cpu_of_runs")));
   std::string zero = kSmallSuite;
   zero.replace(zero.find(R"("time_limit_s": 60)"), 18, R"("time_limit_s": 60, "cpu_runs": 0)");
   EXPECT_THAT(suiteError(zero), HasSubstr("/trial/cpu_runs"));
