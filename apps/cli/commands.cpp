@@ -355,6 +355,7 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
         config.samples = options.samples;
         config.seed = seed;
         config.plannerParams = spec.params;
+        config.cpuRuns = options.cpuRuns;
         metrics::SuiteTrial trial;
         trial.record = runTrial(scenarios[s], planner, config).record;
         trials.push_back(std::move(trial));
@@ -373,7 +374,10 @@ void compare(const Registries& registries, const CompareOptions& options, std::o
                  g.metrics.at("tick_cpu_p99_us").median);
     }
   }
-  out << "\ntick cpu p99: the median over trials of each trial's 99th-percentile tick CPU time.\n";
+  out << "\ntick cpu p99: the median over trials of each trial's 99th-percentile tick CPU time"
+      << (options.cpuRuns > 1 ? fmt::format(" (each tick's least over {} runs)", options.cpuRuns)
+                              : std::string())
+      << ".\n";
 }
 
 void experiment(const Registries& registries, const std::string& suitePath,

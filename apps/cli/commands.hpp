@@ -41,6 +41,7 @@ struct CompareOptions {
   std::size_t samples = 1500;
   int experiment = 1;
   std::uint64_t seeds = 3;
+  std::int64_t cpuRuns = 1;  ///< runs of each trial whose least CPU times count (TrialConfig)
 };
 
 /// key=value assignments (--set, --scenario-set); a key given twice is a ConfigError.

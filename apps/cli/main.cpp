@@ -217,6 +217,10 @@ int runCommandLine(int argc, char** argv) {
   compareCmd->add_option("--seeds", compare.seeds, "trials per cell (seeds 1..N)")
       ->check(kUnsigned64)
       ->check(CLI::Range(1, 100000));
+  compareCmd
+      ->add_option("--cpu-runs", compare.cpuRuns,
+                   "run each trial N times and keep the least CPU times (as run --cpu-runs)")
+      ->check(CLI::Range(1, 1000));
 
   rtplan::cli::BenchOptions bench;
   auto* benchCmd = app.add_subcommand(

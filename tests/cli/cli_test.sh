@@ -234,5 +234,14 @@ expect_error "'rt_fmt' is given twice" compare --planner rt_fmt --planner rt_fmt
 expect_error "--scenario: 'maze' is given twice" compare --planner rt_fmt --scenarios maze \
   --scenario maze
 expect_error "unknown scenario 'nowhere'" compare --planner rt_fmt --scenario nowhere
+# compare --cpu-runs: the same rows but for the CPU columns, and the footnote says so.
+"$rtplan" compare --planners fmt_star --scenarios wall --samples 500 --seeds 1 --cpu-runs 2 \
+  >"$tmp/compare3" 2>"$tmp/err"
+row_runs=$(grep -E '^\| wall +\| fmt_star ' "$tmp/compare3" | cut -d'|' -f2-6)
+row_one=$(grep -E '^\| wall +\| fmt_star ' "$tmp/compare2" | cut -d'|' -f2-6)
+check "compare --cpu-runs 2 has the rows of one run ($row_runs; $row_one) and says it took the least of 2" \
+  test -n "$row_runs" -a "$row_runs" = "$row_one" -a \
+  -n "$(grep -F "(each tick's least over 2 runs)" "$tmp/compare3")"
+expect_error "--cpu-runs: Value 0 not in range" compare --planners fmt_star --cpu-runs 0
 
 finish cli
