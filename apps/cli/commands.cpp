@@ -298,12 +298,14 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
              "{} on {} (experiment {}, {} samples, seed {}): {}\n"
              "  planned cost   {}\n  executed cost  {:.3f} m\n  planning time  {} (cpu {})\n"
              "  arrival time   {}\n  tree nodes     {}\n  ticks          {}\n"
-             "  tick cpu       p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us\n",
+             "  tick cpu       p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us{}\n",
              r.planner, r.scenario, r.experiment, r.samples, r.seed, toString(r.status),
              formatOptional(r.plannedCost, " m"), r.executedCost,
              formatOptional(r.planningTimeS, " s"), formatOptional(r.planningCpuS, " s"),
              formatOptional(r.arrivalTimeS, " s"), r.treeNodes, r.ticks, r.tickCpuP50Us,
-             r.tickCpuP99Us, r.tickCpuMaxUs);
+             r.tickCpuP99Us, r.tickCpuMaxUs,
+             r.minCpuOfRuns > 1 ? fmt::format(" (each tick's least over {} runs)", r.minCpuOfRuns)
+                                : std::string());
   if (!r.failureReason.empty()) {
     fmt::print(out, "  failure        {}\n", r.failureReason);
   }
