@@ -10,6 +10,7 @@
 #include "rtplan/framework/record_json.hpp"
 #include "rtplan/framework/trial.hpp"
 #include "rtplan/framework/trial_simulation.hpp"
+#include "test_support.hpp"
 
 namespace rtplan {
 namespace {
@@ -56,15 +57,10 @@ PlannerEntry straightLine(bool supportsGoalChange, const std::shared_ptr<int>& b
 
 /// An open room with three goals: (8, 0) with a 1 s dwell, (8, 8), (-8, 8).
 Scenario tour() {
-  Scenario s;
+  Scenario s = testing::openRoom();
   s.name = "tour";
-  s.world = std::make_shared<StaticWorld>(Box{{-10, -10}, {10, 10}}, std::vector<Box>{},
-                                          std::vector<Circle>{});
-  s.start = {-8, 0};
   s.goals = {GoalStop{{8, 0}, 1.0}, GoalStop{{8, 8}, 0.0}, GoalStop{{-8, 8}, 0.0}};
   s.goal = s.goals.front().position;
-  s.robot = {0.5, 2.0};
-  s.goalTolerance = 0.5;
   return s;
 }
 

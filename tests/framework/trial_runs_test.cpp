@@ -13,11 +13,13 @@
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/record_json.hpp"
 #include "rtplan/framework/trial.hpp"
+#include "test_support.hpp"
 
 namespace rtplan {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::openRoom;
 
 /// What the runs share: the fake clock [s], the number of planners set up so far, and per
 /// run the extra CPU time of each tick [s] and the plan's cost.
@@ -73,18 +75,6 @@ PlannerEntry clockedEntry(const std::shared_ptr<Script>& script) {
   return entry;
 }
 
-Scenario emptyRoom() {
-  Scenario s;
-  s.name = "room";
-  s.world = std::make_shared<StaticWorld>(Box{{-10, -10}, {10, 10}}, std::vector<Box>{},
-                                          std::vector<Circle>{});
-  s.start = {-8, 0};
-  s.goal = {8, 0};
-  s.robot = {0.5, 2.0};
-  s.goalTolerance = 0.5;
-  return s;
-}
-
 TrialConfig clockedConfig(const std::shared_ptr<Script>& script, std::int64_t runs) {
   TrialConfig config;
   config.experiment = Experiment::kMoveAtOnce;
@@ -101,7 +91,7 @@ TEST(TrialRuns, EachTickKeepsItsLeastCpuTimeOverTheRuns) {
   script->extraPerTick = {{0, 0, 5e-3, 0, 0, 0, 0, 1e-3},
                           {0, 0, 0, 0, 0, 2e-3, 0, 1.5e-3},
                           {0, 0, 0, 0, 0, 0, 0, 1.2e-3}};
-  const TrialResult result = runTrial(emptyRoom(), clockedEntry(script), clockedConfig(script, 3));
+  const TrialResult result = runTrial(openRoom(), clockedEntry(script), clockedConfig(script, 3));
   EXPECT_EQ(script->runs, 3);
   const TrialRecord& r = result.record;
   ASSERT_EQ(r.status, TrialStatus::kReachedGoal);
@@ -120,7 +110,7 @@ TEST(TrialRuns, EachTickKeepsItsLeastCpuTimeOverTheRuns) {
   // One run: the stall is in the record.
   auto single = std::make_shared<Script>();
   single->extraPerTick = script->extraPerTick;
-  const TrialResult one = runTrial(emptyRoom(), clockedEntry(single), clockedConfig(single, 1));
+  const TrialResult one = runTrial(openRoom(), clockedEntry(single), clockedConfig(single, 1));
   EXPECT_EQ(single->runs, 1);
   EXPECT_NEAR(one.record.tickCpuMaxUs, 5010.0, 1e-6);
   EXPECT_EQ(one.record.minCpuOfRuns, 1);
@@ -132,7 +122,7 @@ TEST(TrialRuns, EachTickKeepsItsLeastCpuTimeOverTheRuns) {
 TEST(TrialRuns, RunsThatDifferBeyondTheirCpuTimesAreRefused) {
   auto script = std::make_shared<Script>();
   script->planCost = {1.0, 1.0, 2.5};  // run 3 plans another cost: not deterministic
-  EXPECT_THAT([&] { runTrial(emptyRoom(), clockedEntry(script), clockedConfig(script, 3)); },
+  EXPECT_THAT([&] { runTrial(openRoom(), clockedEntry(script), clockedConfig(script, 3)); },
               ::testing::ThrowsMessage<std::runtime_error>(
                   AllOf(HasSubstr("run 3 of clocked on room"), HasSubstr("'planned_cost'"),
                         HasSubstr("not deterministic"))));
@@ -142,13 +132,13 @@ TEST(TrialRuns, MoreThanOneRunNeedsTheIterationsBudget) {
   auto script = std::make_shared<Script>();
   TrialConfig wall = clockedConfig(script, 2);
   wall.budgetMode = BudgetMode::kWallClock;
-  EXPECT_THAT([&] { runTrial(emptyRoom(), clockedEntry(script), wall); },
+  EXPECT_THAT([&] { runTrial(openRoom(), clockedEntry(script), wall); },
               ::testing::ThrowsMessage<ConfigError>(HasSubstr("cpu_runs: more than one run")));
   TrialConfig capped = clockedConfig(script, 2);
   capped.wallClockCapS = 10.0;
-  EXPECT_THAT([&] { runTrial(emptyRoom(), clockedEntry(script), capped); },
+  EXPECT_THAT([&] { runTrial(openRoom(), clockedEntry(script), capped); },
               ::testing::ThrowsMessage<ConfigError>(HasSubstr("cpu_runs")));
-  EXPECT_THAT([&] { runTrial(emptyRoom(), clockedEntry(script), clockedConfig(script, 0)); },
+  EXPECT_THAT([&] { runTrial(openRoom(), clockedEntry(script), clockedConfig(script, 0)); },
               ::testing::ThrowsMessage<ConfigError>(HasSubstr("cpu_runs: must be in [1, 1000]")));
   EXPECT_EQ(script->runs, 0);  // refused before any planner is set up
 }
@@ -156,7 +146,7 @@ TEST(TrialRuns, MoreThanOneRunNeedsTheIterationsBudget) {
 TEST(TrialRuns, RecordsWithoutTheFieldReadAsOneRun) {
   auto script = std::make_shared<Script>();
   nlohmann::json j =
-      toJson(runTrial(emptyRoom(), clockedEntry(script), clockedConfig(script, 2)).record);
+      toJson(runTrial(openRoom(), clockedEntry(script), clockedConfig(script, 2)).record);
   EXPECT_EQ(fromJson(j, "test").minCpuOfRuns, 2);
   j.erase("min_cpu_of_runs");
   EXPECT_EQ(fromJson(j, "test").minCpuOfRuns, 1);

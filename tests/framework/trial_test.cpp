@@ -12,6 +12,7 @@
 #include "rtplan/framework/errors.hpp"
 #include "rtplan/framework/record_json.hpp"
 #include "rtplan/framework/trial_simulation.hpp"
+#include "test_support.hpp"
 
 namespace rtplan {
 namespace {
@@ -70,18 +71,7 @@ PlannerEntry scriptedEntry(std::int64_t work, bool fail,
   return entry;
 }
 
-/// An open 20 x 20 m room; start (-8, 0), goal (8, 0): 16 m straight.
-Scenario openRoom() {
-  Scenario s;
-  s.name = "room";
-  s.world = std::make_shared<StaticWorld>(Box{{-10, -10}, {10, 10}}, std::vector<Box>{},
-                                          std::vector<Circle>{});
-  s.start = {-8, 0};
-  s.goal = {8, 0};
-  s.robot = {0.5, 2.0};
-  s.goalTolerance = 0.5;
-  return s;
-}
+using testing::openRoom;
 
 TEST(Trial, TickSettingsBuildTheTrialConfigAndATickBudgetSelectsWallClockMode) {
   TickSettings ticks;

@@ -67,6 +67,17 @@ StaticWorld openSquare(double half) {
   return StaticWorld(Box{Vec2(-half, -half), Vec2(half, half)}, {}, {});
 }
 
+Scenario openRoom() {
+  Scenario s;
+  s.name = "room";
+  s.world = std::make_shared<StaticWorld>(openSquare(10.0));
+  s.start = {-8, 0};
+  s.goal = {8, 0};
+  s.robot = {0.5, 2.0};
+  s.goalTolerance = 0.5;
+  return s;
+}
+
 DynamicObstacleSpec discObstacle(const Vec2& start, MotionModel motion, double radius) {
   DynamicObstacleSpec spec;
   spec.name = "test";

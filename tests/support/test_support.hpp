@@ -40,6 +40,10 @@ TrialResult runTicked(const Scenario& scenario, const PlannerEntry& planner,
 /// An obstacle-free square world [-half, half]^2, for the motion models' tests.
 StaticWorld openSquare(double half);
 
+/// A scene in an open 20 x 20 m room: start (-8, 0), goal (8, 0), 16 m straight; robot radius
+/// 0.5 m at 2 m/s, goal tolerance 0.5 m (the scheduler's tests drive planner doubles in it).
+Scenario openRoom();
+
 /// A disc obstacle named "test" that starts at `start` and moves by `motion`.
 DynamicObstacleSpec discObstacle(const Vec2& start, MotionModel motion, double radius = 0.5);
 
