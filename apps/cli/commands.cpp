@@ -391,14 +391,11 @@ void experiment(const Registries& registries, const std::string& suitePath,
     suite.trial.tickClock = parseTickClock(overrides.tickClock).value();  // CLI11 checked it
   }
   if (overrides.cpuRuns > 0) {
-    if (overrides.cpuRuns > 1 &&
-        (suite.trial.tickBudgetUs > 0.0 || suite.trial.wallClockCapS > 0.0)) {
-      throw ConfigError(fmt::format(
-          "--cpu-runs: {}: the suite's trials have a wall-clock budget or cap, so their runs "
-          "would not do the same work",
-          suitePath));
-    }
     suite.trial.cpuRuns = overrides.cpuRuns;
+    const std::string problem = cpuRunsProblem(trialConfigWith(suite.trial));
+    if (!problem.empty()) {
+      throw ConfigError(fmt::format("--cpu-runs: {}: {}", suitePath, problem));
+    }
   }
   experiments::RunOptions options;
   options.reportScript = reportScript;

@@ -450,11 +450,9 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
     }
     if (t.contains("cpu_runs")) {
       suite.trial.cpuRuns = in.integer(t["cpu_runs"], "/trial/cpu_runs", 1, 1000);
-      if (suite.trial.cpuRuns > 1 &&
-          (suite.trial.tickBudgetUs > 0.0 || suite.trial.wallClockCapS > 0.0)) {
-        in.fail("/trial/cpu_runs",
-                "more than one run needs the iterations budget and no wall-clock cap (no "
-                "tick_budget_us, no wall_clock_cap_s): their runs would not do the same work");
+      const std::string problem = cpuRunsProblem(trialConfigWith(suite.trial));
+      if (!problem.empty()) {
+        in.fail("/trial/cpu_runs", problem);
       }
     }
     const double ticks = std::ceil(suite.trial.timeLimitS / suite.trial.dt);

@@ -50,12 +50,18 @@ void validate(const TrialConfig& config) {
   require(std::isfinite(config.wallClockCapS) && config.wallClockCapS >= 0.0, "wall_clock_cap_s",
           "must be >= 0 seconds");
   require(config.cpuRuns >= 1 && config.cpuRuns <= 1000, "cpu_runs", "must be in [1, 1000]");
+  const std::string runsProblem = cpuRunsProblem(config);
+  require(runsProblem.empty(), "cpu_runs", runsProblem);
+}
+
+std::string cpuRunsProblem(const TrialConfig& config) {
   // Least times over runs only mean something when every run does the same work.
-  require(config.cpuRuns == 1 ||
-              (config.budgetMode == BudgetMode::kIterations && config.wallClockCapS == 0.0),
-          "cpu_runs",
-          "more than one run needs the iterations budget and no wall-clock cap (their runs "
-          "would not do the same work)");
+  if (config.cpuRuns > 1 &&
+      (config.budgetMode != BudgetMode::kIterations || config.wallClockCapS > 0.0)) {
+    return "more than one run needs the iterations budget and no wall-clock cap (no "
+           "tick_budget_us, no wall_clock_cap_s): their runs would not do the same work";
+  }
+  return "";
 }
 
 std::vector<GoalStop> goalSequence(const Scenario& scenario) {

@@ -158,7 +158,7 @@ if [[ -x /usr/bin/python3 ]]; then  # the runner needs it to run any report scri
   printf '{"format": "rtplan-suite/1", "name": "tinyw", "scenarios": ["wall"], "experiments": [2],
     "samples": [200], "repetitions": 1, "planners": [{"planner": "rt_fmt"}],
     "trial": {"tick_budget_us": 300}}' >"$tmp/tinyw.json"
-  expect_error "tinyw.json: the suite's trials have a wall-clock budget" \
+  expect_error "tinyw.json: more than one run needs the iterations budget" \
     experiment "$tmp/tinyw.json" --out "$tmp/tiny_w" --cpu-runs 3
   expect_error "--cpu-runs does not reach the shards" experiment "$tmp/tiny.json" \
     --out "$tmp/tiny_x" --emit slurm --cpu-runs 2

@@ -241,6 +241,11 @@ TrialResult runTrial(const Scenario& scenario, const PlannerEntry& planner,
 /// Checks a trial configuration; throws ConfigError naming the field.
 void validate(const TrialConfig& config);
 
+/// Why config.cpuRuns runs of this trial cannot be compared tick by tick (a wall-clock budget
+/// or cap: the runs would not do the same work), or "" when they can. The one rule behind
+/// validate(), a suite's trial.cpu_runs and `--cpu-runs`.
+std::string cpuRunsProblem(const TrialConfig& config);
+
 /// Seeds of a trial's streams, all derived from the trial seed.
 std::uint64_t plannerStreamSeed(std::uint64_t trialSeed);
 std::uint64_t obstacleStreamSeed(std::uint64_t trialSeed, std::size_t index,
