@@ -9,6 +9,7 @@ add_library(rtplan_experiments SHARED
   src/fingerprint.cpp
   src/trials_file.cpp
   src/claims.cpp
+  src/claim_kit.cpp
   src/rt_fmt_paper_claims.cpp
   src/slurm_script.cpp
   src/replays.cpp

@@ -8,9 +8,18 @@
 
 #include <fmt/format.h>
 
+#include "claim_kit.hpp"
+
 namespace rtplan::experiments {
 namespace {
 
+using claim_kit::bootText;
+using claim_kit::claimJson;
+using claim_kit::GroupFinder;
+using claim_kit::isVariantScene;
+using claim_kit::meanText;
+using claim_kit::num;
+using claim_kit::testText;
 using metrics::Group;
 using metrics::Interval;
 using metrics::kMinPairs;
@@ -19,7 +28,6 @@ using metrics::PairedTest;
 using metrics::pairedTestJson;
 using metrics::SuiteSummary;
 using metrics::Summary;
-using metrics::WilcoxonResult;
 using nlohmann::json;
 
 constexpr std::string_view kRtFmt = "rt_fmt";
@@ -27,65 +35,14 @@ constexpr std::string_view kRtRrtStar = "rt_rrt_star";
 constexpr double kAlpha = 0.05;
 constexpr double kCostTolerance = 0.05;
 
-std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "n/a"; }
-
-std::string meanText(const Group& g, std::string_view metric, std::string_view unit) {
-  const Summary& s = g.metrics.at(std::string(metric));
-  return fmt::format("{} {} {} (n = {})", g.label, num(s.mean), unit, s.n);
-}
-
-std::string bootText(const Group& g, std::string_view metric) {
-  const Interval& i = g.metrics.at(std::string(metric)).bootstrap95;
-  return fmt::format("{} [{}, {}]", g.label, num(i.lo), num(i.hi));
-}
-
-std::string testText(const PairedTest& t, std::string_view unit) {
-  if (!t.result) {
-    return fmt::format("{} pairs, too few for the test", t.pairs);
-  }
-  const WilcoxonResult& w = *t.result;
-  return fmt::format("median paired difference {} {}, Wilcoxon p = {}, r = {} ({} pairs)",
-                     num(w.medianDifference), unit, num(w.p), num(w.effectR), t.pairs);
-}
-
-json claimJson(std::string_view id, const std::string& scenario, std::string_view claim,
-               std::string_view paper) {
-  return {{"id", id},           {"scenario", scenario}, {"claim", claim},   {"paper", paper},
-          {"measured", ""},     {"interval", ""},       {"holds", nullptr}, {"note", ""},
-          {"samples", nullptr}, {"test", nullptr}};
-}
-
-class ClaimChecker {
+class ClaimChecker : public GroupFinder {
  public:
-  explicit ClaimChecker(const SuiteSummary& summary) : summary_(summary) {}
+  using GroupFinder::GroupFinder;
 
-  const Group* find(const std::string& scenario, int experiment, std::string_view config,
-                    std::size_t samples) const {
-    return summary_.find({scenario, experiment, std::string(config), samples});
-  }
-
-  /// The display label of a configuration (its trials' `label`), else the paper's name.
   std::string labelFor(std::string_view config) const {
-    for (const auto& [key, g] : summary_.groups()) {
-      if (key.config == config) {
-        return g.label;
-      }
-    }
-    return config == kRtFmt ? "RT-FMT" : config == kRtRrtStar ? "RT-RRT*" : std::string(config);
-  }
-
-  /// The largest sample count at which both (experiment, config) groups exist.
-  std::optional<std::size_t> largestCommon(const std::string& scenario, int expA,
-                                           std::string_view configA, int expB,
-                                           std::string_view configB) const {
-    std::optional<std::size_t> best;
-    for (const auto& [key, g] : summary_.groups()) {
-      if (key.scenario == scenario && key.experiment == expA && key.config == configA &&
-          find(scenario, expB, configB, key.samples) != nullptr) {
-        best = key.samples;  // the map is ordered by samples within a config
-      }
-    }
-    return best;
+    return GroupFinder::labelFor(config, config == kRtFmt       ? "RT-FMT"
+                                         : config == kRtRrtStar ? "RT-RRT*"
+                                                                : config);
   }
 
   /// Claims 1 and 2: RT-FMT lower than RT-RRT* in Exp 1 on `metric`.
@@ -220,12 +177,7 @@ class ClaimChecker {
                        "Exp 3 (dynamic obstacles): RT-FMT reaches the goal more often than "
                        "RT-RRT*",
                        paper);
-    std::optional<std::size_t> samples;
-    if (find(scenario, 3, kRtFmt, 4500) && find(scenario, 3, kRtRrtStar, 4500)) {
-      samples = 4500;
-    } else {
-      samples = largestCommon(scenario, 3, kRtFmt, 3, kRtRrtStar);
-    }
+    const auto samples = at4500OrLargest(scenario, 3, kRtFmt, 3, kRtRrtStar);
     if (!samples) {
       c["note"] =
           "data missing: the suite has no Exp 3 groups of both rt_fmt and rt_rrt_star "
@@ -257,9 +209,6 @@ class ClaimChecker {
     c["note"] = note;
     return c;
   }
-
- private:
-  const SuiteSummary& summary_;
 };
 
 }  // namespace
@@ -298,9 +247,7 @@ json checkRtFmtPaperClaims(const SuiteSummary& summary) {
   // paper's claims are about: the report shows it in its own table.
   std::set<std::string> scenarios = {"maze", "mine"};
   for (const auto& [key, g] : summary.groups()) {
-    const bool variant = !key.scenario.empty() && key.scenario.back() == ']' &&
-                         key.scenario.find('[') != std::string::npos;
-    if (!variant && (key.config == kRtFmt || key.config == kRtRrtStar)) {
+    if (!isVariantScene(key.scenario) && (key.config == kRtFmt || key.config == kRtRrtStar)) {
       scenarios.insert(key.scenario);
     }
   }
