@@ -11,6 +11,7 @@ add_library(rtplan_experiments SHARED
   src/claims.cpp
   src/claim_kit.cpp
   src/rt_fmt_paper_claims.cpp
+  src/rt_fmt_safe_claims.cpp
   src/slurm_script.cpp
   src/replays.cpp
   src/records_diff.cpp

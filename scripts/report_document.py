@@ -363,7 +363,8 @@ def claims_table(claims: list[dict]) -> Table:
                      str(c.get("measured", "")), str(c.get("interval", "")),
                      Cell(fmt_holds(holds), {True: "ok", False: "bad"}.get(holds, "")),
                      str(c.get("note", ""))])
-    return Table(["Id", "Scene", "Samples", "Claim", "Paper", "Measured", "Interval", "Holds",
+    # `paper` is where the claim comes from: the paper's statement, or a planner's target.
+    return Table(["Id", "Scene", "Samples", "Claim", "Source", "Measured", "Interval", "Holds",
                   "Note"], rows, numeric={2})
 
 

@@ -6,6 +6,7 @@
 #include <fmt/ranges.h>
 
 #include "rt_fmt_paper_claims.hpp"
+#include "rt_fmt_safe_claims.hpp"
 #include "rtplan/framework/errors.hpp"
 
 namespace rtplan::experiments {
@@ -14,6 +15,8 @@ const std::vector<ClaimSet>& claimSets() {
   // One line per claim set; keep them in name order.
   static const std::vector<ClaimSet> sets = {
       {"rt_fmt_paper", rtFmtPaperTitle(), rtFmtPaperCaveats(), &checkRtFmtPaperClaims},
+      {"rt_fmt_safe_targets", rtFmtSafeTargetsTitle(), rtFmtSafeTargetsCaveats(),
+       &checkRtFmtSafeTargets},
   };
   return sets;
 }

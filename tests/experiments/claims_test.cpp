@@ -1,6 +1,7 @@
 #include "rtplan/experiments/claims.hpp"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gmock/gmock.h>
@@ -48,10 +49,11 @@ TEST(ClaimSets, UnknownClaimSetIsAConfigError) {
   const SuiteSummary summary(syntheticTrials(), 1);
   EXPECT_THAT([&] { summaryDocument(summary, {"nope"}); },
               ::testing::ThrowsMessage<ConfigError>(
-                  HasSubstr("unknown claim set 'nope'; known: rt_fmt_paper")));
+                  HasSubstr("unknown claim set 'nope'; known: rt_fmt_paper, rt_fmt_safe_targets")));
   EXPECT_EQ(findClaimSet("nope"), nullptr);
   ASSERT_NE(findClaimSet("rt_fmt_paper"), nullptr);
-  EXPECT_EQ(claimSetNames(), std::vector<std::string>{"rt_fmt_paper"});
+  ASSERT_NE(findClaimSet("rt_fmt_safe_targets"), nullptr);
+  EXPECT_EQ(claimSetNames(), (std::vector<std::string>{"rt_fmt_paper", "rt_fmt_safe_targets"}));
 }
 
 TEST(ClaimSets, TheSetIsDescribedAndEveryClaimNamesIt) {
@@ -150,6 +152,114 @@ TEST(RtFmtPaperClaims, ParameterVariantsOfASceneGetNoClaims) {
   }
   EXPECT_THAT(claim(s, "exp3_success", "maze")["measured"].get<std::string>(),
               HasSubstr("RT-FMT 100 % (6/6)"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// rt_fmt_safe_targets
+
+/// maze at 4500 samples, 10 repetitions: rt_fmt's Exp 2 costs 10.0 m in every repetition, and
+/// the safe preset's Exp 2 9.8 m; its Exp 3 reaches the goal in every repetition at `cost`,
+/// except that repetition 0 ends as `firstStatus` (with a collision of `firstClass`).
+std::vector<SuiteTrial> safeTrials(double cost, const std::string& firstStatus = "reached_goal",
+                                   const std::string& firstClass = "") {
+  std::vector<SuiteTrial> trials;
+  for (int rep = 0; rep < 10; ++rep) {
+    trials.push_back(syntheticTrial("maze", 2, "rt_fmt", 4500, rep, "reached_goal", 10.0, 1, 9));
+    trials.push_back(
+        syntheticTrial("maze", 2, "rt_fmt_safe", 4500, rep, "reached_goal", 9.8, 1, 9));
+    SuiteTrial t = syntheticTrial("maze", 3, "rt_fmt_safe", 4500, rep,
+                                  rep == 0 ? firstStatus : "reached_goal", cost, 1, 9);
+    if (rep == 0 && !firstClass.empty()) {
+      t.record.collision = CollisionRecord{};
+      t.record.collision->classification = firstClass;
+    }
+    trials.push_back(std::move(t));
+  }
+  return trials;
+}
+
+json safeSummary(std::vector<SuiteTrial> trials) {
+  return summaryDocument(SuiteSummary(std::move(trials), 1), {"rt_fmt_safe_targets"});
+}
+
+TEST(RtFmtSafeTargets, HoldWhenEveryTargetIsMet) {
+  const json s = safeSummary(safeTrials(10.4));
+  ASSERT_EQ(s["claim_sets"].size(), 1U);
+  EXPECT_EQ(s["claim_sets"][0]["name"], "rt_fmt_safe_targets");
+  EXPECT_EQ(s["claims"].size(), 6U);  // three claims each for maze and mine
+
+  const json& success = claim(s, "safe_exp3_success", "maze");
+  EXPECT_EQ(success["holds"], true);
+  EXPECT_EQ(success["samples"], 4500);
+  EXPECT_THAT(success["measured"].get<std::string>(), HasSubstr("100 % (10/10)"));
+
+  const json& cost = claim(s, "safe_exp3_cost", "maze");
+  EXPECT_EQ(cost["holds"], true);  // (10.4 - 10) / 10 = 4 %
+  EXPECT_THAT(cost["measured"].get<std::string>(), HasSubstr("+4.00 %"));
+  // and over the safe preset's own Exp 2: (10.4 - 9.8) / 9.8 = 6.12 %
+  EXPECT_THAT(cost["measured"].get<std::string>(),
+              HasSubstr("over its own Exp 2 (9.8 m, n = 10): +6.12 %"));
+  EXPECT_EQ(cost["test"]["pairs"], 10);
+
+  const json& collisions = claim(s, "safe_exp3_no_avoidable_collision", "maze");
+  EXPECT_EQ(collisions["holds"], true);
+  EXPECT_THAT(collisions["measured"].get<std::string>(), HasSubstr("0 avoidable, 0 unavoidable"));
+
+  for (const char* id :
+       {"safe_exp3_success", "safe_exp3_cost", "safe_exp3_no_avoidable_collision"}) {
+    const json& c = claim(s, id, "mine");  // the suite has no mine
+    EXPECT_TRUE(c["holds"].is_null()) << id;
+    EXPECT_THAT(c["note"].get<std::string>(), HasSubstr("data missing")) << id;
+  }
+}
+
+TEST(RtFmtSafeTargets, FailWhereTheDataMissATarget) {
+  // 6 % over RT-FMT's Exp 2 misses the cost target.
+  EXPECT_EQ(claim(safeSummary(safeTrials(10.6)), "safe_exp3_cost", "maze")["holds"], false);
+
+  // One avoidable collision in 10: success 90 % < 99 %, and an avoidable collision.
+  const json hit = safeSummary(safeTrials(10.4, "collision", "avoidable"));
+  EXPECT_EQ(claim(hit, "safe_exp3_success", "maze")["holds"], false);
+  EXPECT_THAT(claim(hit, "safe_exp3_success", "maze")["measured"].get<std::string>(),
+              HasSubstr("90 % (9/10)"));
+  const json& avoidable = claim(hit, "safe_exp3_no_avoidable_collision", "maze");
+  EXPECT_EQ(avoidable["holds"], false);
+  EXPECT_THAT(avoidable["measured"].get<std::string>(), HasSubstr("1 avoidable, 0 unavoidable"));
+
+  // An unavoidable collision fails the success target but not the collision target.
+  const json bumped = safeSummary(safeTrials(10.4, "collision", "unavoidable"));
+  EXPECT_EQ(claim(bumped, "safe_exp3_success", "maze")["holds"], false);
+  EXPECT_EQ(claim(bumped, "safe_exp3_no_avoidable_collision", "maze")["holds"], true);
+}
+
+TEST(RtFmtSafeTargets, TakeTheLargestCountWithout4500AndSayWhy) {
+  std::vector<SuiteTrial> trials;
+  for (int rep = 0; rep < 6; ++rep) {
+    for (const std::size_t samples : {std::size_t{500}, std::size_t{1500}}) {
+      trials.push_back(syntheticTrial("maze", 2, "rt_fmt", samples, rep, "reached_goal", 10, 1, 9));
+      trials.push_back(
+          syntheticTrial("maze", 3, "rt_fmt_safe", samples, rep, "reached_goal", 10.2, 1, 9));
+    }
+  }
+  const json s = safeSummary(trials);
+  for (const char* id :
+       {"safe_exp3_success", "safe_exp3_cost", "safe_exp3_no_avoidable_collision"}) {
+    const json& c = claim(s, id, "maze");
+    EXPECT_EQ(c["samples"], 1500) << id;
+    EXPECT_THAT(c["note"].get<std::string>(), HasSubstr("4500 not in the suite")) << id;
+  }
+  // Without rt_fmt's Exp 2 the cost target is undecided; the others are not.
+  std::vector<SuiteTrial> noReference;
+  for (const SuiteTrial& t : trials) {
+    if (t.record.planner != "rt_fmt") {
+      noReference.push_back(t);
+    }
+  }
+  const json u = safeSummary(noReference);
+  EXPECT_TRUE(claim(u, "safe_exp3_cost", "maze")["holds"].is_null());
+  EXPECT_THAT(claim(u, "safe_exp3_cost", "maze")["note"].get<std::string>(),
+              HasSubstr("data missing"));
+  EXPECT_EQ(claim(u, "safe_exp3_success", "maze")["holds"], true);
 }
 
 }  // namespace

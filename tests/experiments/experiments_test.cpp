@@ -129,7 +129,7 @@ TEST(Suite, ShippedSuitesLoad) {
   // 6 scenes x 4 real-time configurations, Exp 3 at 4500 samples, x 20.
   EXPECT_EQ(expandMatrix(loadSuiteFile("bench/suites/hard_cases.json", testing::builtins())).size(),
             6U * 4U * 20U);
-  EXPECT_EQ(paper.claimSets, std::vector<std::string>{"rt_fmt_paper"});
+  EXPECT_EQ(paper.claimSets, (std::vector<std::string>{"rt_fmt_paper", "rt_fmt_safe_targets"}));
   EXPECT_EQ(loadSuiteFile("bench/suites/quick.json", testing::builtins()).claimSets,
             std::vector<std::string>{"rt_fmt_paper"});
   EXPECT_TRUE(smallSuite().claimSets.empty());

@@ -215,6 +215,7 @@ def check_claims_last(ctx: dict) -> None:
     claims_part = md[md.index("## Claims"):]
     assert "### Claim set synthetic\\_claims: Claims of a synthetic paper" in claims_part
     assert "- Synthetic caveat: the numbers are made up." in claims_part, claims_part
+    assert "| Claim | Source | Measured |" in claims_part, "the claim's source column"
     for claim, mark in zip(CLAIMS, ("✓", "✗", "–")):
         row = table_row(claims_part, claim["id"].replace("_", "\\_"))
         assert f"| {mark} |" in row, row
