@@ -23,9 +23,9 @@ using metrics::Summary;
 using nlohmann::json;
 
 constexpr std::string_view kSafe = "rt_fmt_safe";
-constexpr std::string_view kRtFmt = "rt_fmt";
+constexpr std::string_view kReferenceConfig = "rt_fmt";
 constexpr double kMinSuccess = 0.99;
-constexpr double kCostTolerance = 0.05;
+constexpr double kMaxCostExcess = 0.05;
 // The targets (docs/rt-fmt-safe.md): Exp 3 at 4500 samples, 50 repetitions, maze and mine.
 constexpr std::string_view kSuccessTarget =
     "target: at least 99 % in Exp 3 at 4500 samples, 50 repetitions (docs/rt-fmt-safe.md)";
@@ -82,13 +82,13 @@ class TargetChecker : public GroupFinder {
     json c = claimJson("safe_exp3_cost", scenario,
                        "Exp 3: RT-FMT safe's executed cost is within 5 % of RT-FMT's Exp 2 cost",
                        kCostTarget);
-    const auto samples = at4500OrLargest(scenario, 3, kSafe, 2, kRtFmt);
+    const auto samples = at4500OrLargest(scenario, 3, kSafe, 2, kReferenceConfig);
     if (!samples) {
       c["note"] = missing("Exp 3 group of rt_fmt_safe and Exp 2 group of rt_fmt at one count");
       return c;
     }
     const Group& e3 = *find(scenario, 3, kSafe, *samples);
-    const Group& e2 = *find(scenario, 2, kRtFmt, *samples);
+    const Group& e2 = *find(scenario, 2, kReferenceConfig, *samples);
     const Summary& s3 = e3.metrics.at("executed_cost");
     const Summary& s2 = e2.metrics.at("executed_cost");
     const PairedTest t = pairedTest(e3, e2, "executed_cost");
@@ -100,7 +100,7 @@ class TargetChecker : public GroupFinder {
     std::string note = fmt::format(
         "{}; executed cost over the trials that reached the goal; holds = (mean Exp 3 - mean "
         "Exp 2) / mean Exp 2 <= {:g} %; the paired test (Exp 3 - Exp 2) is reported, not used",
-        atSamples(*samples), 100.0 * kCostTolerance);
+        atSamples(*samples), 100.0 * kMaxCostExcess);
     if (s3.n == 0 || s2.n == 0 || !(s2.mean > 0.0)) {
       c["measured"] = fmt::format("Exp 3 n = {}, Exp 2 n = {}", s3.n, s2.n);
       c["note"] = note + "; undecided: no trial reached the goal in one of the groups";
@@ -120,7 +120,7 @@ class TargetChecker : public GroupFinder {
       }
     }
     c["measured"] = measured;
-    c["holds"] = relative <= kCostTolerance;
+    c["holds"] = relative <= kMaxCostExcess;
     c["note"] = note;
     return c;
   }
