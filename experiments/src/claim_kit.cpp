@@ -13,9 +13,18 @@ std::string meanText(const metrics::Group& g, std::string_view metric, std::stri
   return fmt::format("{} {} {} (n = {})", g.label, num(s.mean), unit, s.n);
 }
 
-std::string bootText(const metrics::Group& g, std::string_view metric) {
-  const metrics::Interval& i = g.metrics.at(std::string(metric)).bootstrap95;
-  return fmt::format("{} [{}, {}]", g.label, num(i.lo), num(i.hi));
+std::string bootPair(std::string_view nameA, const metrics::Summary& a, std::string_view nameB,
+                     const metrics::Summary& b) {
+  return fmt::format("boot95 of the mean: {} [{}, {}], {} [{}, {}]", nameA, num(a.bootstrap95.lo),
+                     num(a.bootstrap95.hi), nameB, num(b.bootstrap95.lo), num(b.bootstrap95.hi));
+}
+
+metrics::PairedTest pairedClaim(nlohmann::json& claim, std::size_t samples, const metrics::Group& a,
+                                const metrics::Group& b, std::string_view metric) {
+  metrics::PairedTest test = metrics::pairedTest(a, b, metric);
+  claim["samples"] = samples;
+  claim["test"] = metrics::pairedTestJson(test);
+  return test;
 }
 
 std::string testText(const metrics::PairedTest& t, std::string_view unit) {

@@ -19,10 +19,16 @@ namespace rtplan::experiments::claim_kit {
 std::string num(double v);
 /// "LABEL MEAN UNIT (n = N)" of one group's metric.
 std::string meanText(const metrics::Group& g, std::string_view metric, std::string_view unit);
-/// "LABEL [LO, HI]", the bootstrap 95 % interval of one group's metric mean.
-std::string bootText(const metrics::Group& g, std::string_view metric);
+/// "boot95 of the mean: NAME_A [LO, HI], NAME_B [LO, HI]", two means' bootstrap 95 % intervals.
+std::string bootPair(std::string_view nameA, const metrics::Summary& a, std::string_view nameB,
+                     const metrics::Summary& b);
 /// The paired test's median difference, p, r and pairs, or why it was not run.
 std::string testText(const metrics::PairedTest& t, std::string_view unit);
+
+/// The paired test of a - b on `metric` (by repetition), written into the claim's `test`
+/// with the sample count the claim used in `samples`.
+metrics::PairedTest pairedClaim(nlohmann::json& claim, std::size_t samples, const metrics::Group& a,
+                                const metrics::Group& b, std::string_view metric);
 
 /// A claim with every field a claim set writes, undecided (`holds` null) until checked.
 nlohmann::json claimJson(std::string_view id, const std::string& scenario, std::string_view claim,

@@ -13,19 +13,18 @@
 namespace rtplan::experiments {
 namespace {
 
-using claim_kit::bootText;
+using claim_kit::bootPair;
 using claim_kit::claimJson;
 using claim_kit::GroupFinder;
 using claim_kit::isVariantScene;
 using claim_kit::meanText;
 using claim_kit::num;
+using claim_kit::pairedClaim;
 using claim_kit::testText;
 using metrics::Group;
 using metrics::Interval;
 using metrics::kMinPairs;
-using metrics::pairedTest;
 using metrics::PairedTest;
-using metrics::pairedTestJson;
 using metrics::SuiteSummary;
 using metrics::Summary;
 using nlohmann::json;
@@ -58,13 +57,11 @@ class ClaimChecker : public GroupFinder {
     }
     const Group& a = *find(scenario, 1, kRtFmt, *samples);
     const Group& b = *find(scenario, 1, kRtRrtStar, *samples);
-    const PairedTest t = pairedTest(a, b, metric);
-    c["samples"] = *samples;
-    c["test"] = pairedTestJson(t);
+    const PairedTest t = pairedClaim(c, *samples, a, b, metric);
     c["measured"] = fmt::format("means {}, {}; {}", meanText(a, metric, unit),
                                 meanText(b, metric, unit), testText(t, unit));
-    c["interval"] =
-        fmt::format("boot95 of the mean: {}, {}", bootText(a, metric), bootText(b, metric));
+    c["interval"] = bootPair(a.label, a.metrics.at(std::string(metric)), b.label,
+                             b.metrics.at(std::string(metric)));
     std::string note = fmt::format(
         "at {} samples, the largest count with both planners; paired by repetition over the "
         "trials where both values are defined; holds = p < {} and median difference < 0",
@@ -94,12 +91,8 @@ class ClaimChecker : public GroupFinder {
     const Group& e2 = *find(scenario, 2, kRtFmt, *samples);
     const Summary& s1 = e1.metrics.at("executed_cost");
     const Summary& s2 = e2.metrics.at("executed_cost");
-    const PairedTest t = pairedTest(e2, e1, "executed_cost");
-    c["samples"] = *samples;
-    c["test"] = pairedTestJson(t);
-    c["interval"] =
-        fmt::format("boot95 of the mean: Exp 1 [{}, {}], Exp 2 [{}, {}]", num(s1.bootstrap95.lo),
-                    num(s1.bootstrap95.hi), num(s2.bootstrap95.lo), num(s2.bootstrap95.hi));
+    const PairedTest t = pairedClaim(c, *samples, e2, e1, "executed_cost");
+    c["interval"] = bootPair("Exp 1", s1, "Exp 2", s2);
     std::string note = fmt::format(
         "at {} samples; holds = |mean Exp 2 - mean Exp 1| / mean Exp 1 <= {:g} %; the paired "
         "test (Exp 2 - Exp 1) is reported, not used",
@@ -138,14 +131,10 @@ class ClaimChecker : public GroupFinder {
     const Group& e2 = *find(scenario, 2, config, *samples);
     const Summary& s1 = e1.metrics.at("arrival_time_s");
     const Summary& s2 = e2.metrics.at("arrival_time_s");
-    const PairedTest t = pairedTest(e2, e1, "arrival_time_s");
-    c["samples"] = *samples;
-    c["test"] = pairedTestJson(t);
+    const PairedTest t = pairedClaim(c, *samples, e2, e1, "arrival_time_s");
     c["measured"] = fmt::format("mean arrival Exp 1 {} s (n = {}), Exp 2 {} s (n = {}); {}",
                                 num(s1.mean), s1.n, num(s2.mean), s2.n, testText(t, "s"));
-    c["interval"] =
-        fmt::format("boot95 of the mean: Exp 1 [{}, {}], Exp 2 [{}, {}]", num(s1.bootstrap95.lo),
-                    num(s1.bootstrap95.hi), num(s2.bootstrap95.lo), num(s2.bootstrap95.hi));
+    c["interval"] = bootPair("Exp 1", s1, "Exp 2", s2);
     std::string note = fmt::format(
         "at {} samples, the largest count with both experiments; arrival over trials that "
         "reached the goal, paired by repetition; holds = mean Exp 2 < mean Exp 1 and paired "

@@ -11,14 +11,14 @@
 namespace rtplan::experiments {
 namespace {
 
+using claim_kit::bootPair;
 using claim_kit::claimJson;
 using claim_kit::GroupFinder;
 using claim_kit::num;
+using claim_kit::pairedClaim;
 using claim_kit::testText;
 using metrics::Group;
-using metrics::pairedTest;
 using metrics::PairedTest;
-using metrics::pairedTestJson;
 using metrics::Summary;
 using nlohmann::json;
 
@@ -91,12 +91,8 @@ class TargetChecker : public GroupFinder {
     const Group& e2 = *find(scenario, 2, kReferenceConfig, *samples);
     const Summary& s3 = e3.metrics.at("executed_cost");
     const Summary& s2 = e2.metrics.at("executed_cost");
-    const PairedTest t = pairedTest(e3, e2, "executed_cost");
-    c["samples"] = *samples;
-    c["test"] = pairedTestJson(t);
-    c["interval"] = fmt::format("boot95 of the mean: {} Exp 3 [{}, {}], {} Exp 2 [{}, {}]",
-                                e3.label, num(s3.bootstrap95.lo), num(s3.bootstrap95.hi), e2.label,
-                                num(s2.bootstrap95.lo), num(s2.bootstrap95.hi));
+    const PairedTest t = pairedClaim(c, *samples, e3, e2, "executed_cost");
+    c["interval"] = bootPair(e3.label + " Exp 3", s3, e2.label + " Exp 2", s2);
     std::string note = fmt::format(
         "{}; executed cost over the trials that reached the goal; holds = (mean Exp 3 - mean "
         "Exp 2) / mean Exp 2 <= {:g} %; the paired test (Exp 3 - Exp 2) is reported, not used",
