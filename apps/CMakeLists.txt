@@ -23,6 +23,7 @@ rtplan_data_files(rtplan DESTINATION suites FILES
 # report.py imports the modules beside it, so they are installed together.
 rtplan_data_files(rtplan DESTINATION scripts FILES
   "${PROJECT_SOURCE_DIR}/scripts/report.py"
+  "${PROJECT_SOURCE_DIR}/scripts/report_blocks.py"
   "${PROJECT_SOURCE_DIR}/scripts/report_data.py"
   "${PROJECT_SOURCE_DIR}/scripts/report_document.py"
   "${PROJECT_SOURCE_DIR}/scripts/report_figures.py"

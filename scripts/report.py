@@ -21,6 +21,7 @@ warning. See docs/reports.md.
 This file is the program: arguments, the order of the steps, messages and exit status. The work
 is in the modules beside it, which it imports from its own folder (installed together in
 share/rtplan/scripts/):
+  report_blocks.py    the block types (heading, paragraph, bullets, table, figure)
   report_data.py      reading and checking the inputs; the Dataset indexed by group
   report_document.py  the report as blocks (headings, tables, figures): every section, in order
   report_render.py    the blocks as Markdown and as self-contained HTML

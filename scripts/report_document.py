@@ -11,6 +11,7 @@ import re
 from pathlib import Path
 from typing import Any, Optional
 
+from report_blocks import Bullets, Cell, Figure, Heading, Para, Table
 from report_data import (STATUSES, SUCCESS_STATUS, Dataset, describe_key, experiments_of,
                          finite, group_key, group_sort_key, groups_of, interval, metric_stats,
                          slug, unique)
@@ -44,50 +45,6 @@ WALK_RATE = re.compile(r"^(.*)\[walk_rate_hz=([0-9.eE+-]+)\]$")
 # Scenes whose obstacles do not random-walk, so that a walk rate does not apply to them
 # (docs/scenario-format.md, Walk rate); the walk-rate section says so when the sweep has them.
 NO_RANDOM_WALK = {"mine": "the mine's trucks move in straight lines at constant speed"}
-
-
-# --------------------------------------------------------------------------------------------
-# Document model: a list of blocks rendered both to Markdown and to HTML
-# --------------------------------------------------------------------------------------------
-
-
-@dataclasses.dataclass
-class Cell:
-    text: str
-    cls: str = ""  # HTML class: "fail", "ok", "bad"
-    sub: str = ""  # secondary line (an interval): after a space in Markdown, below in HTML
-
-
-@dataclasses.dataclass
-class Heading:
-    level: int
-    text: str
-    anchor: str = ""
-
-
-@dataclasses.dataclass
-class Para:
-    text: str  # `backticks` become code
-
-
-@dataclasses.dataclass
-class Bullets:
-    items: list[str]
-
-
-@dataclasses.dataclass
-class Table:
-    headers: list[str]
-    rows: list[list[Any]]  # str or Cell
-    numeric: set = dataclasses.field(default_factory=set)  # right-aligned column indices
-
-
-@dataclasses.dataclass
-class Figure:
-    path: Path  # absolute file
-    rel: str  # relative to DIR
-    caption: str
-
 
 
 # --------------------------------------------------------------------------------------------
@@ -461,18 +418,31 @@ def realtime_overview_blocks(data: Dataset) -> list:
             rows.append([scenario, data.labels.get(g["config"], g["config"]),
                          fmt_num(g.get("samples")), fmt_num(trials), fmt_success(g.get("success")),
                          fmt_metric(metric_stats(g, "executed_cost"), trials),
-                         Cell(fmt_num(avoidable), "bad" if avoidable else ""),
+                         fmt_vs_exp2(g), Cell(fmt_num(avoidable), "bad" if avoidable else ""),
                          fmt_num(unavoidable)])
     if not rows:
         return []
     return [Heading(2, "Real-time planners on every scene (Exp 3)", "exp3-overview"),
             Para("Per scene and configuration, at the scene's largest Exp 3 sample count: the "
                  "success rate over all trials, the executed cost over the trials that reached "
-                 "the goal, and the collisions by class (avoidable: sensed for at least 0.5 s "
-                 "and hit while driving toward it; docs/trial-record.md)."),
+                 "the goal, that cost against the same configuration's Exp 2 (the same scene "
+                 "without moving obstacles; relative difference of the means, and the paired "
+                 "Wilcoxon p of Exp 3 − Exp 2), and the collisions by class (avoidable: sensed "
+                 "for at least 0.5 s and hit while driving toward it; docs/trial-record.md)."),
             Table(["Scene", "Config", "Samples", "Trials", "Success [Wilson 95 %]",
-                   "Executed cost (m)", "Avoidable collisions", "Unavoidable"], rows,
-                  numeric={2, 3, 4, 5, 6, 7})]
+                   "Executed cost (m)", "Cost vs Exp 2", "Avoidable collisions", "Unavoidable"],
+                  rows, numeric={2, 3, 4, 5, 6, 7, 8})]
+
+
+def fmt_vs_exp2(group: dict) -> Cell:
+    """An Exp 3 group's executed cost against its configuration's Exp 2 (summary.json's
+    `vs_exp2`): '+6.1 %' with the paired p below; '–' without an Exp 2 group."""
+    cost = (group.get("vs_exp2") or {}).get("executed_cost") or {}
+    relative = finite(cost.get("relative"))
+    if relative is None:
+        return Cell("–")
+    test = cost.get("test") or {}
+    return Cell(f"{100 * relative:+.1f} %", sub=f"p = {fmt_p(test['p'])}" if "p" in test else "")
 
 
 def leg_blocks(data: Dataset) -> list:

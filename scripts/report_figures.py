@@ -11,9 +11,9 @@ import sys
 from pathlib import Path
 from typing import Any, Optional
 
+from report_blocks import Figure
 from report_data import (SUCCESS_STATUS, Dataset, ReportError, experiments_of, finite,
                          groups_of, interval, metric_stats, slug)
-from report_document import Figure
 
 FIG_WIDTH_IN = 10.0
 # Text stays text (smaller files, crisp in browsers); a fixed hash salt makes the element ids,

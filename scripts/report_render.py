@@ -9,7 +9,7 @@ import html
 import re
 from typing import Any
 
-from report_document import Bullets, Cell, Figure, Heading, Para, Table
+from report_blocks import Bullets, Cell, Figure, Heading, Para, Table
 
 
 # ---- Markdown ----

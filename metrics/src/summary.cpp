@@ -244,6 +244,33 @@ json comparisons(const std::map<GroupKey, Group>& groups) {
   return out;
 }
 
+/// An Exp 3 group against the same configuration's Exp 2 group (same scene and samples): what
+/// the moving obstacles cost, per metric, as the relative difference of the means and the
+/// paired test of Exp 3 - Exp 2. Null for other groups and without an Exp 2 group.
+json versusExp2(const Group& g, const std::map<GroupKey, Group>& groups) {
+  if (g.key.experiment != 3) {
+    return nullptr;
+  }
+  const auto it = groups.find({g.key.scenario, 2, g.key.config, g.key.samples});
+  if (it == groups.end()) {
+    return nullptr;
+  }
+  const Group& base = it->second;
+  json out = json::object();
+  for (const char* metric : {"executed_cost", "arrival_time_s"}) {
+    const Summary& now = g.metrics.at(metric);
+    const Summary& before = base.metrics.at(metric);
+    const bool defined = now.n > 0 && before.n > 0 && before.mean > 0.0;
+    const PairedTest t = pairedTest(g, base, metric);
+    out[metric] = {{"exp2_mean", before.n > 0 ? finiteOrNull(before.mean) : json(nullptr)},
+                   {"exp2_n", before.n},
+                   {"relative",
+                    defined ? finiteOrNull((now.mean - before.mean) / before.mean) : json(nullptr)},
+                   {"test", pairedTestJson(t)}};
+  }
+  return out;
+}
+
 }  // namespace
 
 const std::vector<std::string>& summarizedMetrics() {
@@ -408,7 +435,9 @@ json SuiteSummary::toJson() const {
   }
   json groups = json::array();
   for (const auto& [key, g] : groups_) {
-    groups.push_back(groupJson(g));
+    json entry = groupJson(g);
+    entry["vs_exp2"] = versusExp2(g, groups_);
+    groups.push_back(std::move(entry));
   }
   return {{"format", kFormat},  {"seed", seed_},    {"bootstrap_resamples", kResamples},
           {"configs", configs}, {"groups", groups}, {"comparisons", comparisons(groups_)}};

@@ -167,6 +167,34 @@ TEST(SuiteSummary, ComparisonsArePairedByRepetition) {
   EXPECT_TRUE(find(2, 4500, "executed_cost").is_null());
 }
 
+TEST(SuiteSummary, Exp3GroupsGetTheirConfigurationsExp2ForComparison) {
+  const json s = summaryJson(syntheticTrials(), 1);
+  const json* rtFmt = nullptr;
+  for (const json& g : s["groups"]) {
+    if (g["experiment"] != 3) {
+      EXPECT_TRUE(g["vs_exp2"].is_null()) << g["config"] << " Exp " << g["experiment"];
+    } else if (g["config"] == "rt_fmt") {
+      rtFmt = &g;
+    } else {
+      // RT-RRT* ran no Exp 2 in the synthetic suite.
+      EXPECT_TRUE(g["vs_exp2"].is_null()) << g["config"];
+    }
+  }
+  ASSERT_NE(rtFmt, nullptr);
+  const json& cost = (*rtFmt)["vs_exp2"]["executed_cost"];
+  // Exp 2 costs 10.2 + 0.1 r, Exp 3 14.0 + 0.3 r (r = 0..9): means 10.65 and 15.35.
+  EXPECT_NEAR(cost["exp2_mean"].get<double>(), 10.65, 1e-9);
+  EXPECT_EQ(cost["exp2_n"], 10);
+  EXPECT_NEAR(cost["relative"].get<double>(), (15.35 - 10.65) / 10.65, 1e-9);
+  // Every repetition is dearer in Exp 3: the paired test (Exp 3 - Exp 2) says so.
+  EXPECT_EQ(cost["test"]["pairs"], 10);
+  EXPECT_GT(cost["test"]["median_difference"].get<double>(), 0.0);
+  EXPECT_LT(cost["test"]["p"].get<double>(), 0.01);
+  const json& arrival = (*rtFmt)["vs_exp2"]["arrival_time_s"];
+  // Arrival 15.0 + 0.1 r against 18.0 + 0.2 r: means 15.45 and 18.9.
+  EXPECT_NEAR(arrival["relative"].get<double>(), (18.9 - 15.45) / 15.45, 1e-9);
+}
+
 TEST(SuiteSummary, MetricValueFollowsTheRules) {
   const SuiteTrial arrived = syntheticTrial("maze", 1, "a", 500, 0, "reached_goal", 10, 1, 20);
   const SuiteTrial collided = syntheticTrial("maze", 1, "a", 500, 0, "collision", 10, 1, 20);

@@ -35,7 +35,7 @@ config=$(find "$prefix" -name rtplanConfig.cmake)
 config_dir=$(dirname "$config")
 for file in bin/rtplan include/rtplan/framework/plugin.hpp include/rtplan/framework/version.hpp \
   include/rtplan/framework/registry.hpp include/rtplan/builtin.hpp \
-  share/rtplan/scripts/report.py share/rtplan/scripts/report_data.py \
+  share/rtplan/scripts/report.py share/rtplan/scripts/report_blocks.py share/rtplan/scripts/report_data.py \
   share/rtplan/scripts/report_document.py share/rtplan/scripts/report_figures.py \
   share/rtplan/scripts/report_render.py share/rtplan/scenarios/maze.json \
   share/rtplan/suites/quick.json share/rtplan/suites/paper.json; do

@@ -22,6 +22,13 @@ PLANTED_WILSON_GROUP = ("maze", 2, "rt_fmt", 500)
 PLANTED_WILSON = [0.123, 0.987]
 PLANTED_MEAN_GROUP = ("maze", 1, "rt_rrt_star", 500)
 PLANTED_MEAN = [7.25, 42.5]
+# summary.json's Exp 3 against Exp 2 for one group (the others have none): the report's
+# "Cost vs Exp 2" cell shows it as planted.
+PLANTED_VS_EXP2_GROUP = ("maze", 3, "rt_fmt", 1500)
+PLANTED_VS_EXP2 = {"executed_cost": {"exp2_mean": 20.0, "exp2_n": 3, "relative": 0.0612,
+                                     "test": {"pairs": 3, "p": 2.5e-8}},
+                   "arrival_time_s": {"exp2_mean": 10.0, "exp2_n": 3, "relative": 0.05,
+                                      "test": None}}
 PLUGIN = {"planner_origin": "acme_plugin", "planner_version": "3.1.4"}  # rt_rrt_star's
 ERROR_MESSAGE = "std::bad_alloc while building the tree"
 CLAIM_SET = {"name": "synthetic_claims", "title": "Claims of a synthetic paper",
@@ -139,7 +146,8 @@ def make_group(key: tuple, members: list[dict]) -> dict:
     return {"scenario": scene, "experiment": exp, "config": config,
             "label": members[0]["label"], "planner": members[0]["planner"], "samples": samples,
             "trials": n, "status_counts": counts, "success": success, "metrics": metrics,
-            "planning_time_vs_cost": {"n": len(ok), "mean": mean}, "ellipse90": ellipse}
+            "planning_time_vs_cost": {"n": len(ok), "mean": mean}, "ellipse90": ellipse,
+            "vs_exp2": PLANTED_VS_EXP2 if key == PLANTED_VS_EXP2_GROUP else None}
 
 
 def make_summary(trials: list[dict]) -> dict:

@@ -52,6 +52,7 @@ from synthetic_sweep import (  # noqa: E402 - the folder of this script is on sy
     PLANTED_WILSON,
     PLANTED_MEAN_GROUP,
     PLANTED_MEAN,
+    PLANTED_VS_EXP2_GROUP,
     ERROR_MESSAGE,
     CLAIMS,
     make_trial,
@@ -513,6 +514,9 @@ def check_realtime_overview(ctx: dict) -> None:
             if cost["n"]:
                 assert f"{REPORT_DOCUMENT.fmt_num(cost['mean'])} ±" in row, row
             assert row.endswith("| 0 | 0 |"), row  # no collisions in the synthetic summary
+            planted = (scene, 3, config, max(SAMPLES)) == PLANTED_VS_EXP2_GROUP
+            assert ("| +6.1 % p = 2.5e-08 |" in row) == planted, row  # Cost vs Exp 2
+            assert planted or "| – | 0 | 0 |" in row, row
     assert "| 500 |" not in overview
     assert "(#exp3-overview)" in ctx["md"]
 
