@@ -422,16 +422,21 @@ def realtime_overview_blocks(data: Dataset) -> list:
                          fmt_num(unavoidable)])
     if not rows:
         return []
+    headers = ["Scene", "Config", "Samples", "Trials", "Success [Wilson 95 %]",
+               "Executed cost (m)", "Cost vs Exp 2", "Avoidable collisions", "Unavoidable"]
+    against_exp2 = ("that cost against the same configuration's Exp 2 (the same scene without "
+                    "moving obstacles; relative difference of the means, and the paired "
+                    "Wilcoxon p of Exp 3 − Exp 2), ")
+    if all(row[6].text == "–" for row in rows):  # no configuration ran Exp 2 as well
+        headers.pop(6)
+        rows = [row[:6] + row[7:] for row in rows]
+        against_exp2 = ""
     return [Heading(2, "Real-time planners on every scene (Exp 3)", "exp3-overview"),
             Para("Per scene and configuration, at the scene's largest Exp 3 sample count: the "
                  "success rate over all trials, the executed cost over the trials that reached "
-                 "the goal, that cost against the same configuration's Exp 2 (the same scene "
-                 "without moving obstacles; relative difference of the means, and the paired "
-                 "Wilcoxon p of Exp 3 − Exp 2), and the collisions by class (avoidable: sensed "
-                 "for at least 0.5 s and hit while driving toward it; docs/trial-record.md)."),
-            Table(["Scene", "Config", "Samples", "Trials", "Success [Wilson 95 %]",
-                   "Executed cost (m)", "Cost vs Exp 2", "Avoidable collisions", "Unavoidable"],
-                  rows, numeric={2, 3, 4, 5, 6, 7, 8})]
+                 f"the goal, {against_exp2}and the collisions by class (avoidable: sensed for "
+                 "at least 0.5 s and hit while driving toward it; docs/trial-record.md)."),
+            Table(headers, rows, numeric=set(range(2, len(headers))))]
 
 
 def fmt_vs_exp2(group: dict) -> Cell:

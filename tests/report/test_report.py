@@ -519,6 +519,12 @@ def check_realtime_overview(ctx: dict) -> None:
             assert planted or "| – | 0 | 0 |" in row, row
     assert "| 500 |" not in overview
     assert "(#exp3-overview)" in ctx["md"]
+    bare = json.loads(json.dumps(ctx["summary"]))  # no configuration ran Exp 2 as well
+    for group in bare["groups"]:
+        group["vs_exp2"] = None
+    table = REPORT_DOCUMENT.realtime_overview_blocks(
+        DATA_MODULE.build_dataset(ctx["trials"], bare, []))[-1]
+    assert "Cost vs Exp 2" not in table.headers and len(table.rows[0]) == len(table.headers)
 
 
 def check_tick_clock_note(ctx: dict) -> None:
