@@ -133,12 +133,8 @@ if [[ -x /usr/bin/python3 ]]; then  # the runner needs it to run any report scri
   # --tick-clock overrides the suite's clock, and a resume with the other clock is refused.
   RTPLAN_DATA_DIR="$tmp/data" "$rtplan" experiment "$tmp/tiny.json" --out "$tmp/tiny_mono" \
     --quiet --jobs 1 --no-replays --tick-clock monotonic >/dev/null
-  if grep -q '"tick_clock":"monotonic"' "$tmp/tiny_mono/trials.jsonl"; then
-    passed=$((passed + 1))
-  else
-    echo "FAIL: experiment --tick-clock monotonic: the record does not say so"
-    failures=$((failures + 1))
-  fi
+  check "experiment --tick-clock monotonic: the record says so" \
+    grep -q '"tick_clock":"monotonic"' "$tmp/tiny_mono/trials.jsonl"
   expect_error "tick_clock was \"monotonic\"" experiment "$tmp/tiny.json" --out "$tmp/tiny_mono" \
     --quiet --jobs 1 --no-replays
   expect_error "tsc not in" experiment "$tmp/tiny.json" --out "$tmp/tiny_x" --tick-clock tsc
@@ -147,12 +143,8 @@ if [[ -x /usr/bin/python3 ]]; then  # the runner needs it to run any report scri
   # --cpu-runs overrides the suite's trial.cpu_runs the same way.
   RTPLAN_DATA_DIR="$tmp/data" "$rtplan" experiment "$tmp/tiny.json" --out "$tmp/tiny_runs" \
     --quiet --jobs 1 --no-replays --cpu-runs 2 >/dev/null
-  if grep -q '"min_cpu_of_runs":2' "$tmp/tiny_runs/trials.jsonl"; then
-    passed=$((passed + 1))
-  else
-    echo "FAIL: experiment --cpu-runs 2: the record does not say so"
-    failures=$((failures + 1))
-  fi
+  check "experiment --cpu-runs 2: the record says so" \
+    grep -q '"min_cpu_of_runs":2' "$tmp/tiny_runs/trials.jsonl"
   expect_error "min_cpu_of_runs was 2, now 1" experiment "$tmp/tiny.json" --out "$tmp/tiny_runs" \
     --quiet --jobs 1 --no-replays
   printf '{"format": "rtplan-suite/1", "name": "tinyw", "scenarios": ["wall"], "experiments": [2],
