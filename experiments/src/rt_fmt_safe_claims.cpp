@@ -129,17 +129,11 @@ class TargetChecker : public GroupFinder {
       c["note"] = missing("Exp 3 group of rt_fmt_safe");
       return c;
     }
-    std::size_t avoidable = 0;
-    std::size_t unavoidable = 0;
-    for (const auto& trial : g->trials) {
-      if (!trial.error && trial.record.collision) {
-        (trial.record.collision->classification == "avoidable" ? avoidable : unavoidable) += 1;
-      }
-    }
+    const metrics::CollisionCounts counts = metrics::collisionCounts(*g);
     c["samples"] = g->key.samples;
     c["measured"] = fmt::format("{}: {} avoidable, {} unavoidable collisions in {} trials",
-                                g->label, avoidable, unavoidable, g->trials.size());
-    c["holds"] = avoidable == 0;
+                                g->label, counts.avoidable, counts.unavoidable, g->trials.size());
+    c["holds"] = counts.avoidable == 0;
     c["note"] = fmt::format(
         "{}; avoidable = sensed for at least 0.5 s and hit while driving toward it "
         "(docs/trial-record.md); holds = no avoidable collision",

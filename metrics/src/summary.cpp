@@ -108,16 +108,9 @@ void summarizeGroup(Group& g, std::uint64_t seed) {
 
 json pair(double a, double b) { return json::array({finiteOrNull(a), finiteOrNull(b)}); }
 
-/// Collisions by their classification (CollisionRecord), over the group's trials.
-json collisionCounts(const Group& g) {
-  std::size_t avoidable = 0;
-  std::size_t unavoidable = 0;
-  for (const SuiteTrial& t : g.trials) {
-    if (!t.error && t.record.collision) {
-      (t.record.collision->classification == "avoidable" ? avoidable : unavoidable) += 1;
-    }
-  }
-  return {{"avoidable", avoidable}, {"unavoidable", unavoidable}};
+json collisionsJson(const Group& g) {
+  const CollisionCounts c = collisionCounts(g);
+  return {{"avoidable", c.avoidable}, {"unavoidable", c.unavoidable}};
 }
 
 /// Per leg of a goal sequence: how many trials were given that goal, reached it and kept
@@ -213,7 +206,7 @@ json groupJson(const Group& g) {
             {"mean",
              g.timeCostPoints > 0 ? pair(g.timeCostMean.x(), g.timeCostMean.y()) : json(nullptr)}}},
           {"ellipse90", ellipse},
-          {"collisions", collisionCounts(g)},
+          {"collisions", collisionsJson(g)},
           {"legs", legSummaries(g)}};
 }
 
@@ -296,6 +289,17 @@ bool GroupKey::operator<(const GroupKey& o) const {
 bool GroupKey::operator==(const GroupKey& o) const {
   return std::tie(scenario, experiment, config, samples) ==
          std::tie(o.scenario, o.experiment, o.config, o.samples);
+}
+
+CollisionCounts collisionCounts(const Group& g) {
+  CollisionCounts counts;
+  for (const SuiteTrial& t : g.trials) {
+    if (!t.error && t.record.collision) {
+      (t.record.collision->classification == "avoidable" ? counts.avoidable : counts.unavoidable) +=
+          1;
+    }
+  }
+  return counts;
 }
 
 double Group::successRate() const {

@@ -63,6 +63,14 @@ struct Group {
   double successRate() const;  ///< NaN for an empty group
 };
 
+/// A group's collisions by their classification (CollisionRecord::classification), over the
+/// trials that did not throw.
+struct CollisionCounts {
+  std::size_t avoidable = 0;
+  std::size_t unavoidable = 0;
+};
+CollisionCounts collisionCounts(const Group& g);
+
 /// A paired test of two groups on one metric: the values of the repetitions where both have a
 /// value (pairing by repetition is sound because a suite derives each trial's seed from its
 /// repetition only, so both saw the same obstacle motion). The test is run only with at least
