@@ -30,7 +30,8 @@ PlannerEntry RtFmt::entry() {
   e.capabilities.anytime = true;
   e.capabilities.supportsGoalChange = true;
   // Not yet: blocking a node still marks its whole subtree (the order of Q_o depends on it),
-  // and the nodes within r_b grow with the sample density (docs/rt-fmt.md, "Bounded work").
+  // and the nodes within r_b grow with the sample density (docs/rt-fmt.md, "Bounded work");
+  // density_cap bounds the density, and is off in every preset.
   e.capabilities.boundedIteration = false;
   e.schema = RtFmtParams::schema();
   e.factory = [](const PlanningProblem& problem, const ParamSet& set, Rng rng) {
@@ -56,13 +57,22 @@ RtFmt::RtFmt(PlanningProblem problem, const RtFmtParams& params, std::vector<Vec
 }
 
 void RtFmt::setUp(std::vector<Vec2> samples, std::uint64_t trials, bool complete) {
-  const std::size_t n = samples.size();
   robot_ = problem_.start;
   if (!complete) {
-    setupFailure_ =
-        fmt::format("drew only {} free samples of {} in {} trials", n, problem_.samples, trials);
+    setupFailure_ = fmt::format("drew only {} free samples of {} in {} trials", samples.size(),
+                                problem_.samples, trials);
   }
-  freeMeasure_ = freeMeasureOf(*problem_.world, trials, n, params_.freeMeasure);
+  // mu(X_free) from every sample drawn; the density cap thins the set after that, so that
+  // eq. (1) gives r_n for the samples the tree keeps.
+  freeMeasure_ = freeMeasureOf(*problem_.world, trials, samples.size(), params_.freeMeasure);
+  if (params_.densityCap > 0) {
+    const double capDistance =
+        params_.densityCapDistance > 0.0 ? params_.densityCapDistance : problem_.robotRadius;
+    samples = planner_kit::thinToDensity(samples, capDistance,
+                                         static_cast<std::size_t>(params_.densityCap));
+  }
+  const std::size_t n = samples.size();
+  samplesKept_ = n;
   radius_ = params_.radiusOverride > 0.0
                 ? params_.radiusOverride
                 : prmStarRadius(n, freeMeasure_, params_.gammaS, params_.radiusLog);
@@ -226,7 +236,7 @@ IterationResult RtFmt::iterate() {
 
 std::vector<std::pair<std::string, std::string>> RtFmt::resolvedSettings() const {
   const RtFmtParams& p = params_;
-  return {
+  std::vector<std::pair<std::string, std::string>> settings = {
       {"radius_log", std::string(enumName(kRadiusLogNames, p.radiusLog))},
       {"free_measure", std::string(enumName(kFreeMeasureEstimateNames, p.freeMeasure))},
       {"inner_order", std::string(enumName(kInnerOrderNames, p.innerOrder))},
@@ -247,6 +257,10 @@ std::vector<std::pair<std::string, std::string>> RtFmt::resolvedSettings() const
       {"r_n", fmt::format("{:.6g}", radius_)},
       {"free_measure_m2", fmt::format("{:.6g}", freeMeasure_)},
   };
+  if (p.densityCap > 0) {
+    settings.emplace_back("samples_kept", std::to_string(samplesKept_));
+  }
+  return settings;
 }
 
 double RtFmt::costNear(const Vec2& p) const {

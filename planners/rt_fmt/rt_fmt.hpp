@@ -59,6 +59,8 @@ class RtFmt final : public Planner, public TreeObservable {
   }
 
   double radius() const { return radius_; }
+  /// The samples in S (without x_s and x_g): all that were drawn, or those the density cap kept.
+  std::size_t samplesKept() const { return samplesKept_; }
   std::size_t nodeCount() const { return position_.size(); }
   std::size_t blockedCount() const { return blockedCount_; }
   std::uint64_t reopenPasses() const { return reopenPasses_; }
@@ -215,6 +217,7 @@ class RtFmt final : public Planner, public TreeObservable {
   std::vector<Id> nearScratch_;
   double radius_ = 0.0;
   double freeMeasure_ = 0.0;
+  std::size_t samplesKept_ = 0;  ///< |S| without x_s and x_g, after the density cap
   Id root_ = 0;
   Id goal_ = 0;
   Vec2 goalPosition_{0.0, 0.0};

@@ -111,6 +111,14 @@ ParamSchema RtFmtParams::schema() {
               "velocity stayed within predictable_tolerance for this many contexts; 0 = always")
       .addReal("predictable_tolerance", 0.05, 0.0, 1e3,
                "velocity change [m/s] that ends an obstacle's steady run (predictable_after)")
+      .addInt("density_cap", 0, 0, 1000000,
+              "keep a drawn sample only while fewer than this many kept samples lie closer "
+              "than density_cap_distance to it (RT-RRT*'s density rule on RT-FMT's samples; "
+              "ours): the tree's density, and so the tick's work, stays bounded at any sample "
+              "budget, and r_n follows eq. (1) for the kept samples; 0 = keep every sample "
+              "(the code and the paper)")
+      .addReal("density_cap_distance", 0.0, 0.0, 1e6,
+               "the disc radius [m] of density_cap; 0 = the robot's radius")
       .addInt("max_trials_per_sample", 1000, 1, 1000000,
               "rejection-sampling cap: give up after n * this many candidates");
   return s;
@@ -185,6 +193,8 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
   p.shortcutNodes = set.integer("shortcut_nodes");
   p.predictableAfter = set.integer("predictable_after");
   p.predictableTolerance = set.real("predictable_tolerance");
+  p.densityCap = set.integer("density_cap");
+  p.densityCapDistance = set.real("density_cap_distance");
   p.maxTrialsPerSample = set.integer("max_trials_per_sample");
   return p;
 }

@@ -184,6 +184,10 @@ struct RtFmtParams {
   /// predictable_tolerance [m/s] of one value for this many consecutive contexts.
   std::int64_t predictableAfter = 25;
   double predictableTolerance = 0.05;
+  /// Density cap (ours; 0 = off): a drawn sample joins S only while fewer than densityCap
+  /// kept samples lie closer than densityCapDistance (0: the robot's radius) to it.
+  std::int64_t densityCap = 0;
+  double densityCapDistance = 0.0;
   std::int64_t maxTrialsPerSample = 1000;
 
   /// The declared parameters. `preset` chooses the defaults of the switches whose value is

@@ -16,6 +16,7 @@ rtplan_add_test(rtplan_planners_test LIBS rtplan::conformance SOURCES
   hard_cases_test.cpp
   rt_rrt_star_fidelity_test.cpp
   draw_order_test.cpp
+  density_cap_test.cpp
 )
 # Multi-seed acceptance runs on the real scenes; skipped by the sanitizer preset.
 rtplan_add_test(rtplan_rt_fmt_paper_test SOURCES rt_fmt_paper_test.cpp)

@@ -20,4 +20,10 @@ struct FreeSamples {
 FreeSamples sampleFree(const StaticWorld& world, double robotRadius, std::size_t n,
                        std::uint64_t maxTrials, Rng& rng);
 
+/// The density rule of RT-RRT* (Naderi et al. 2015, Algorithm 2) applied to a drawn sample
+/// set: in draw order, a point is kept only while fewer than `kMax` kept points lie closer
+/// than `radius` to it. The kept points stay in draw order. It bounds the number of points
+/// per disc of that radius, whatever the number drawn. kMax = 0 or radius <= 0 keeps all.
+std::vector<Vec2> thinToDensity(const std::vector<Vec2>& points, double radius, std::size_t kMax);
+
 }  // namespace rtplan::planner_kit
