@@ -113,7 +113,8 @@ TEST(Suite, BadSuitesNameTheFieldAndTheProblem) {
 
 TEST(Suite, ShippedSuitesLoad) {
   for (const char* name : {"bench/suites/paper.json", "bench/suites/quick.json",
-                           "bench/suites/hard_cases.json", "bench/suites/walk_rate.json"}) {
+                           "bench/suites/hard_cases.json", "bench/suites/walk_rate.json",
+                           "bench/suites/scale.json"}) {
     if (!testing::builtins().planners.contains("rt_rrt_star")) {
       GTEST_SKIP() << "rt_rrt_star is not registered in this build";
     }
@@ -129,6 +130,9 @@ TEST(Suite, ShippedSuitesLoad) {
   // 6 scenes x 4 real-time configurations, Exp 3 at 4500 samples, x 20.
   EXPECT_EQ(expandMatrix(loadSuiteFile("bench/suites/hard_cases.json", testing::builtins())).size(),
             6U * 4U * 20U);
+  // 2 scenes x 2 experiments x 2 sample counts x 4 configurations x 50.
+  EXPECT_EQ(expandMatrix(loadSuiteFile("bench/suites/scale.json", testing::builtins())).size(),
+            2U * 2U * 2U * 4U * 50U);
   EXPECT_EQ(paper.claimSets, (std::vector<std::string>{"rt_fmt_paper", "rt_fmt_safe_targets"}));
   EXPECT_EQ(loadSuiteFile("bench/suites/quick.json", testing::builtins()).claimSets,
             std::vector<std::string>{"rt_fmt_paper"});
