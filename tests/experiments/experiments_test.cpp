@@ -112,9 +112,9 @@ TEST(Suite, BadSuitesNameTheFieldAndTheProblem) {
 }
 
 TEST(Suite, ShippedSuitesLoad) {
-  for (const char* name : {"bench/suites/paper.json", "bench/suites/quick.json",
-                           "bench/suites/hard_cases.json", "bench/suites/walk_rate.json",
-                           "bench/suites/scale.json"}) {
+  for (const char* name :
+       {"bench/suites/paper.json", "bench/suites/quick.json", "bench/suites/hard_cases.json",
+        "bench/suites/walk_rate.json", "bench/suites/scale.json"}) {
     if (!testing::builtins().planners.contains("rt_rrt_star")) {
       GTEST_SKIP() << "rt_rrt_star is not registered in this build";
     }
