@@ -363,12 +363,13 @@ void RtRrtStar::expandTree() {
   rewireRandomNode();
 }
 
-void RtRrtStar::addNodeToTree(const Vec2& xNew, Id xClosest, const std::vector<Id>& xNear) {
+void RtRrtStar::addNodeToTree(const Vec2& xNew, Id xClosest, const TreeIndex::IdList& xNear) {
   // Algorithm 3 (RRT*'s choose-parent): the neighbour with the least c + d and a free edge,
   // trying candidates cheapest first; x_closest, whose edge is known free, is the fallback.
   Id parent = xClosest;
   const double fallback = cost(xClosest) + dist(xNew, position_[xClosest]);
-  std::vector<std::pair<double, Id>> candidates;
+  std::vector<std::pair<double, Id>>& candidates = parentCandidates_;  // reused: no allocation
+  candidates.clear();
   for (Id x : xNear) {
     const double c = cost(x) + dist(xNew, position_[x]);
     if (x != xClosest && c < fallback) {

@@ -18,6 +18,7 @@
 #include <deque>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rt_rrt_star/rt_rrt_star_params.hpp"
@@ -71,7 +72,7 @@ class RtRrtStar final : public Planner, public TreeObservable {
   void expandTree();
   Vec2 sample(bool& goalLine);
   Vec2 sampleEllipse(double cBest);
-  void addNodeToTree(const Vec2& xNew, Id xClosest, const std::vector<Id>& xNear);
+  void addNodeToTree(const Vec2& xNew, Id xClosest, const TreeIndex::IdList& xNear);
   void rewireRandomNode();
   void rewireFromRoot();
   void restartRootRewiring();
@@ -153,7 +154,7 @@ class RtRrtStar final : public Planner, public TreeObservable {
   std::vector<std::uint8_t> blocked_;  // bytes, not vector<bool>: read in every rewiring step
   std::vector<Id> blockedList_;
   std::vector<Id> blockScratch_;  // blockNodes' next blocked set (swapped with blockedList_)
-  std::vector<Id> blockHits_;     // blockNodes' per-obstacle hits
+  TreeIndex::IdList blockHits_;   // blockNodes' per-obstacle hits
   std::vector<Id> blockNew_;      // blockNodes' newly blocked nodes
   std::vector<Id> blockFreed_;    // blockNodes' freed nodes
   std::vector<std::uint64_t> blockMark_;  // == blockEpoch_: within r_b in this blockNodes call
@@ -177,7 +178,8 @@ class RtRrtStar final : public Planner, public TreeObservable {
   bool growthFinishedChecked_ = false;
   bool failed_ = false;
   PlannerCounters counters_;
-  std::vector<Id> near_;
+  TreeIndex::IdList near_;
+  std::vector<std::pair<double, Id>> parentCandidates_;  // addNodeToTree's scratch
   // X_near of tree nodes (nearOfNode): the ball of eq. (2) and the index depend only on the
   // node count, so a node's X_near stays valid until the next node is added. Lists live in
   // fixed-capacity blocks that are reused and never reallocated (no tick pays for copying a

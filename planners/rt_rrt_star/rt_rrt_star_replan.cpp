@@ -59,7 +59,7 @@ void RtRrtStar::blockNodes(const std::vector<ObstacleObservation>& obstacles) {
   // nodes at 45 000 samples, its changes a few).
   obstacles_.clear();
   ++blockEpoch_;
-  std::vector<Id>& hit = blockHits_;  // reused buffers: no allocation per tick
+  TreeIndex::IdList& hit = blockHits_;  // reused buffers: no allocation per tick
   std::vector<Id>& newlyBlocked = blockNew_;
   newlyBlocked.clear();
   std::size_t stillBlocked = 0;

@@ -144,7 +144,7 @@ void GridTreeIndex::add(Id id, const Vec2& p) {
 }
 
 void GridTreeIndex::appendHits(const std::vector<Id>& nodes, const Point& query, double r2,
-                               std::vector<Id>& out) const {
+                               IdList& out) const {
   // Branch-free compaction: every id is written, the count advances on a hit. About a third of
   // a window's nodes are hits, a branch the predictor cannot learn. Same ids, same order.
   const std::size_t first = out.size();
@@ -159,7 +159,7 @@ void GridTreeIndex::appendHits(const std::vector<Id>& nodes, const Point& query,
 }
 
 void GridTreeIndex::appendInBall(std::int32_t cell, double qx, double qy, double radius,
-                                 std::vector<Id>& out, bool idOrder) const {
+                                 IdList& out, bool idOrder) const {
   // A node in the ball has |x - qx| < radius and |y - qy| < radius, also in floating point
   // (squaring and adding are monotone), and a box of nodes lies no nearer than its sides: so
   // a box wholly at >= radius on one axis holds no hit (empty boxes are infinite: skipped).
@@ -271,7 +271,7 @@ std::optional<TreeIndex::Id> GridTreeIndex::closest(const Vec2& q) const {
   return best;
 }
 
-void GridTreeIndex::near(const Vec2& q, double radius, std::vector<Id>& out) const {
+void GridTreeIndex::near(const Vec2& q, double radius, IdList& out) const {
   ++queries_;
   out.clear();
   window(cellOf(q), scratchCells_);
@@ -294,7 +294,7 @@ bool GridTreeIndex::inRegion(const BlockRegion& region, Id id) const {
 }
 
 void GridTreeIndex::nodesInRegion(const BlockRegion& region, const Vec2& center, double radius,
-                                  std::vector<Id>& out) const {
+                                  IdList& out) const {
   ++queries_;
   out.clear();
   const Point c{center.x(), center.y()};
@@ -329,7 +329,7 @@ std::optional<TreeIndex::Id> KdTreeTreeIndex::closest(const Vec2& q) const {
   return nearest->id;
 }
 
-void KdTreeTreeIndex::near(const Vec2& q, double radius, std::vector<Id>& out) const {
+void KdTreeTreeIndex::near(const Vec2& q, double radius, IdList& out) const {
   ++queries_;
   index_->withinRadius(q, radius, scratch_);
   out.clear();
@@ -343,7 +343,7 @@ BlockRegion KdTreeTreeIndex::blockRegion(const Vec2& /*center*/) const { return 
 bool KdTreeTreeIndex::inRegion(const BlockRegion& /*region*/, Id /*id*/) const { return true; }
 
 void KdTreeTreeIndex::nodesInRegion(const BlockRegion& /*region*/, const Vec2& center,
-                                    double radius, std::vector<Id>& out) const {
+                                    double radius, IdList& out) const {
   near(center, radius, out);
 }
 

@@ -18,6 +18,7 @@
 
 #include "rtplan/framework/geometry.hpp"
 #include "rtplan/framework/neighbor_index.hpp"
+#include "rtplan/framework/scratch_vector.hpp"
 
 namespace rtplan::planners {
 
@@ -31,6 +32,9 @@ struct BlockRegion {
 class TreeIndex {
  public:
   using Id = std::uint32_t;
+  /// A query's output: its hits are compacted without a branch (every candidate written, the
+  /// end advanced past the hits), so growing it must not zero-fill (scratch_vector.hpp).
+  using IdList = ScratchVector<Id>;
   virtual ~TreeIndex() = default;
 
   /// Room for `n` nodes, so that no add() up to that count copies the per-node arrays: a copy
@@ -41,7 +45,7 @@ class TreeIndex {
   /// The closest node among those the index lets a query at q see.
   virtual std::optional<Id> closest(const Vec2& q) const = 0;
   /// The visible nodes at distance strictly below `radius`, in a deterministic order.
-  virtual void near(const Vec2& q, double radius, std::vector<Id>& out) const = 0;
+  virtual void near(const Vec2& q, double radius, IdList& out) const = 0;
   /// The region an obstacle centred at `center` may block.
   virtual BlockRegion blockRegion(const Vec2& center) const = 0;
   /// Whether node `id` lies in the region.
@@ -49,7 +53,7 @@ class TreeIndex {
   /// The nodes of the region at distance strictly below `radius` from `center`, in no
   /// particular order (the caller's blocking pass does not depend on it).
   virtual void nodesInRegion(const BlockRegion& region, const Vec2& center, double radius,
-                             std::vector<Id>& out) const = 0;
+                             IdList& out) const = 0;
   /// Neighbour queries issued (closest, near and region scans), for the planner counters.
   std::uint64_t queries() const { return queries_; }
 
@@ -76,11 +80,11 @@ class GridTreeIndex final : public TreeIndex {
   void reserve(std::size_t n) override;
   void add(Id id, const Vec2& p) override;
   std::optional<Id> closest(const Vec2& q) const override;
-  void near(const Vec2& q, double radius, std::vector<Id>& out) const override;
+  void near(const Vec2& q, double radius, IdList& out) const override;
   BlockRegion blockRegion(const Vec2& center) const override;
   bool inRegion(const BlockRegion& region, Id id) const override;
   void nodesInRegion(const BlockRegion& region, const Vec2& center, double radius,
-                     std::vector<Id>& out) const override;
+                     IdList& out) const override;
 
   std::int32_t cellOf(const Vec2& p) const;
   /// The cell itself and its up to 8 linked cells.
@@ -103,7 +107,7 @@ class GridTreeIndex final : public TreeIndex {
   std::int32_t subIndex(double offset) const;
   /// Appends the nodes of `cell` within the open ball, in id order (or, with `idOrder` false,
   /// in the order of the cell's sub-cells, without sorting the hits).
-  void appendInBall(std::int32_t cell, double qx, double qy, double radius, std::vector<Id>& out,
+  void appendInBall(std::int32_t cell, double qx, double qy, double radius, IdList& out,
                     bool idOrder = true) const;
 
   struct Point {  // plain doubles: the scans below are the hot loop, also in Debug builds
@@ -116,8 +120,7 @@ class GridTreeIndex final : public TreeIndex {
     return dx * dx + dy * dy;
   }
   /// Appends the ids of `nodes` whose squared distance to `query` is below r2, in order.
-  void appendHits(const std::vector<Id>& nodes, const Point& query, double r2,
-                  std::vector<Id>& out) const;
+  void appendHits(const std::vector<Id>& nodes, const Point& query, double r2, IdList& out) const;
 
   Box bounds_;
   double cellSize_;
@@ -155,11 +158,11 @@ class KdTreeTreeIndex final : public TreeIndex {
   void reserve(std::size_t /*n*/) override {}  // the shared index grows by its own rule
   void add(Id id, const Vec2& p) override;
   std::optional<Id> closest(const Vec2& q) const override;
-  void near(const Vec2& q, double radius, std::vector<Id>& out) const override;
+  void near(const Vec2& q, double radius, IdList& out) const override;
   BlockRegion blockRegion(const Vec2& center) const override;
   bool inRegion(const BlockRegion& region, Id id) const override;
   void nodesInRegion(const BlockRegion& region, const Vec2& center, double radius,
-                     std::vector<Id>& out) const override;
+                     IdList& out) const override;
 
  private:
   std::unique_ptr<NeighborIndex> index_;

@@ -435,7 +435,7 @@ TEST(GridTreeIndex, WindowIsTheCellAndTheNearestPopulatedCellInEachDirection) {
   grid.window(55, cells);
   EXPECT_THAT(cells, ::testing::UnorderedElementsAre(55, 56, 82));
   // x_closest is searched in the window only: from (5.5, 5.5)'s cell, node 1 is invisible.
-  std::vector<GridTreeIndex::Id> near;
+  GridTreeIndex::IdList near;
   grid.near(Vec2(5.5, 5.5), 100.0, near);
   EXPECT_THAT(near, ::testing::UnorderedElementsAre(0, 2, 3));
   // An empty cell still sees the nearest populated cells around it.
@@ -464,8 +464,8 @@ TEST(GridTreeIndex, SubCellsGiveWholeCellScanResultsWithAFractionOfTheScans) {
     whole.add(id, p);
     sub.add(id, p);
   }
-  std::vector<GridTreeIndex::Id> a;
-  std::vector<GridTreeIndex::Id> b;
+  GridTreeIndex::IdList a;
+  GridTreeIndex::IdList b;
   for (int q = 0; q < 2000; ++q) {
     const Vec2 query = q % 3 == 0   ? points[static_cast<std::size_t>(rng.uniformInt(0, 39999))]
                        : q % 3 == 1 ? Vec2(0.5 * static_cast<double>(rng.uniformInt(-2, 62)),
