@@ -1,6 +1,6 @@
 // The planner contract (rtplan::conformance) for every built-in planner with its defaults,
-// plus the paper presets of the real-time planners and RT-FMT's safe preset. A newly registered
-// planner gets these tests without any change here.
+// plus the paper presets of the real-time planners, RT-FMT's safe preset and its density
+// cap. A newly registered planner gets these tests without any change here.
 #include "rtplan/conformance/planner_contract.hpp"
 #include "test_support.hpp"
 
@@ -21,6 +21,11 @@ std::vector<conformance::PlannerCase> builtinCases() {
   // Our safe real-time planner (docs/rt-fmt.md, "Safe preset").
   cases.push_back(
       conformance::withParams(planners.get("rt_fmt"), "rt_fmt_safe", {{"preset", "safe"}}));
+  // RT-FMT with its density cap (docs/rt-fmt.md, "The density cap"). It declares no bound on
+  // the work per iteration either: the contract's check runs 500 and 4500 samples, below the
+  // density where the cap binds (it keeps 3870 of 4500), and reads 289 and 1265 node updates.
+  cases.push_back(conformance::withParams(planners.get("rt_fmt"), "rt_fmt_density_cap",
+                                          {{"density_cap", "5"}}));
   return cases;
 }
 
