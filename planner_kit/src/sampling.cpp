@@ -1,5 +1,6 @@
 #include "rtplan/planner_kit/sampling.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -30,11 +31,15 @@ std::vector<Vec2> thinToDensity(const std::vector<Vec2>& points, double radius, 
   }
   std::vector<Vec2> kept;
   kept.reserve(points.size());
-  // Kept points by cell of side `radius`: every point closer than `radius` to p lies in p's
-  // cell or one of its eight neighbours. Keys pack the two cell coordinates.
-  const auto cellOf = [radius](double v) {
-    return static_cast<std::int64_t>(std::floor(v / radius));
-  };
+  // Kept points by cell of side at least `radius`: every point closer than `radius` to p lies
+  // in p's cell or one of its eight neighbours. Keys pack the two cell coordinates; cells are
+  // never so small that a coordinate overflows 31 bits (a tiny radius stays correct).
+  double extent = 0.0;
+  for (const Vec2& p : points) {
+    extent = std::max({extent, std::abs(p.x()), std::abs(p.y())});
+  }
+  const double cell = std::max(radius, extent / static_cast<double>(1U << 30U));
+  const auto cellOf = [cell](double v) { return static_cast<std::int64_t>(std::floor(v / cell)); };
   const auto key = [](std::int64_t cx, std::int64_t cy) {
     return (static_cast<std::uint64_t>(cx) << 32U) ^ static_cast<std::uint32_t>(cy);
   };
