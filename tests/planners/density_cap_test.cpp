@@ -59,7 +59,7 @@ TEST(DensityCap, ThinningKeepsWhatTheRuleKeepsInDrawOrder) {
 }
 
 TEST(DensityCap, ATinyRadiusKeepsAllButExactDuplicates) {
-  // Cells of the radius's size would overflow the cell coordinates: the grid coarsens instead.
+  // Cells of the radius's size would be far too many: the shared grid coarsens instead.
   const std::vector<Vec2> points = {Vec2(10.0, -10.0), Vec2(10.0, -10.0), Vec2(10.0, -9.0),
                                     Vec2(-3.0, 4.0)};
   EXPECT_EQ(planner_kit::thinToDensity(points, 1e-150, 1).size(), 3U);
