@@ -226,7 +226,9 @@ void describe(const Registries& registries, const std::string& name, std::ostrea
 }
 
 void run(const Registries& registries, const RunOptions& options, std::ostream& out) {
-  const PlannerEntry& planner = registries.planners.get(options.planner);
+  // The spec as compare and bench take it; its parameters and --set's are one set.
+  const PlannerSpec spec = parsePlannerSpec(options.planner, options.plannerSets);
+  const PlannerEntry& planner = registries.planners.get(spec.name);
   const Scenario scenario = environments::resolveScenario(registries.environments, options.scenario,
                                                           parseSets(options.scenarioSets));
   TickSettings ticks;
@@ -241,7 +243,7 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
   config.experiment = parseExperiment(options.experiment);
   config.samples = options.samples;
   config.seed = options.seed;
-  config.plannerParams = parseSets(options.plannerSets);
+  config.plannerParams = spec.params;
 
   // The replay observes the trial after every tick; without --replay nothing watches it.
   TrialResult result;

@@ -14,7 +14,7 @@ namespace rtplan::cli {
 
 struct RunOptions {
   std::string scenario;
-  std::string planner;
+  std::string planner;  ///< a planner spec (parsePlannerSpec), merged with plannerSets
   std::size_t samples = 1000;
   std::uint64_t seed = 1;
   int experiment = 1;

@@ -159,7 +159,11 @@ int runCommandLine(int argc, char** argv) {
   auto* runCmd = app.add_subcommand("run", "run one trial and print its record");
   runCmd->add_option("--scenario", run.scenario, "built-in scenario name or scenario file")
       ->required();
-  runCmd->add_option("--planner", run.planner, "planner name (see 'rtplan list')")->required();
+  runCmd
+      ->add_option("--planner", run.planner,
+                   "planner, or planner:key=value,key=value as compare and bench take it (see "
+                   "'rtplan list')")
+      ->required();
   addSamplesOption(*runCmd, run.samples, "sample budget");
   runCmd->add_option("--seed", run.seed, "trial seed")->check(kUnsigned64);
   runCmd->add_option("--experiment", run.experiment, "1, 2 or 3")->check(CLI::Range(1, 3));

@@ -11,6 +11,10 @@ expect_error "unknown scenario 'nowhere'" run --scenario nowhere --planner fmt_s
 expect_error "unknown planner 'fmt'" run --scenario maze --planner fmt
 expect_error "unknown parameter 'gama_s'" run --scenario maze --planner fmt_star --set gama_s=1
 expect_error "expected key=value" run --scenario maze --planner fmt_star --set gamma_s
+expect_error "--planner 'fmt_star:gamma_s=1.2': parameter 'gamma_s' is set twice" run \
+  --scenario maze --planner fmt_star:gamma_s=1.2 --set gamma_s=1.3
+expect_error "no parameters after ':'" run --scenario maze --planner fmt_star:
+expect_error "parameter 'gamma_s': expected a number" run --scenario maze --planner fmt_star:gamma_s=x
 expect_error "must be in" run --scenario maze --planner fmt_star --set gamma_s=-3
 expect_error "experiment" run --scenario maze --planner fmt_star --experiment 4
 expect_error "samples" run --scenario maze --planner fmt_star --samples 0
@@ -41,6 +45,18 @@ if cmp -s "$tmp/run1.json" "$tmp/run2.json" && grep -q '"status":"reached_goal"'
   passed=$((passed + 1))
 else
   echo "FAIL: repeated runs differ or did not reach the goal"
+  failures=$((failures + 1))
+fi
+# A planner spec with parameters is the same trial as --set with them, and not the default's.
+"$rtplan" run --scenario wall --planner fmt_star:gamma_s=1.3 --samples 500 --seed 7 \
+  --experiment 2 --json | strip_cpu >"$tmp/run_spec.json"
+"$rtplan" run --scenario wall --planner fmt_star --set gamma_s=1.3 --samples 500 --seed 7 \
+  --experiment 2 --json | strip_cpu >"$tmp/run_set.json"
+if cmp -s "$tmp/run_spec.json" "$tmp/run_set.json" && grep -q '"gamma_s":1.3' "$tmp/run_spec.json" &&
+  ! cmp -s "$tmp/run_spec.json" "$tmp/run1.json"; then
+  passed=$((passed + 1))
+else
+  echo "FAIL: run --planner NAME:key=value differs from --set key=value"
   failures=$((failures + 1))
 fi
 expect_error "--replay: /nonexistent/dir/x.html: cannot write" run --scenario wall --planner fmt_star \
