@@ -202,6 +202,9 @@ class RtFmt final : public Planner, public TreeObservable {
   /// Whether it does so driving `points` in order from time 0 at robot_speed (up to the
   /// horizon) and standing at the last one until standUntil (at least the horizon).
   bool timedClear(const std::vector<Vec2>& points, double standUntil) const;
+  /// Where the robot stands after driving from `from` towards `to`: steerStopDistance short
+  /// of `to`, or at `from` if that is nearer (the motion model, robot_motion.hpp).
+  Vec2 stopPoint(const Vec2& from, const Vec2& to) const;
   /// The robot's way ahead for the time check: from where it is through path_[first] and on,
   /// up to the horizon's reach (in timedPoints_).
   const std::vector<Vec2>& wayAhead(std::size_t first);

@@ -12,6 +12,7 @@
 
 #include "rt_fmt/rt_fmt.hpp"
 #include "rt_fmt/rt_fmt_blocking.hpp"
+#include "rtplan/framework/robot_motion.hpp"
 
 namespace rtplan::planners {
 
@@ -138,8 +139,23 @@ bool RtFmt::timedClear(const std::vector<Vec2>& points, double standUntil) const
     }
     t = t1;
   }
-  // Standing at the last point until standUntil.
-  return legClear(points.back(), points.back(), t, std::max(horizon, standUntil));
+  // Standing at the last point until standUntil: where the robot stops, and at the point.
+  const double until = std::max(horizon, standUntil);
+  const Vec2& last = points.back();
+  const Vec2 stop = points.size() >= 2 ? stopPoint(points[points.size() - 2], last) : last;
+  return legClear(stop, stop, t, until) && (stop == last || legClear(last, last, t, until));
+}
+
+Vec2 RtFmt::stopPoint(const Vec2& from, const Vec2& to) const {
+  // The motion model stops the robot once it is within steerStopDistance of the point it
+  // steers to, so it stands that far short of `to` on the way from `from` (or at `from`, if
+  // that is already within the distance). A robot standing 0.72 m short of a refuge that was
+  // clear by 0.04 m stood in a truck's lane and was hit (mine Exp 3, 4500 samples, seed
+  // 3488345251780908779): the check had tested the refuge node, not where the robot stood.
+  const Vec2 offset = from - to;
+  const double distance = offset.norm();
+  const double stop = steerStopDistance(problem_.robotRadius);
+  return distance <= stop ? from : Vec2(to + offset * (stop / distance));
 }
 
 const std::vector<Vec2>& RtFmt::wayAhead(std::size_t first) {
@@ -198,9 +214,13 @@ std::int32_t RtFmt::findRefuge() {
     const RefugeItem item = refugeHeap_.back();
     refugeHeap_.pop_back();
     const Vec2& here = position_[item.node];
-    if (item.node != root_ &&
-        legClear(here, here, item.time, std::max(horizon, params_.timeCheckStandS))) {
-      return static_cast<std::int32_t>(item.node);
+    if (item.node != root_) {
+      // Where the robot stands: short of the node on its edge (stopPoint), and at the node.
+      const Vec2 stop = stopPoint(position_[static_cast<Id>(parent_[item.node])], here);
+      const double until = std::max(horizon, params_.timeCheckStandS);
+      if (legClear(stop, stop, item.time, until) && legClear(here, here, item.time, until)) {
+        return static_cast<std::int32_t>(item.node);
+      }
     }
     for (Id c : children_.of(item.node)) {
       const double arrival = item.time + edge(item.node, c) / speed;

@@ -107,6 +107,24 @@ TEST(RtFmtTimeCheck, LetsAnOncomingTruckPassFromASideBay) {
   EXPECT_FALSE(safe.record.collision.has_value());
 }
 
+TEST(RtFmtTimeCheck, JudgesTheSpotWhereTheRobotStopsNotTheNodeItStopsShortOf) {
+  // The motion model stops the robot within half its radius of the point it steers to. In
+  // this mine trial the robot waited 0.72 m short of a refuge node beside a truck's lane: the
+  // node kept 1.79 m from the truck's footprint (1.75 m needed), the spot where the robot
+  // stood 1.18 m, and the truck hit it after 32.66 s (an avoidable collision, the only one in
+  // 1000 repetitions of the mine's Exp 3). The check now stands the robot where it stops.
+  TrialConfig config;
+  config.experiment = Experiment::kDynamic;
+  config.samples = 4500;
+  config.seed = 3488345251780908779ULL;
+  config.plannerParams = {{"preset", "safe"}};
+  const TrialRecord r = testing::runBuiltin("mine", "rt_fmt", config).record;
+  EXPECT_EQ(r.status, TrialStatus::kReachedGoal) << r.failureReason;
+  EXPECT_FALSE(r.collision.has_value());
+  ASSERT_TRUE(r.minClearance.has_value());
+  EXPECT_GT(*r.minClearance, 0.0);
+}
+
 TEST(RtFmtTimeCheck, PredictsOnlyObstaclesThatMoveSteadily) {
   // The maze's random walkers keep turning: none of them is ever predictable, so time_check
   // never changes a plan there.
