@@ -71,6 +71,8 @@ class RtFmt final : public Planner, public TreeObservable {
   std::uint64_t edgeGuardStops() const { return edgeGuardStops_; }
   /// Ticks at which evasion published a step away from the obstacles.
   std::uint64_t evasionSteps() const { return evasionSteps_; }
+  /// Evasion steps to a neighbour of the root that was not its child (evasion=neighbors).
+  std::uint64_t evasionAdoptions() const { return evasionAdoptions_; }
   std::uint64_t detourWaits() const { return detourWaits_; }
   /// Ticks at which time_check kept the robot at the root, or sent it to a refuge.
   std::uint64_t timeCheckWaits() const { return timeCheckWaits_; }
@@ -170,9 +172,13 @@ class RtFmt final : public Planner, public TreeObservable {
   bool segmentIsUnsafe(const Vec2& a, const Vec2& b) const;
   /// Distance from p to the nearest current or predicted footprint of a sensed obstacle.
   double clearance(const Vec2& p) const;
-  /// evasion: the root's child to step to (kNone: stay); fromPredictable: whether the
-  /// obstacles time_check follows count as threats.
-  std::int32_t evasionStep(bool fromPredictable) const;
+  /// evasion: the node to step to (kNone: stay), a child of the root or, with
+  /// evasion=neighbors, a neighbour it joins by a free edge (the caller re-parents it under the
+  /// root); fromPredictable: whether the obstacles time_check follows count as threats.
+  std::int32_t evasionStep(bool fromPredictable);
+  /// Makes node y (in the tree, not the root) a child of the root, keeping the costs and the
+  /// blocked flags exact.
+  void adoptByRoot(Id y);
   std::vector<Id> greedyDescent();
   std::vector<Id> argminCostToGo() const;
   void setRoot(Id node);
@@ -324,8 +330,9 @@ class RtFmt final : public Planner, public TreeObservable {
   std::int32_t contextRoot_ = kNone;  ///< the root at the last UpdateContext
   std::uint64_t rootChanges_ = 0;
   std::uint64_t rootHandBacks_ = 0;
-  std::uint64_t evasionSteps_ = 0;  ///< ticks at which evasion stepped away from the obstacles
-  std::uint64_t detourWaits_ = 0;   ///< ticks at which the robot waited instead of a detour
+  std::uint64_t evasionSteps_ = 0;      ///< ticks at which evasion stepped away from the obstacles
+  std::uint64_t evasionAdoptions_ = 0;  ///< of those, steps to a neighbour the root adopted
+  std::uint64_t detourWaits_ = 0;       ///< ticks at which the robot waited instead of a detour
   std::uint64_t timeCheckWaits_ = 0;
   std::uint64_t refugeMoves_ = 0;
   Vec2 robot_{0.0, 0.0};           ///< the robot's position at the last hand-over

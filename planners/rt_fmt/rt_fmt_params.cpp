@@ -63,7 +63,9 @@ ParamSchema RtFmtParams::schema() {
                      "the paper)")
       .addEnumOrAuto("evasion", kEvasionNames,
                      "with no path and the root obstructed, step to the root's child farthest "
-                     "from the obstacles (on; safe) or stay (off, as the code and the paper)")
+                     "from the obstacles (on), to the farthest of its children and its "
+                     "neighbours within r_n joined by a free edge (neighbors; safe), or stay "
+                     "(off, as the code and the paper)")
       .addReal("evasion_distance", 0.0, 0.0, 1e6,
                "evasion steps away when the root is closer than this [m] to a current or "
                "predicted footprint; 0 = whenever the root is within r_b of one")
@@ -173,7 +175,7 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
   p.edgeGuard =
       pickSafe("edge_guard", kEdgeGuardNames, EdgeGuard::kOff, EdgeGuard::kOff, EdgeGuard::kOn);
   p.evasionDistance = set.real("evasion_distance");
-  p.evasion = pickSafe("evasion", kEvasionNames, Evasion::kOff, Evasion::kOff, Evasion::kOn);
+  p.evasion = pickSafe("evasion", kEvasionNames, Evasion::kOff, Evasion::kOff, Evasion::kNeighbors);
   p.reopenGuardPasses = set.integer("reopen_guard_passes");
   p.reopenGuardMoving =
       pickSafe("reopen_guard_moving", kReopenGuardMovingNames, ReopenGuardMoving::kFail,

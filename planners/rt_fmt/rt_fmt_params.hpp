@@ -93,9 +93,9 @@ inline constexpr EnumTable<EdgeGuard, 2> kEdgeGuardNames{
 /// What the robot does when it has no path to follow and its root is obstructed (it would be
 /// under root_blocking=blocked): stay, or step to the root's child farthest from the sensed
 /// obstacles' current and predicted footprints (docs/rt-fmt.md, "Safe preset").
-enum class Evasion { kOff, kOn };
-inline constexpr EnumTable<Evasion, 2> kEvasionNames{
-    {{Evasion::kOff, "off"}, {Evasion::kOn, "on"}}};
+enum class Evasion { kOff, kOn, kNeighbors };
+inline constexpr EnumTable<Evasion, 3> kEvasionNames{
+    {{Evasion::kOff, "off"}, {Evasion::kOn, "on"}, {Evasion::kNeighbors, "neighbors"}}};
 
 /// What the reopen guard does when its passes ran out with the goal not in the tree while a
 /// sensed obstacle is moving: end the trial (fail, the guard as written) or keep reopening,

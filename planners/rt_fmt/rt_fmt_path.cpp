@@ -136,8 +136,12 @@ void RtFmt::generatePath() {
     reachesGoal = false;
     ++edgeGuardStops_;
   }
-  if (params_.evasion == Evasion::kOn && path_.size() < 2) {
+  if (params_.evasion != Evasion::kOff && path_.size() < 2) {
     const std::int32_t step = evasionStep(evadeAll);
+    if (step != kNone && parent_[static_cast<Id>(step)] != static_cast<std::int32_t>(root_)) {
+      adoptByRoot(static_cast<Id>(step));  // evasion=neighbors: one edge from the root
+      ++evasionAdoptions_;
+    }
     if (step != kNone) {
       path_ = {root_, static_cast<Id>(step)};
       reachesGoal = false;
@@ -282,7 +286,7 @@ double RtFmt::clearance(const Vec2& p) const {
   return nearest;
 }
 
-std::int32_t RtFmt::evasionStep(bool fromPredictable) const {
+std::int32_t RtFmt::evasionStep(bool fromPredictable) {
   // Only when the root is where an obstacle blocks (now or, with prediction, soon): then the
   // root's child with the largest clearance, if it gains clearance and its edge is safe.
   // Without fromPredictable the obstacles time_check follows do not count as a threat.
@@ -313,7 +317,40 @@ std::int32_t RtFmt::evasionStep(bool fromPredictable) const {
       best = static_cast<std::int32_t>(c);
     }
   }
+  if (params_.evasion == Evasion::kNeighbors) {
+    // The root's children are what the rewiring left it, and when an obstacle comes close
+    // that can be a single node on the obstacle's side (a narrow-passage trial: a shuttle
+    // turned back 1.7 m from the robot, and the root's one child gained no clearance). Its
+    // neighbours within r_n are the places one edge away; near an obstacle they are often
+    // obstructed too, and one of them can still be farther from it.
+    const NeighborRange candidates = near(root_);
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      const Id y = candidates[i];
+      if (!inOpenOrClosed(y) || parent_[y] == static_cast<std::int32_t>(root_)) {
+        continue;
+      }
+      const double gained = clearance(position_[y]);
+      if (gained > bestClearance && !segmentIsUnsafe(here, position_[y]) && edgeFree(root_, i)) {
+        bestClearance = gained;
+        best = static_cast<std::int32_t>(y);
+      }
+    }
+  }
   return best;
+}
+
+void RtFmt::adoptByRoot(Id y) {
+  if (obstructed_[y] == 0) {
+    reparent(y, root_);
+    return;
+  }
+  // An obstructed node keeps c = inf and its subtree stays blocked below it: only the edge
+  // moves (reparent would unblock it).
+  children_.remove(static_cast<Id>(parent_[y]), y);
+  parent_[y] = static_cast<std::int32_t>(root_);
+  children_.append(root_, y);
+  ++counters_.nodeUpdates;
+  noteChange();
 }
 
 bool RtFmt::handBackRoot() {

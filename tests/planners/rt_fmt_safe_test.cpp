@@ -165,6 +165,34 @@ TEST(RtFmtSafePreset, KeepsThePlannerInvariantsOverAMazeExperiment3Trial) {
   EXPECT_GT(evasionSteps, 0U);  // the obstacle came at the waiting robot, and it stepped away
 }
 
+TEST(RtFmtEvasion, StepsToANeighbourOfTheRootWhenItsChildrenGainNoClearance) {
+  // In this narrow-passage trial the robot follows the shuttle out of the corridor and the
+  // shuttle turns back 1.7 m from it. The rewiring has left the root one child, on the
+  // shuttle's side, so evasion=on (the root's children) stays and the robot is hit while
+  // standing; every node within r_n (0.46 m) is obstructed. evasion=neighbors steps to the
+  // neighbour farthest from the shuttle, obstructed or not, and the robot gets away.
+  TrialConfig config;
+  config.experiment = Experiment::kDynamic;
+  config.samples = 4500;
+  config.seed = 2928972416088928556ULL;
+  config.plannerParams = {{"preset", "safe"}, {"evasion", "on"}};
+  const TrialRecord children = testing::runBuiltin("narrow_passage", "rt_fmt", config).record;
+  EXPECT_EQ(children.status, TrialStatus::kCollision);
+
+  config.plannerParams = {{"preset", "safe"}};  // evasion=neighbors
+  std::uint64_t adoptions = 0;
+  const TrialRecord r =
+      testing::runTicked(
+          testing::scenario("narrow_passage"), testing::builtins().planners.get("rt_fmt"), config,
+          [&](const Planner& planner, std::int64_t tick) {
+            ASSERT_THAT(planner.checkInvariants(), IsEmpty()) << "tick " << tick;
+            adoptions = dynamic_cast<const planners::RtFmt&>(planner).evasionAdoptions();
+          })
+          .record;
+  EXPECT_EQ(r.status, TrialStatus::kReachedGoal) << r.failureReason;
+  EXPECT_GT(adoptions, 0U);
+}
+
 TEST(RtFmtDetourWaiting, WaitsAtMostThePatienceInARowAndReachesTheGoal) {
   // The mine's trucks cut the short path off; with detour_patience_ticks the robot waits for
   // them (the projected executed cost above the best by more than the tolerance) rather than
