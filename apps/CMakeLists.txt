@@ -20,7 +20,8 @@ rtplan_data_files(rtplan DESTINATION suites FILES
   "${PROJECT_SOURCE_DIR}/bench/suites/quick.json"
   "${PROJECT_SOURCE_DIR}/bench/suites/hard_cases.json"
   "${PROJECT_SOURCE_DIR}/bench/suites/walk_rate.json"
-  "${PROJECT_SOURCE_DIR}/bench/suites/scale.json")
+  "${PROJECT_SOURCE_DIR}/bench/suites/scale.json"
+  "${PROJECT_SOURCE_DIR}/bench/suites/safe_targets.json")
 # report.py imports the modules beside it, so they are installed together.
 rtplan_data_files(rtplan DESTINATION scripts FILES
   "${PROJECT_SOURCE_DIR}/scripts/report.py"

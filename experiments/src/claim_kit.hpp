@@ -52,6 +52,8 @@ class GroupFinder {
   std::optional<std::size_t> at4500OrLargest(const std::string& scenario, int expA,
                                              std::string_view configA, int expB,
                                              std::string_view configB) const;
+  /// The seed of the summary's bootstrap intervals.
+  std::uint64_t seed() const { return summary_.seed(); }
   /// The display label of a configuration (its trials' `label`), else `fallback`.
   std::string labelFor(std::string_view config, std::string_view fallback) const;
 

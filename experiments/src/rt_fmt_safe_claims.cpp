@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include "claim_kit.hpp"
+#include "rtplan/framework/rng.hpp"
+#include "rtplan/metrics/statistics.hpp"
 
 namespace rtplan::experiments {
 namespace {
@@ -93,9 +95,23 @@ class TargetChecker : public GroupFinder {
     const Summary& s2 = e2.metrics.at("executed_cost");
     const PairedTest t = pairedClaim(c, *samples, e3, e2, "executed_cost");
     c["interval"] = bootPair(e3.label + " Exp 3", s3, e2.label + " Exp 2", s2);
+    // How sure the verdict is: the excess's own interval, resampling each repetition's pair of
+    // trials together (the two means' intervals overlap far more than the excess varies).
+    const metrics::PairedValues pairs = metrics::pairedValues(e3, e2, "executed_cost");
+    if (pairs.a.size() >= metrics::kMinPairs) {
+      const metrics::Interval ratio = metrics::ratioOfMeansBootstrap95(
+          pairs.a, pairs.b, deriveSeed(seed(), "safe_exp3_cost/" + scenario),
+          metrics::SuiteSummary::kResamples);
+      c["interval"] =
+          fmt::format("paired boot95 of the excess: [{:+.2f}, {:+.2f}] % ({} pairs); ",
+                      100.0 * (ratio.lo - 1.0), 100.0 * (ratio.hi - 1.0), pairs.a.size()) +
+          c["interval"].get<std::string>();
+    }
     std::string note = fmt::format(
         "{}; executed cost over the trials that reached the goal; holds = (mean Exp 3 - mean "
-        "Exp 2) / mean Exp 2 <= {:g} %; the paired test (Exp 3 - Exp 2) is reported, not used",
+        "Exp 2) / mean Exp 2 <= {:g} %; the paired test (Exp 3 - Exp 2) and the paired interval "
+        "of the excess are reported, not used: where the interval straddles the target, other "
+        "repetitions can turn the verdict",
         atSamples(*samples), 100.0 * kMaxCostExcess);
     if (s3.n == 0 || s2.n == 0 || !(s2.mean > 0.0)) {
       c["measured"] = fmt::format("Exp 3 n = {}, Exp 2 n = {}", s3.n, s2.n);
@@ -158,7 +174,8 @@ std::vector<std::string> rtFmtSafeTargetsCaveats() {
       "Exp 2 is larger; the cost claim's measured text gives both.",
       "Sample size. The cost excess varies from one set of 50 repetitions to another by about "
       "one percentage point (docs/rt-fmt-safe.md, 'What the target misses'), so a cost claim "
-      "near 5 % can go either way with other seeds.",
+      "near 5 % can go either way with other seeds; bench/suites/safe_targets.json checks the "
+      "targets on 1000 repetitions.",
   };
 }
 

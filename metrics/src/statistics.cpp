@@ -90,6 +90,34 @@ Summary summarize(const std::vector<double>& values, std::uint64_t seed, int res
   return s;
 }
 
+Interval ratioOfMeansBootstrap95(const std::vector<double>& a, const std::vector<double>& b,
+                                 std::uint64_t seed, int resamples) {
+  if (a.size() != b.size()) {
+    throw std::invalid_argument("ratioOfMeansBootstrap95: the samples must have the same size");
+  }
+  if (resamples < 1) {
+    throw std::invalid_argument("ratioOfMeansBootstrap95: resamples must be at least 1");
+  }
+  if (a.empty()) {
+    return {kNaN, kNaN};
+  }
+  Rng rng(seed);
+  const auto last = static_cast<std::int64_t>(a.size() - 1);
+  std::vector<double> ratios(static_cast<std::size_t>(resamples));
+  for (double& r : ratios) {
+    double sumA = 0.0;
+    double sumB = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const auto j = static_cast<std::size_t>(rng.uniformInt(0, last));
+      sumA += a[j];
+      sumB += b[j];
+    }
+    r = sumA / sumB;  // the sample sizes cancel
+  }
+  std::sort(ratios.begin(), ratios.end());
+  return {quantile(ratios, 0.025), quantile(ratios, 0.975)};
+}
+
 WilcoxonResult wilcoxonSignedRank(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() != b.size()) {
     throw std::invalid_argument("wilcoxonSignedRank: the samples must have the same size");

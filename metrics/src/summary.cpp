@@ -307,7 +307,7 @@ double Group::successRate() const {
                         : static_cast<double>(successes) / static_cast<double>(trials.size());
 }
 
-PairedTest pairedTest(const Group& a, const Group& b, std::string_view metric) {
+PairedValues pairedValues(const Group& a, const Group& b, std::string_view metric) {
   const MetricRule& m = rule(metric);
   const auto byRepetition = [&](const Group& g) {
     std::map<int, double> values;
@@ -321,18 +321,22 @@ PairedTest pairedTest(const Group& a, const Group& b, std::string_view metric) {
   };
   const auto va = byRepetition(a);
   const auto vb = byRepetition(b);
-  std::vector<double> xa;
-  std::vector<double> xb;
+  PairedValues pairs;
   for (const auto& [rep, value] : va) {
     if (const auto it = vb.find(rep); it != vb.end()) {
-      xa.push_back(value);
-      xb.push_back(it->second);
+      pairs.a.push_back(value);
+      pairs.b.push_back(it->second);
     }
   }
+  return pairs;
+}
+
+PairedTest pairedTest(const Group& a, const Group& b, std::string_view metric) {
+  const PairedValues pairs = pairedValues(a, b, metric);
   PairedTest t;
-  t.pairs = xa.size();
+  t.pairs = pairs.a.size();
   if (t.pairs >= kMinPairs) {
-    t.result = wilcoxonSignedRank(xa, xb);
+    t.result = wilcoxonSignedRank(pairs.a, pairs.b);
   }
   return t;
 }

@@ -200,6 +200,9 @@ TEST(RtFmtSafeTargets, HoldWhenEveryTargetIsMet) {
   EXPECT_THAT(cost["measured"].get<std::string>(),
               HasSubstr("over its own Exp 2 (9.8 m, n = 10): +6.12 %"));
   EXPECT_EQ(cost["test"]["pairs"], 10);
+  // Every pair is 10.4 against 10.0: the paired interval of the excess is the point.
+  EXPECT_THAT(cost["interval"].get<std::string>(),
+              HasSubstr("paired boot95 of the excess: [+4.00, +4.00] % (10 pairs)"));
 
   const json& collisions = claim(s, "safe_exp3_no_avoidable_collision", "maze");
   EXPECT_EQ(collisions["holds"], true);

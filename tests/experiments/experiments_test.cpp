@@ -112,9 +112,9 @@ TEST(Suite, BadSuitesNameTheFieldAndTheProblem) {
 }
 
 TEST(Suite, ShippedSuitesLoad) {
-  for (const char* name :
-       {"bench/suites/paper.json", "bench/suites/quick.json", "bench/suites/hard_cases.json",
-        "bench/suites/walk_rate.json", "bench/suites/scale.json"}) {
+  for (const char* name : {"bench/suites/paper.json", "bench/suites/quick.json",
+                           "bench/suites/hard_cases.json", "bench/suites/walk_rate.json",
+                           "bench/suites/scale.json", "bench/suites/safe_targets.json"}) {
     if (!testing::builtins().planners.contains("rt_rrt_star")) {
       GTEST_SKIP() << "rt_rrt_star is not registered in this build";
     }
@@ -133,6 +133,10 @@ TEST(Suite, ShippedSuitesLoad) {
   // 2 scenes x 2 experiments x 2 sample counts x 4 configurations x 50.
   EXPECT_EQ(expandMatrix(loadSuiteFile("bench/suites/scale.json", testing::builtins())).size(),
             2U * 2U * 2U * 4U * 50U);
+  // 2 scenes x 2 experiments x 2 configurations x 1000, one sample count.
+  const Suite targets = loadSuiteFile("bench/suites/safe_targets.json", testing::builtins());
+  EXPECT_EQ(expandMatrix(targets).size(), 2U * 2U * 2U * 1000U);
+  EXPECT_EQ(targets.claimSets, std::vector<std::string>{"rt_fmt_safe_targets"});
   EXPECT_EQ(paper.claimSets, (std::vector<std::string>{"rt_fmt_paper", "rt_fmt_safe_targets"}));
   EXPECT_EQ(loadSuiteFile("bench/suites/quick.json", testing::builtins()).claimSets,
             std::vector<std::string>{"rt_fmt_paper"});

@@ -101,6 +101,57 @@ TEST(Summarize, BootstrapIsDeterministicAndCoversTheTrueMean) {
   EXPECT_NE(a.bootstrap95.lo, other.bootstrap95.lo);
 }
 
+TEST(RatioOfMeansBootstrap, ProportionalPairsGiveTheRatioExactly) {
+  // a = 1.05 b in every pair: every resample's ratio is 1.05, however the seeds differ.
+  std::vector<double> b{58.0, 61.5, 57.2, 60.3, 59.9, 58.8};
+  std::vector<double> a;
+  for (const double x : b) {
+    a.push_back(1.05 * x);
+  }
+  const Interval r = ratioOfMeansBootstrap95(a, b, 7);
+  EXPECT_NEAR(r.lo, 1.05, 1e-12);
+  EXPECT_NEAR(r.hi, 1.05, 1e-12);
+}
+
+TEST(RatioOfMeansBootstrap, PairingNarrowsTheIntervalAndTheSeedReproducesIt) {
+  // Each pair shares a large per-seed term (the route's length) and differs by a small noisy
+  // excess of about 5 %: resampled as pairs, the interval of the ratio is far narrower than
+  // what the two means' own intervals would allow.
+  Rng rng(11);
+  std::vector<double> a;
+  std::vector<double> b;
+  for (int i = 0; i < 400; ++i) {
+    const double route = rng.uniform(50.0, 70.0);
+    b.push_back(route);
+    a.push_back(route * 1.05 + rng.uniform(-1.0, 1.0));
+  }
+  const Interval r = ratioOfMeansBootstrap95(a, b, 3);
+  const Interval again = ratioOfMeansBootstrap95(a, b, 3);
+  EXPECT_EQ(r.lo, again.lo);
+  EXPECT_EQ(r.hi, again.hi);
+  double sumA = 0.0;
+  double sumB = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    sumA += a[i];
+    sumB += b[i];
+  }
+  EXPECT_LT(r.lo, sumA / sumB);
+  EXPECT_GT(r.hi, sumA / sumB);
+  EXPECT_LT(r.hi - r.lo, 0.005);  // ±0.2 %; the means' intervals are each about ±1 %
+  const Summary sa = summarize(a, 3);
+  const Summary sb = summarize(b, 4);
+  EXPECT_GT(sa.bootstrap95.hi / sb.bootstrap95.lo - sa.bootstrap95.lo / sb.bootstrap95.hi,
+            5.0 * (r.hi - r.lo));
+}
+
+TEST(RatioOfMeansBootstrap, EmptyIsNaNAndBadInputThrows) {
+  const Interval empty = ratioOfMeansBootstrap95({}, {}, 1);
+  EXPECT_TRUE(std::isnan(empty.lo));
+  EXPECT_TRUE(std::isnan(empty.hi));
+  EXPECT_THROW(ratioOfMeansBootstrap95({1.0, 2.0}, {1.0}, 1), std::invalid_argument);
+  EXPECT_THROW(ratioOfMeansBootstrap95({1.0}, {1.0}, 1, 0), std::invalid_argument);
+}
+
 // Wikipedia's worked example ("Wilcoxon signed-rank test", 10 pairs, after - before):
 //   d = 15, -7, 5, 20, 0, -9, 17, -12, 5, -10.  The zero is dropped: n = 9.
 //   |d| sorted: 5 5 7 9 10 12 15 17 20 -> ranks 1.5 1.5 3 4 5 6 7 8 9 (one tie of two).

@@ -37,6 +37,13 @@ struct Summary {
 /// nothing to summarise) and sd = 0. Throws std::invalid_argument if resamples < 1.
 Summary summarize(const std::vector<double>& values, std::uint64_t seed, int resamples = 2000);
 
+/// Percentile-bootstrap 95 % interval of mean(a) / mean(b) for paired samples: each resample
+/// draws n indices with replacement from rtplan::Rng(seed) and keeps the pairs (a[i], b[i])
+/// together, as one seed's two trials belong together. Empty samples give [NaN, NaN]. Throws
+/// std::invalid_argument if the sizes differ or resamples < 1.
+Interval ratioOfMeansBootstrap95(const std::vector<double>& a, const std::vector<double>& b,
+                                 std::uint64_t seed, int resamples = 2000);
+
 /// Wilcoxon signed-rank test of paired samples.
 struct WilcoxonResult {
   std::size_t nPairs = 0;  ///< pairs with a non-zero difference (the ranked ones)

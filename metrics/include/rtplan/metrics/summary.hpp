@@ -80,7 +80,15 @@ struct PairedTest {
   std::optional<WilcoxonResult> result;
 };
 inline constexpr std::size_t kMinPairs = 5;
-/// Wilcoxon of a - b. Trials without a repetition (standalone records) are never paired.
+/// The values of `metric` in the repetitions that both groups have a value for, in repetition
+/// order: a[i] and b[i] come from one repetition. Trials without a repetition (standalone
+/// records) are never paired.
+struct PairedValues {
+  std::vector<double> a;
+  std::vector<double> b;
+};
+PairedValues pairedValues(const Group& a, const Group& b, std::string_view metric);
+/// Wilcoxon of a - b over pairedValues.
 PairedTest pairedTest(const Group& a, const Group& b, std::string_view metric);
 /// The test's statistics as written in summary.json (plus `pairs`), null without a result.
 nlohmann::json pairedTestJson(const PairedTest& test);
@@ -109,6 +117,7 @@ class SuiteSummary {
   const std::map<GroupKey, Group>& groups() const { return groups_; }
   const Group* find(const GroupKey& key) const;
   const std::vector<ConfigSummary>& configs() const { return configs_; }
+  std::uint64_t seed() const { return seed_; }
 
   /// summary.json without claims: format, seed, bootstrap_resamples, configs, groups and
   /// comparisons (docs/statistics.md).
