@@ -182,12 +182,18 @@ TEST(RtFmtEvasion, StepsToANeighbourOfTheRootWhenItsChildrenGainNoClearance) {
   config.plannerParams = {{"preset", "safe"}};  // evasion=neighbors
   std::uint64_t adoptions = 0;
   const TrialRecord r =
-      testing::runTicked(
-          testing::scenario("narrow_passage"), testing::builtins().planners.get("rt_fmt"), config,
-          [&](const Planner& planner, std::int64_t tick) {
-            ASSERT_THAT(planner.checkInvariants(), IsEmpty()) << "tick " << tick;
-            adoptions = dynamic_cast<const planners::RtFmt&>(planner).evasionAdoptions();
-          })
+      testing::runTicked(testing::scenario("narrow_passage"),
+                         testing::builtins().planners.get("rt_fmt"), config,
+                         [&](const Planner& planner, std::int64_t tick) {
+                           // The invariants after every tick that adopted a node (a full check
+                           // every tick took 20 s under the sanitizers), and then every 25th tick.
+                           const std::uint64_t now =
+                               dynamic_cast<const planners::RtFmt&>(planner).evasionAdoptions();
+                           if (now != adoptions || tick % 25 == 0) {
+                             ASSERT_THAT(planner.checkInvariants(), IsEmpty()) << "tick " << tick;
+                           }
+                           adoptions = now;
+                         })
           .record;
   EXPECT_EQ(r.status, TrialStatus::kReachedGoal) << r.failureReason;
   EXPECT_GT(adoptions, 0U);
