@@ -1,6 +1,7 @@
 #include "commands.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -397,6 +398,19 @@ void experiment(const Registries& registries, const std::string& suitePath,
     const std::string problem = cpuRunsProblem(trialConfigWith(suite.trial));
     if (!problem.empty()) {
       throw ConfigError(fmt::format("--cpu-runs: {}: {}", suitePath, problem));
+    }
+  }
+  if (overrides.repetitions > 0) {
+    // A repetition's seed depends on the suite's seed and the trial's key, not on how many
+    // repetitions there are: a resume with more grows the sweep, one with fewer is refused
+    // (its extra records are not in the matrix).
+    suite.repetitions = static_cast<int>(overrides.repetitions);
+    const std::size_t trials = experiments::matrixSize(suite);
+    if (trials > experiments::kMaxMatrixTrials) {
+      throw ConfigError(fmt::format(
+          "--repetitions: {}: the matrix would have {} trials, more than the limit of {}",
+          suitePath, trials == SIZE_MAX ? std::string("too many") : std::to_string(trials),
+          experiments::kMaxMatrixTrials));
     }
   }
   experiments::RunOptions options;

@@ -70,8 +70,9 @@ void run(const Registries& registries, const RunOptions& options, std::ostream& 
 void compare(const Registries& registries, const CompareOptions& options, std::ostream& out);
 /// `rtplan experiment`'s overrides of the suite's trial settings (empty / 0: the suite's).
 struct TrialOverrides {
-  std::string tickClock;     ///< trial.tick_clock: "thread_cpu" or "monotonic"
-  std::int64_t cpuRuns = 0;  ///< trial.cpu_runs
+  std::string tickClock;         ///< trial.tick_clock: "thread_cpu" or "monotonic"
+  std::int64_t cpuRuns = 0;      ///< trial.cpu_runs
+  std::int64_t repetitions = 0;  ///< the suite's repetitions (not a trial setting: the matrix)
 };
 void experiment(const Registries& registries, const std::string& suitePath,
                 const std::string& outDir, std::size_t jobs, const std::string& shard, bool quiet,

@@ -287,6 +287,11 @@ int runCommandLine(int argc, char** argv) {
                    "override the suite's trial.cpu_runs: run each trial N times and keep the "
                    "least CPU times (docs/trial-record.md)")
       ->check(CLI::Range(1, 1000));
+  experimentCmd
+      ->add_option("--repetitions", experimentOverrides.repetitions,
+                   "override the suite's repetitions (a resume with more adds repetitions; the "
+                   "first ones keep their seeds)")
+      ->check(CLI::Range(1, 1000000));
   std::string emit;
   std::size_t emitShards = 0;
   experimentCmd
@@ -367,6 +372,10 @@ int runCommandLine(int argc, char** argv) {
       if (experimentOverrides.cpuRuns > 0) {
         throw rtplan::ConfigError(
             "--cpu-runs does not reach the shards of --emit; set trial.cpu_runs in the suite");
+      }
+      if (experimentOverrides.repetitions > 0) {
+        throw rtplan::ConfigError(
+            "--repetitions does not reach the shards of --emit; set repetitions in the suite");
       }
       rtplan::cli::emitSlurm(registries, suitePath, outDir, emitShards,
                              experimentCmd->count("--jobs") != 0 ? jobs : 1, plugins, std::cout);

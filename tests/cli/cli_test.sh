@@ -170,6 +170,22 @@ if [[ -x /usr/bin/python3 ]]; then  # the runner needs it to run any report scri
     experiment "$tmp/tinyw.json" --out "$tmp/tiny_w" --cpu-runs 3
   expect_error "--cpu-runs does not reach the shards" experiment "$tmp/tiny.json" \
     --out "$tmp/tiny_x" --emit slurm --cpu-runs 2
+  # --repetitions grows a finished sweep: the first repetition is not run again, and the
+  # three records are those of a fresh run of three; fewer than the folder holds is refused.
+  RTPLAN_DATA_DIR="$tmp/data" "$rtplan" experiment "$tmp/tiny.json" --out "$tmp/tiny_bare" \
+    --quiet --jobs 1 --no-replays --repetitions 3 >"$tmp/grow.txt"
+  check "experiment --repetitions 3 on a finished 1: two more run" \
+    grep -qF "3 trials in this shard, 1 already done, 2 run now" "$tmp/grow.txt"
+  RTPLAN_DATA_DIR="$tmp/data" "$rtplan" experiment "$tmp/tiny.json" --out "$tmp/tiny_three" \
+    --quiet --jobs 2 --no-replays --repetitions 3 >/dev/null
+  check "experiment --repetitions: grown and fresh sweeps hold the same trials" \
+    "$rtplan" diff "$tmp/tiny_bare/trials.jsonl" "$tmp/tiny_three/trials.jsonl"
+  expect_error "is not in the suite's matrix any more" experiment "$tmp/tiny.json" \
+    --out "$tmp/tiny_three" --quiet --jobs 1 --no-replays --repetitions 2
+  expect_error "--repetitions: bench/suites/paper.json: the matrix would have" experiment \
+    bench/suites/paper.json --out "$tmp/tiny_x" --repetitions 1000000
+  expect_error "--repetitions does not reach the shards" experiment "$tmp/tiny.json" \
+    --out "$tmp/tiny_x" --emit slurm --repetitions 2
   # The one trial reached the goal: its group's success example is replayed, unless --no-replays.
   if RTPLAN_DATA_DIR="$tmp/data" "$rtplan" --version | grep -qF "data $tmp/data)" &&
     grep -qx "from RTPLAN_DATA_DIR" "$tmp/tiny/report.html" &&
