@@ -27,9 +27,9 @@ ParamSchema RtFmtParams::schema() {
       .addEnumOrAuto("reopen_rule", kReopenRuleNames,
                      "record closing z for reopening: always (code) or only while nodes are "
                      "blocked (paper)")
-      .addEnum("root_hand_back", kRootHandBackNames, RootHandBack::kAllow,
-               "local path may step back into the former root (allow, as code and paper) or "
-               "only a global path may (global_path_only)")
+      .addEnumOrAuto("root_hand_back", kRootHandBackNames,
+                     "local path may step back into the former root (allow, as code and "
+                     "paper) or only a global path may (global_path_only; safe)")
       .addEnumOrAuto("root_blocking", kRootBlockingNames,
                      "the root can be blocked by a sensed obstacle like any node (blocked, as "
                      "the code and the paper) or never (exempt; safe)")
@@ -154,7 +154,8 @@ RtFmtParams RtFmtParams::fromParamSet(const ParamSet& set) {
                            BlockedPath::kFollow, BlockedPath::kStop);
   p.reopenRule =
       pick("reopen_rule", kReopenRuleNames, ReopenRule::kAnyUnvisited, ReopenRule::kWhileBlocked);
-  p.rootHandBack = set.enumeration("root_hand_back", kRootHandBackNames);
+  p.rootHandBack = pickSafe("root_hand_back", kRootHandBackNames, RootHandBack::kAllow,
+                            RootHandBack::kAllow, RootHandBack::kGlobalPathOnly);
   p.rootBlocking = pickSafe("root_blocking", kRootBlockingNames, RootBlocking::kBlocked,
                             RootBlocking::kBlocked, RootBlocking::kExempt);
   // safe keeps the centre rule: measured over 50 seeds it reaches the goal in every maze and

@@ -175,11 +175,13 @@ TEST(RtFmtEvasion, StepsToANeighbourOfTheRootWhenItsChildrenGainNoClearance) {
   config.experiment = Experiment::kDynamic;
   config.samples = 4500;
   config.seed = 2928972416088928556ULL;
-  config.plannerParams = {{"preset", "safe"}, {"evasion", "on"}};
+  // The safe preset as it was when the case was found: root_hand_back=allow (with the
+  // preset's global_path_only this trial goes otherwise, and both rules reach the goal).
+  config.plannerParams = {{"preset", "safe"}, {"root_hand_back", "allow"}, {"evasion", "on"}};
   const TrialRecord children = testing::runBuiltin("narrow_passage", "rt_fmt", config).record;
   EXPECT_EQ(children.status, TrialStatus::kCollision);
 
-  config.plannerParams = {{"preset", "safe"}};  // evasion=neighbors
+  config.plannerParams = {{"preset", "safe"}, {"root_hand_back", "allow"}};  // evasion=neighbors
   std::uint64_t adoptions = 0;
   const TrialRecord r =
       testing::runTicked(testing::scenario("narrow_passage"),

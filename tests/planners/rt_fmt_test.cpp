@@ -181,10 +181,9 @@ TEST(RtFmt, ReopenGuardWaitsWhileAMovingObstacleCutsTheGoalOff) {
   config.experiment = Experiment::kDynamic;
   config.samples = 4500;
   config.seed = 6621945103490291378ULL;
-  const ParamOverrides before = {{"preset", "safe"},
-                                 {"blocking_radius_rule", "scene"},
-                                 {"time_check", "off"},
-                                 {"shortcut", "off"}};
+  const ParamOverrides before = {{"preset", "safe"},    {"blocking_radius_rule", "scene"},
+                                 {"time_check", "off"}, {"shortcut", "off"},
+                                 {"evasion", "on"},     {"root_hand_back", "allow"}};
   config.plannerParams = before;
   config.plannerParams["reopen_guard_moving"] = "fail";
   const TrialRecord failing = testing::runBuiltin("narrow_passage", "rt_fmt", config).record;
@@ -211,6 +210,15 @@ TEST(RtFmt, PresetsChooseTheSwitchesAndExplicitValuesWin) {
   EXPECT_EQ(paper.reopenRule, planners::ReopenRule::kWhileBlocked);
   const planners::RtFmtParams mixed = resolve({{"preset", "paper"}, {"radius_log", "log10"}});
   EXPECT_EQ(mixed.radiusLog, RadiusLog::kLog10);
+  // The safe preset's own values (docs/rt-fmt-safe.md), and the code's elsewhere.
+  const planners::RtFmtParams safe = resolve({{"preset", "safe"}});
+  EXPECT_EQ(safe.rootHandBack, planners::RootHandBack::kGlobalPathOnly);
+  EXPECT_EQ(safe.evasion, planners::Evasion::kNeighbors);
+  EXPECT_EQ(code.rootHandBack, planners::RootHandBack::kAllow);
+  EXPECT_EQ(paper.rootHandBack, planners::RootHandBack::kAllow);
+  EXPECT_EQ(code.evasion, planners::Evasion::kOff);
+  EXPECT_EQ(resolve({{"preset", "safe"}, {"root_hand_back", "allow"}}).rootHandBack,
+            planners::RootHandBack::kAllow);
 }
 
 TEST(RtFmt, TheRecordStatesTheResolvedSwitches) {
