@@ -17,6 +17,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rt_fmt/node_grid.hpp"
@@ -170,8 +171,6 @@ class RtFmt final : public Planner, public TreeObservable {
   bool waitForDetour(std::int64_t patienceTicks, double tolerance);
   /// edge_guard: the segment [a, b] passes within the robot's radius of a sensed footprint.
   bool segmentIsUnsafe(const Vec2& a, const Vec2& b) const;
-  /// Distance from p to the nearest current or predicted footprint of a sensed obstacle.
-  double clearance(const Vec2& p) const;
   /// evasion: the node to step to (kNone: stay), a child of the root or, with
   /// evasion=neighbors, a neighbour it joins by a free edge (the caller re-parents it under the
   /// root); fromPredictable: whether the obstacles time_check follows count as threats.
@@ -211,6 +210,9 @@ class RtFmt final : public Planner, public TreeObservable {
   /// Where the robot stands after driving from `from` towards `to`: steerStopDistance short
   /// of `to`, or at `from` if that is nearer (the motion model, robot_motion.hpp).
   Vec2 stopPoint(const Vec2& from, const Vec2& to) const;
+  /// Whether the robot, arriving from `from`, stands clear at `node` during [t0, t1]: at the
+  /// spot where it stops (stopPoint) and at the node.
+  bool standsClear(const Vec2& from, const Vec2& node, double t0, double t1) const;
   /// The robot's way ahead for the time check: from where it is through path_[first] and on,
   /// up to the horizon's reach (in timedPoints_).
   const std::vector<Vec2>& wayAhead(std::size_t first);
@@ -315,6 +317,8 @@ class RtFmt final : public Planner, public TreeObservable {
   // Context and path.
   std::vector<ObstacleObservation> sensedObstacles_;  ///< the last context's obstacles
   std::vector<Vec2> blockingCentres_;  ///< scratch: one obstacle's current and predicted centres
+  /// evasionStep's scratch: every sensed obstacle's blocking centres, with the obstacle's index.
+  std::vector<std::pair<Vec2, std::size_t>> evasionCentres_;
   std::vector<std::size_t> shortcutCandidates_;  ///< scratch: path indices a shortcut reaches
   std::vector<Id> obstructedList_;
   std::vector<Id> obstructedNow_;

@@ -274,40 +274,41 @@ bool RtFmt::segmentIsUnsafe(const Vec2& a, const Vec2& b) const {
       });
 }
 
-double RtFmt::clearance(const Vec2& p) const {
-  double nearest = kInf;
-  std::vector<Vec2> centres;
-  for (std::size_t i = 0; i < sensedObstacles_.size(); ++i) {
-    blockingCentresOf(i, centres);
-    for (const Vec2& c : centres) {
-      nearest = std::min(nearest, distanceToFootprint(p, c, sensedObstacles_[i].shape));
-    }
-  }
-  return nearest;
-}
-
 std::int32_t RtFmt::evasionStep(bool fromPredictable) {
   // Only when the root is where an obstacle blocks (now or, with prediction, soon): then the
-  // root's child with the largest clearance, if it gains clearance and its edge is safe.
-  // Without fromPredictable the obstacles time_check follows do not count as a threat.
-  const Vec2& here = position_[root_];
-  bool threatened = false;
-  std::vector<Vec2> centres;
-  for (std::size_t i = 0; i < sensedObstacles_.size() && !threatened; ++i) {
-    if (!fromPredictable && params_.timeCheck == TimeCheck::kOn && predictable(i)) {
-      continue;
+  // candidate with the largest clearance (distance to the nearest current or predicted
+  // footprint), if it gains clearance and its edge is safe. Without fromPredictable the
+  // obstacles time_check follows do not count as a threat.
+  // Every sensed obstacle's blocking centres, once for the threat and every candidate.
+  evasionCentres_.clear();
+  for (std::size_t i = 0; i < sensedObstacles_.size(); ++i) {
+    blockingCentresOf(i, blockingCentres_);  // UpdateContext's scratch, free by now
+    for (const Vec2& c : blockingCentres_) {
+      evasionCentres_.emplace_back(c, i);
     }
-    const ObstacleObservation& o = sensedObstacles_[i];
-    blockingCentresOf(i, centres);
-    threatened = std::any_of(centres.begin(), centres.end(), [&](const Vec2& c) {
-      return params_.evasionDistance > 0.0
-                 ? distanceToFootprint(here, c, o.shape) < params_.evasionDistance
-                 : obstructs(here, c, o.shape, params_, blockingRadiusOf(i));
-    });
   }
+  const Vec2& here = position_[root_];
+  const bool threatened =
+      std::any_of(evasionCentres_.begin(), evasionCentres_.end(), [&](const auto& centre) {
+        const auto& [c, i] = centre;
+        if (!fromPredictable && params_.timeCheck == TimeCheck::kOn && predictable(i)) {
+          return false;
+        }
+        const ObstacleShape& shape = sensedObstacles_[i].shape;
+        return params_.evasionDistance > 0.0
+                   ? distanceToFootprint(here, c, shape) < params_.evasionDistance
+                   : obstructs(here, c, shape, params_, blockingRadiusOf(i));
+      });
   if (!threatened) {
     return kNone;
   }
+  const auto clearance = [&](const Vec2& p) {
+    double nearest = kInf;
+    for (const auto& [c, i] : evasionCentres_) {
+      nearest = std::min(nearest, distanceToFootprint(p, c, sensedObstacles_[i].shape));
+    }
+    return nearest;
+  };
   std::int32_t best = kNone;
   double bestClearance = clearance(here);
   for (Id c : children_.of(root_)) {  // in child order: deterministic ties

@@ -139,11 +139,15 @@ bool RtFmt::timedClear(const std::vector<Vec2>& points, double standUntil) const
     }
     t = t1;
   }
-  // Standing at the last point until standUntil: where the robot stops, and at the point.
-  const double until = std::max(horizon, standUntil);
   const Vec2& last = points.back();
-  const Vec2 stop = points.size() >= 2 ? stopPoint(points[points.size() - 2], last) : last;
-  return legClear(stop, stop, t, until) && (stop == last || legClear(last, last, t, until));
+  return standsClear(points.size() >= 2 ? points[points.size() - 2] : last, last, t,
+                     std::max(horizon, standUntil));
+}
+
+bool RtFmt::standsClear(const Vec2& from, const Vec2& node, double t0, double t1) const {
+  // Where the robot stops on its way from `from`, and at the node itself.
+  const Vec2 stop = stopPoint(from, node);
+  return legClear(stop, stop, t0, t1) && (stop == node || legClear(node, node, t0, t1));
 }
 
 Vec2 RtFmt::stopPoint(const Vec2& from, const Vec2& to) const {
@@ -214,13 +218,9 @@ std::int32_t RtFmt::findRefuge() {
     const RefugeItem item = refugeHeap_.back();
     refugeHeap_.pop_back();
     const Vec2& here = position_[item.node];
-    if (item.node != root_) {
-      // Where the robot stands: short of the node on its edge (stopPoint), and at the node.
-      const Vec2 stop = stopPoint(position_[static_cast<Id>(parent_[item.node])], here);
-      const double until = std::max(horizon, params_.timeCheckStandS);
-      if (legClear(stop, stop, item.time, until) && legClear(here, here, item.time, until)) {
-        return static_cast<std::int32_t>(item.node);
-      }
+    if (item.node != root_ && standsClear(position_[static_cast<Id>(parent_[item.node])], here,
+                                          item.time, std::max(horizon, params_.timeCheckStandS))) {
+      return static_cast<std::int32_t>(item.node);
     }
     for (Id c : children_.of(item.node)) {
       const double arrival = item.time + edge(item.node, c) / speed;
