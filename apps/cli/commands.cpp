@@ -1,7 +1,6 @@
 #include "commands.hpp"
 
 #include <algorithm>
-#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -405,12 +404,8 @@ void experiment(const Registries& registries, const std::string& suitePath,
     // repetitions there are: a resume with more grows the sweep, one with fewer is refused
     // (its extra records are not in the matrix).
     suite.repetitions = static_cast<int>(overrides.repetitions);
-    const std::size_t trials = experiments::matrixSize(suite);
-    if (trials > experiments::kMaxMatrixTrials) {
-      throw ConfigError(fmt::format(
-          "--repetitions: {}: the matrix would have {} trials, more than the limit of {}",
-          suitePath, trials == SIZE_MAX ? std::string("too many") : std::to_string(trials),
-          experiments::kMaxMatrixTrials));
+    if (const std::string problem = experiments::matrixSizeProblem(suite); !problem.empty()) {
+      throw ConfigError(fmt::format("--repetitions: {}: {}", suitePath, problem));
     }
   }
   experiments::RunOptions options;

@@ -478,13 +478,8 @@ Suite parseSuite(std::string_view jsonText, std::string_view source, const Regis
       suite.claimSets.push_back(std::move(name));
     }
   }
-  const std::size_t trials = matrixSize(suite);
-  if (trials > kMaxMatrixTrials) {
-    in.fail("/repetitions",
-            fmt::format("the matrix has {} trials (scenarios x experiments x configurations x "
-                        "samples x repetitions), more than the limit of {}",
-                        trials == SIZE_MAX ? std::string("too many") : std::to_string(trials),
-                        kMaxMatrixTrials));
+  if (const std::string problem = matrixSizeProblem(suite); !problem.empty()) {
+    in.fail("/repetitions", problem);
   }
   return suite;
 }
@@ -521,6 +516,17 @@ std::size_t matrixSize(const Suite& suite) {
     total = total > SIZE_MAX - trials ? SIZE_MAX : total + trials;
   }
   return total;
+}
+
+std::string matrixSizeProblem(const Suite& suite) {
+  const std::size_t trials = matrixSize(suite);
+  if (trials <= kMaxMatrixTrials) {
+    return {};
+  }
+  return fmt::format(
+      "the matrix has {} trials (scenarios x experiments x configurations x samples x "
+      "repetitions), more than the limit of {}",
+      trials == SIZE_MAX ? std::string("too many") : std::to_string(trials), kMaxMatrixTrials);
 }
 
 std::vector<TrialSpec> expandMatrix(const Suite& suite) {

@@ -182,7 +182,7 @@ if [[ -x /usr/bin/python3 ]]; then  # the runner needs it to run any report scri
     "$rtplan" diff "$tmp/tiny_bare/trials.jsonl" "$tmp/tiny_three/trials.jsonl"
   expect_error "is not in the suite's matrix any more" experiment "$tmp/tiny.json" \
     --out "$tmp/tiny_three" --quiet --jobs 1 --no-replays --repetitions 2
-  expect_error "--repetitions: bench/suites/paper.json: the matrix would have" experiment \
+  expect_error "--repetitions: bench/suites/paper.json: the matrix has 106000000 trials" experiment \
     bench/suites/paper.json --out "$tmp/tiny_x" --repetitions 1000000
   expect_error "--repetitions does not reach the shards" experiment "$tmp/tiny.json" \
     --out "$tmp/tiny_x" --emit slurm --repetitions 2

@@ -97,6 +97,8 @@ bool runsCell(const Suite& suite, std::size_t scenarioIndex, int experiment,
 std::vector<TrialSpec> expandMatrix(const Suite& suite);
 /// The number of trials expandMatrix would give (SIZE_MAX when that overflows).
 std::size_t matrixSize(const Suite& suite);
+/// Empty when the matrix has at most kMaxMatrixTrials trials, else what is wrong with it.
+std::string matrixSizeProblem(const Suite& suite);
 /// The scenario part of the trial keys of a `scenarios` entry: "wall" for "wall" and for
 /// "dir/wall.json".
 std::string scenarioKey(const std::string& scenario);
