@@ -52,13 +52,11 @@ fi
   --experiment 2 --json | strip_cpu >"$tmp/run_spec.json"
 "$rtplan" run --scenario wall --planner fmt_star --set gamma_s=1.3 --samples 500 --seed 7 \
   --experiment 2 --json | strip_cpu >"$tmp/run_set.json"
-if cmp -s "$tmp/run_spec.json" "$tmp/run_set.json" && grep -q '"gamma_s":1.3' "$tmp/run_spec.json" &&
-  ! cmp -s "$tmp/run_spec.json" "$tmp/run1.json"; then
-  passed=$((passed + 1))
-else
-  echo "FAIL: run --planner NAME:key=value differs from --set key=value"
-  failures=$((failures + 1))
-fi
+spec_is_set() {
+  cmp -s "$tmp/run_spec.json" "$tmp/run_set.json" && grep -q '"gamma_s":1.3' "$tmp/run_spec.json" &&
+    ! cmp -s "$tmp/run_spec.json" "$tmp/run1.json"
+}
+check "run --planner NAME:key=value is the trial of --set key=value" spec_is_set
 expect_error "--replay: /nonexistent/dir/x.html: cannot write" run --scenario wall --planner fmt_star \
   --samples 200 --replay /nonexistent/dir/x.html
 # --replay leaves the record as it is (CPU times aside) and writes one page with no network use.
